@@ -21,7 +21,7 @@
 //   gpu-reductions    device time of the totals and top-fraction kernels (stream mode)
 //   gpu+pertri        evaluate() and then pressure(), depth(), targetTriangle() (copied on request)
 //   gpu-block64, gpu-block256   other block sizes (largest size only)
-//   gpu-regs64        the contact kernel capped at 64 registers per thread (largest size only)
+//   gpu-regs-free     the contact kernel without the default cap of 64 registers per thread
 //   gpu-lbvh          the target tree built on the device (LBVH) instead of the uploaded CPU SAH tree
 //   gpu-lbvh-setup, gpu-setup, cpu-bvh-build   one-off costs (ms per setup, not per evaluation)
 // The memory floor is the bytes the contact kernel must move through device memory at least (each casting
@@ -375,12 +375,14 @@ int main(int argc, char** argv) {
         print(total, "gpu-block" + std::to_string(block), 0,
               timeWalk(c, args.repeats, minMs, [&](const Isometry3d& X) { gpu.evaluate(c.X_G_tibia, X); }), "");
       }
+    }
+    {
       GpuContactOptions g;
-      g.limitRegisters = true;
+      g.limitRegisters = false;
       GpuContactEvaluator gpu(*c.tibia, *c.femur, o, g);
-      print(total, "gpu-regs64", 0,
+      print(total, "gpu-regs-free", 0,
             timeWalk(c, args.repeats, minMs, [&](const Isometry3d& X) { gpu.evaluate(c.X_G_tibia, X); }),
-            "contact kernel capped at 64 registers");
+            "contact kernel without the 64-register cap");
     }
     summaries.push_back(s);
   }

@@ -12,6 +12,8 @@ cp "$build/bin/kneesim" "$build/bin/kneesim_make_knee" "$stage/bin/"
 for t in geometry_gpu_tests contact_tests gpu_contact_bench; do [ -x "$build/bin/$t" ] && cp "$build/bin/$t" "$stage/bin/"; done
 cp "$build"/plugins/*.so "$stage/plugins/"
 cp "$build"/lib/*.so "$stage/lib/"
+# The test binaries load plugins from the folder compiled into them: the device run links it to plugins/.
+(cd "$build/plugins" && pwd) >"$stage/build_plugin_dir"
 # Every library the binaries and plugins resolve outside our build, except glibc's own (the device has it).
 for f in "$stage"/bin/* "$stage"/plugins/*.so "$stage"/lib/*.so; do
   ldd "$f" | awk '/=> \// {print $3}'

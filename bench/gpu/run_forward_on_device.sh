@@ -16,7 +16,11 @@ mkdir -p "$out"
 root=$PWD
 pkg=/tmp/kneesim-pkg
 rm -rf "$pkg" && mkdir -p "$pkg" && tar -C "$pkg" -xJf .devpkg/kneesim-pkg.tar.xz || exit 1
-export LD_LIBRARY_PATH=$pkg/lib
+# Plugins link against one another (ligaments on opensim_basics), and the tests load them from their build folder.
+export LD_LIBRARY_PATH=$pkg/lib:$pkg/plugins
+if [ -f "$pkg/build_plugin_dir" ] && [ ! -e "$(cat "$pkg/build_plugin_dir")" ]; then
+  mkdir -p "$(dirname "$(cat "$pkg/build_plugin_dir")")" && ln -s "$pkg/plugins" "$(cat "$pkg/build_plugin_dir")"
+fi
 export KNEESIM_SHARED_DATA=$root/.deps/data
 kneesim=$pkg/bin/kneesim
 work=/tmp/kneesim-forward
@@ -29,24 +33,38 @@ echo "== GPU tests (built with the package)" | tee -a "$log"
 "$pkg/bin/geometry_gpu_tests" 2>&1 | grep -E "^\[gpu\]|test cases|assertions|FAILED" | tee -a "$log"
 "$pkg/bin/contact_tests" "*roadphase*" 2>&1 | tail -3 | tee -a "$log"
 
-run_case() {  # NAME DIR: runs DIR/forward_setup.xml with both broadphases, then compares
-  local name=$1 dir=$2 b
-  for b in cpu gpu; do
-    local start end
-    start=$(date +%s%N)
-    (cd "$dir" && timeout "${KNEESIM_RUN_TIMEOUT:-200}" "$kneesim" run forward_setup.xml --broadphase "$b" --results-dir "results_$b") >"$dir/$b.log" 2>&1
-    local status=$?
-    end=$(date +%s%N)
-    local ms=$(( (end - start) / 1000000 ))
-    printf '%-10s %-4s exit %d  wall %8d ms  %s\n' "$name" "$b" "$status" "$ms" \
-      "$(grep -E 'broadphase|^done' "$dir/$b.log" | tr '\n' ' ')" | tee -a "$log"
-    echo "$ms" >"$dir/$b.wall"
-  done
-  local forces
+run_one() {  # NAME DIR SETUP LABEL BROADPHASE: one kneesim run, its wall time into DIR/LABEL.wall
+  local name=$1 dir=$2 setup=$3 label=$4 broadphase=$5 start end status
+  start=$(date +%s%N)
+  (cd "$dir" && timeout "${KNEESIM_RUN_TIMEOUT:-200}" "$kneesim" run "$setup" --broadphase "$broadphase" \
+    --results-dir "results_$label") >"$dir/$label.log" 2>&1
+  status=$?
+  end=$(date +%s%N)
+  echo $(( (end - start) / 1000000 )) >"$dir/$label.wall"
+  printf '%-10s %-9s exit %d  wall %8d ms  %s\n' "$name" "$label" "$status" "$(cat "$dir/$label.wall")" \
+    "$(grep -E 'broadphase|^done' "$dir/$label.log" | tr '\n' ' ')" | tee -a "$log"
+}
+
+# NAME DIR: DIR/forward_setup.xml with both broadphases, and both again at a 100x tighter integrator
+# tolerance; the CPU-GPU difference is judged against the CPU run's own integration error.
+run_case() {
+  local name=$1 dir=$2 forces
+  sed -E 's|<integrator_error_tolerance>([^<]*)</integrator_error_tolerance>|<integrator_error_tolerance>'"${KNEESIM_TIGHT_TOLERANCE:-1e-7}"'</integrator_error_tolerance>|' \
+    "$dir/forward_setup.xml" >"$dir/forward_setup_tight.xml"
+  run_one "$name" "$dir" forward_setup.xml cpu cpu
+  run_one "$name" "$dir" forward_setup.xml gpu gpu
+  run_one "$name" "$dir" forward_setup_tight.xml cpu-tight cpu
+  run_one "$name" "$dir" forward_setup_tight.xml gpu-tight gpu
   forces=$(cd "$dir/results_cpu" && ls ./*_forces.sto | head -1)
+  local prefixes=(--prefix knee_contact --prefix tf_contact --prefix pf_contact)
   python3 "$root/bench/gpu/compare_forward.py" "$dir/results_cpu/$forces" "$dir/results_gpu/$forces" \
-    --prefix knee_contact --prefix tf_contact --prefix pf_contact --rtol 1e-6 >"$out/compare_$name.txt" 2>&1
-  echo "$name: $(tail -1 "$out/compare_$name.txt"); CPU/GPU wall-time ratio $(python3 -c "print(round($(cat "$dir/cpu.wall") / max(1, $(cat "$dir/gpu.wall")), 2))")" | tee -a "$log"
+    --reference "$dir/results_cpu-tight/$forces" "${prefixes[@]}" >"$out/compare_$name.txt" 2>&1
+  echo "--- at the tight tolerance (the CPU-GPU difference shrinks with the integration error; 1e-3 of each peak):" \
+    >>"$out/compare_$name.txt"
+  python3 "$root/bench/gpu/compare_forward.py" "$dir/results_cpu-tight/$forces" "$dir/results_gpu-tight/$forces" \
+    "${prefixes[@]}" --rtol 1e-3 >>"$out/compare_$name.txt" 2>&1
+  echo "$name: $(grep -m1 '^largest' "$out/compare_$name.txt"); tight: $(grep '^largest' "$out/compare_$name.txt" | tail -1 | sed 's/^largest relative //')" | tee -a "$log"
+  echo "$name: CPU/GPU wall-time ratio $(python3 -c "print(round($(cat "$dir/cpu.wall") / max(1, $(cat "$dir/gpu.wall")), 2), 'at the setup tolerance,', round($(cat "$dir/cpu-tight.wall") / max(1, $(cat "$dir/gpu-tight.wall")), 2), 'at the tight one')")" | tee -a "$log"
 }
 
 echo "== forward simulations (CPU contact on $nproc_all threads)" | tee -a "$log"

@@ -135,7 +135,7 @@ cudaError_t launchContactKernel(const GpuContactParams& params, int blockSize, b
 
 cudaError_t probeContactKernel(int* registers, int* localBytes) {
   cudaFuncAttributes a{};
-  const cudaError_t status = cudaFuncGetAttributes(&a, contactKernel<64, 1>);
+  const cudaError_t status = cudaFuncGetAttributes(&a, contactKernel<64, 4>);  // the default variant
   if (status != cudaSuccess) return status;
   if (registers) *registers = a.numRegs;
   if (localBytes) *localBytes = static_cast<int>(a.localSizeBytes);

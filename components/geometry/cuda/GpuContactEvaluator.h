@@ -42,7 +42,9 @@ struct GpuContactOptions {
   int device = 0;             // CUDA device ordinal
   bool useGraph = true;       // replay one CUDA graph per evaluation instead of 13 separate stream operations
   int blockSize = 128;        // threads per block of the contact kernel: a multiple of 32 in [32, 256]
-  bool limitRegisters = false;  // the contact kernel variant capped at 64 registers (more warps resident)
+  // The contact kernel capped at 64 registers per thread (more warps resident): on the H100 as fast up to
+  // 208,000 triangles and 4-10 % faster at 832,000 and 1.3 million (bench/README.md).
+  bool limitRegisters = true;
   bool countTraversal = false;  // count nodes and triangles visited (benchmark only: adds atomics)
   bool timeStages = false;      // time the device work with CUDA events (lastStageTimes(); benchmark only)
   // Build the target BVH on the device (LBVH) instead of uploading the CPU's SAH tree. Same answers; faster to

@@ -102,29 +102,38 @@ __global__ void __launch_bounds__(kGpuReduceThreads)
   __syncthreads();
   if (threadIdx.x == 0) last = atomicAdd(&state->arrived, 1u) == gridDim.x - 1;
   __syncthreads();
-  if (!last || threadIdx.x != 0) return;
-  // The last block: pick the bin of the k-th largest key, from the top.
+  if (!last) return;
+  // The last block picks the bin of the k-th largest key, all threads at once: a serial walk of the 256
+  // global counters by one thread cost about 0.1 ms per evaluation (one L2 round trip per bin).
   __threadfence();
+  static_assert(kGpuReduceThreads == 256, "one thread per bin");
+  __shared__ unsigned int atOrAbove[257];  // atOrAbove[b]: keys in bins b..255
   volatile unsigned int* h = state->histogram;
-  int remaining = state->remaining;
-  int above = 0, bin = 0;
-  for (int b = 255; b >= 0; --b) {
-    const int c = static_cast<int>(h[b]);
-    if (above + c >= remaining) {
-      bin = b;
-      break;
-    }
-    above += c;
+  const int b = threadIdx.x;
+  const unsigned int remaining = static_cast<unsigned int>(state->remaining);  // read before anyone writes it
+  histogram[b] = h[b];
+  h[b] = 0;  // cleared for the next pass
+  atOrAbove[b] = histogram[b];
+  if (b == 0) atOrAbove[256] = 0;
+  __syncthreads();
+  for (int offset = 1; offset < 256; offset <<= 1) {  // suffix sums (Hillis-Steele, 8 steps)
+    const unsigned int add = b + offset < 256 ? atOrAbove[b + offset] : 0u;
+    __syncthreads();
+    atOrAbove[b] += add;
+    __syncthreads();
   }
-  remaining -= above;
-  const int inBin = static_cast<int>(h[bin]);
-  state->prefix = prefix | (static_cast<unsigned long long>(bin) << shift);
-  state->mask = mask | (0xffull << shift);
-  state->remaining = remaining;
-  if (inBin == remaining) state->done = 1;  // every key of the bin is taken
-  else if (shift == 0) state->done = 1, state->exact = 1;  // the bin is one exact key, with ties
-  for (int b = 0; b < 256; ++b) h[b] = 0;
-  state->arrived = 0;
+  // Exactly one bin holds the k-th key: the suffix sums do not increase with the bin, and an empty bin
+  // leaves them unchanged.
+  const int bin = b;
+  if (atOrAbove[bin] >= remaining && atOrAbove[bin + 1] < remaining) {
+    const unsigned int left = remaining - atOrAbove[bin + 1];
+    state->prefix = prefix | (static_cast<unsigned long long>(bin) << shift);
+    state->mask = mask | (0xffull << shift);
+    state->remaining = static_cast<int>(left);
+    if (histogram[bin] == left) state->done = 1;  // every key of the bin is taken
+    else if (shift == 0) state->done = 1, state->exact = 1;  // the bin is one exact key, with ties
+  }
+  if (threadIdx.x == 0) state->arrived = 0;
 }
 
 __global__ void __launch_bounds__(kGpuReduceThreads)
