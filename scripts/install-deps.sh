@@ -8,6 +8,7 @@ packages=(
   libsimbody-dev libeigen3-dev libsundials-dev libtinyxml2-dev catch2
   libembree-dev   # benchmark peer for the contact ray queries
   zlib1g-dev      # gzip-compressed VTP / NRRD payloads
+  python3         # examples/knee_compression/make_case.py; bench/gpu/compare_forward.py and its test
 )
 
 missing=()

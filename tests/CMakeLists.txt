@@ -5,7 +5,7 @@ get_filename_component(KNEESIM_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" 
 add_library(kneesim_test_main STATIC catch_main.cpp)
 target_link_libraries(kneesim_test_main PUBLIC Catch2::Catch2)
 
-set(KNEESIM_TEST_AREAS geometry)
+set(KNEESIM_TEST_AREAS geometry bench_tools)
 if(NOT KNEESIM_GEOMETRY_ONLY)
   # Helpers for tests that need models: a registry with the shipped plugins, inline models.
   add_library(kneesim_test_support STATIC support/TestSupport.cpp)
