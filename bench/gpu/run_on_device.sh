@@ -16,13 +16,6 @@ deps=$root/.deps/usr
 if [ -d "$root/.deps/data" ]; then export KNEESIM_SHARED_DATA=${KNEESIM_SHARED_DATA:-$root/.deps/data}; fi
 nvidia-smi --query-gpu=name,driver_version,memory.total,clocks.max.sm --format=csv | tee "$out/gpu.txt"
 
-# bench/CMakeLists.txt does not list bench/gpu yet: hook it in for this build, and put the file back after.
-restore=""
-if ! grep -q 'add_subdirectory(gpu)' bench/CMakeLists.txt; then
-  cp bench/CMakeLists.txt /tmp/bench_CMakeLists.txt.orig
-  printf '\nadd_subdirectory(gpu)\n' >>bench/CMakeLists.txt
-  restore=1
-fi
 configure() {
   cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release -DKNEESIM_GEOMETRY_ONLY=ON -DKNEESIM_BUILD_TESTS=ON \
     -DCMAKE_PREFIX_PATH="$deps" -DCMAKE_MODULE_PATH="$deps/lib/cmake/Catch2" "$@"
@@ -37,7 +30,6 @@ if [ $status -ne 0 ]; then
   { configure && cmake --build build-gpu -j "$(nproc)" --target geometry_gpu_tests gpu_contact_bench; } >>"$out/build.log" 2>&1
   status=$?
 fi
-[ -n "$restore" ] && cp /tmp/bench_CMakeLists.txt.orig bench/CMakeLists.txt
 echo "build: status $status, $(( $(date +%s) - start )) s"
 tail -3 "$out/build.log"
 [ $status -ne 0 ] && exit $status
