@@ -18,8 +18,9 @@ pkg=/tmp/kneesim-pkg
 rm -rf "$pkg" && mkdir -p "$pkg" && tar -C "$pkg" -xJf .devpkg/kneesim-pkg.tar.xz || exit 1
 # Plugins link against one another (ligaments on opensim_basics), and the tests load them from their build folder.
 export LD_LIBRARY_PATH=$pkg/lib:$pkg/plugins
-if [ -f "$pkg/build_plugin_dir" ] && [ ! -e "$(cat "$pkg/build_plugin_dir")" ]; then
-  mkdir -p "$(dirname "$(cat "$pkg/build_plugin_dir")")" && ln -s "$pkg/plugins" "$(cat "$pkg/build_plugin_dir")"
+built_plugins=$(cat "$pkg/build_plugin_dir" 2>/dev/null)
+if [ -n "$built_plugins" ] && [ ! -e "$built_plugins" ]; then
+  mkdir -p "$(dirname "$built_plugins")" && ln -s "$pkg/plugins" "$built_plugins"
 fi
 export KNEESIM_SHARED_DATA=$root/.deps/data
 kneesim=$pkg/bin/kneesim

@@ -9,15 +9,17 @@
 #include "tools/ModelLoading.h"
 
 #include <algorithm>
-#include <functional>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace kneesim::knee {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -45,12 +47,6 @@ void retryInSubsteps(const QuasiStaticSettler& settler, const LoadFunction& load
     }
   }
 }
-
-}  // namespace
-
-namespace fs = std::filesystem;
-
-namespace {
 
 // "90", "0.87": numbers for log lines, without std::to_string's six fixed decimals.
 std::string shortNumber(double x) {

@@ -23,10 +23,8 @@ void loadKneePlugins() {
     test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/" + p);
 }
 
-// At the reference pose each listed bundle's strain is its reference strain (thesis Eq. 4).
-void checkReferenceStrains(Model& model, const std::vector<knee::BundleSpec>& specs) {
-  SimTK::State s = model.initialState();
-  model.system().realize(s, SimTK::Stage::Dynamics);
+// At the reference pose (s, realized to Dynamics) each listed bundle's strain is its reference strain (thesis Eq. 4).
+void checkReferenceStrains(const Model& model, const SimTK::State& s, const std::vector<knee::BundleSpec>& specs) {
   for (const auto& spec : specs)
     for (const Force* f : model.forces())
       if (f->name() == spec.name) {
@@ -62,9 +60,9 @@ TEST_CASE("GeneratedKneeHasTheSeventeenTable3BundlesWithEq4SlackLengths") {
   CHECK(bundles == 17);
   CHECK(knee::table3Bundles().size() == 17);
   model->build();
-  checkReferenceStrains(*model, knee::table3Bundles());
   SimTK::State s = model->initialState();
   model->system().realize(s, SimTK::Stage::Dynamics);
+  checkReferenceStrains(*model, s, knee::table3Bundles());
   // The ITB, the superficial MCL and the medial posterior capsule wrap at the reference pose: their paths are longer
   // than the straight line (so the strain check above also checks the generator's wrapped slack length against the
   // plugin's wrapping).
@@ -216,7 +214,9 @@ TEST_CASE("DefaultKneeAddsTwoAclBundlesWithEq4SlackLengths") {
   for (const Force* f : model->forces()) bundles += f->outputNames().size() == 4 && f->outputNames()[1] == "strain";
   CHECK(bundles == 19);
   model->build();
-  checkReferenceStrains(*model, knee::aclBundles());
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Dynamics);
+  checkReferenceStrains(*model, s, knee::aclBundles());
 }
 
 // With the ACL the generated knee screws home: the tibia rotates internally from full extension into early flexion

@@ -111,9 +111,8 @@ __global__ void __launch_bounds__(kGpuReduceThreads)
   volatile unsigned int* h = state->histogram;
   const int b = threadIdx.x;
   const unsigned int remaining = static_cast<unsigned int>(state->remaining);  // read before anyone writes it
-  histogram[b] = h[b];
+  atOrAbove[b] = h[b];
   h[b] = 0;  // cleared for the next pass
-  atOrAbove[b] = histogram[b];
   if (b == 0) atOrAbove[256] = 0;
   __syncthreads();
   for (int offset = 1; offset < 256; offset <<= 1) {  // suffix sums (Hillis-Steele, 8 steps)
@@ -122,15 +121,14 @@ __global__ void __launch_bounds__(kGpuReduceThreads)
     atOrAbove[b] += add;
     __syncthreads();
   }
-  // Exactly one bin holds the k-th key: the suffix sums do not increase with the bin, and an empty bin
+  // Exactly one bin b holds the k-th key: the suffix sums do not increase with the bin, and an empty bin
   // leaves them unchanged.
-  const int bin = b;
-  if (atOrAbove[bin] >= remaining && atOrAbove[bin + 1] < remaining) {
-    const unsigned int left = remaining - atOrAbove[bin + 1];
-    state->prefix = prefix | (static_cast<unsigned long long>(bin) << shift);
+  if (atOrAbove[b] >= remaining && atOrAbove[b + 1] < remaining) {
+    const unsigned int left = remaining - atOrAbove[b + 1];
+    state->prefix = prefix | (static_cast<unsigned long long>(b) << shift);
     state->mask = mask | (0xffull << shift);
     state->remaining = static_cast<int>(left);
-    if (histogram[bin] == left) state->done = 1;  // every key of the bin is taken
+    if (atOrAbove[b] - atOrAbove[b + 1] == left) state->done = 1;  // every key of the bin is taken
     else if (shift == 0) state->done = 1, state->exact = 1;  // the bin is one exact key, with ties
   }
   if (threadIdx.x == 0) state->arrived = 0;
