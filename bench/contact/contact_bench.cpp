@@ -12,7 +12,10 @@
 //   bvh           the default pipeline: dual traversal of the tibial segments' tree and the femoral BVH
 //                 (ContactRayTree) down to groups of 64 segments; batches of 16 tested against the femoral leaves
 //                 near their segments' near parts (|t| <= 1.25 mm), then the far parts where a leaf is near them
-//   bvh-coherent  the same with ContactOptions::coherent: leaf lists reused while the pose moves less than the slack
+//   bvh-coherent  the same with ContactOptions::coherent: lists reused while the pose moves less than the slack
+//                 (CoherencePlan::Auto); bvh-coherent-leaves / -triangles: per-batch leaf lists / per-segment
+//                 triangle lists; bvh-coherent-rays: coherent, proximity only (computeLoads = false: the ray queries,
+//                 hits and depths, without pressure and totals: our side of a ray-throughput comparison)
 //   bvh-onepass   bvh with nearFraction = 1 (whole segments in one pass)
 //   bvh-scalar    bvh with the scalar slab and triangle tests (ContactOptions::triangleKernel; bvh: Auto, AVX2 where
 //                 the CPU has it, printed at start); bvh-sse2, bvh-avx2, bvh-avx512: that kernel
@@ -459,24 +462,26 @@ void runConvergence(const Args& args) {
 // (Embree ms / ours, > 1: we are faster) is printed as its median and range over the rounds.
 void printPairedRatio(const Case& c, const EmbreeScene& es, const std::vector<Ray>& rays, const Args& args, long total,
                       ContactThreadPool& pool1, const std::shared_ptr<ContactThreadPool>& pool2) {
-  for (int threads : {1, 2}) {
-    ContactOptions o;
-    o.coherent = true;
-    o.coherenceSlack = args.coherenceSlack;
-    ContactEvaluator eval(*c.tibia, *c.femur, o, threads == 1 ? nullptr : pool2);
-    ContactThreadPool& pool = threads == 1 ? pool1 : *pool2;
-    std::vector<double> ratios;
-    for (int r = 0; r < args.pairedRounds; ++r) {
-      const double ours = timeEvaluations(eval, c, args.repeats, 1);
-      const double embree = timeEmbree(es, rays, pool, args.repeats, true, nullptr, 1);
-      ratios.push_back(embree / ours);
+  for (const bool loads : {true, false})
+    for (int threads : {1, 2}) {
+      ContactOptions o;
+      o.coherent = true;
+      o.coherenceSlack = args.coherenceSlack;
+      o.computeLoads = loads;
+      ContactEvaluator eval(*c.tibia, *c.femur, o, threads == 1 ? nullptr : pool2);
+      ContactThreadPool& pool = threads == 1 ? pool1 : *pool2;
+      std::vector<double> ratios;
+      for (int r = 0; r < args.pairedRounds; ++r) {
+        const double ours = timeEvaluations(eval, c, args.repeats, 1);
+        const double embree = timeEmbree(es, rays, pool, args.repeats, true, nullptr, 1);
+        ratios.push_back(embree / ours);
+      }
+      std::sort(ratios.begin(), ratios.end());
+      std::printf("%10ld   (paired, %d thread%s: embree-rays-1M ms / %s ms, %d interleaved rounds: median %.2f, "
+                  "range %.2f to %.2f)\n",
+                  total, threads, threads > 1 ? "s" : "", loads ? "bvh-coherent" : "bvh-coherent-rays",
+                  args.pairedRounds, ratios[ratios.size() / 2], ratios.front(), ratios.back());
     }
-    std::sort(ratios.begin(), ratios.end());
-    std::printf("%10ld   (paired, %d thread%s: embree-rays-1M ms / bvh-coherent ms, %d interleaved rounds: median %.2f, "
-                "range %.2f to %.2f)\n",
-                total, threads, threads > 1 ? "s" : "", args.pairedRounds, ratios[ratios.size() / 2], ratios.front(),
-                ratios.back());
-  }
 }
 #endif
 
@@ -550,8 +555,16 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
       int batch;
       double nearFraction = 0.25;
       TriangleKernel kernel = TriangleKernel::Auto;
+      CoherencePlan plan = CoherencePlan::Auto;
+      bool loads = true;
     };
     for (const Variant& v : {Variant{"bvh", false, true, 16}, Variant{"bvh-coherent", true, true, 16},
+                             Variant{"bvh-coherent-leaves", true, true, 16, 0.25, TriangleKernel::Auto,
+                                     CoherencePlan::Leaves},
+                             Variant{"bvh-coherent-triangles", true, true, 16, 0.25, TriangleKernel::Auto,
+                                     CoherencePlan::Triangles},
+                             Variant{"bvh-coherent-rays", true, true, 16, 0.25, TriangleKernel::Auto,
+                                     CoherencePlan::Auto, false},
                              Variant{"bvh-onepass", false, true, 16, 1.0},
                              Variant{"bvh-scalar", false, true, 16, 0.25, TriangleKernel::Scalar},
                              Variant{"bvh-sse2", false, true, 16, 0.25, TriangleKernel::Sse2},
@@ -568,11 +581,13 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
         o.batchSize = v.batch;
         o.nearFraction = v.nearFraction;
         o.triangleKernel = v.kernel;
+        o.coherencePlan = v.plan;
+        o.computeLoads = v.loads;
         ContactEvaluator eval(*c.tibia, *c.femur, o, threads == 1 ? nullptr : shared2);
         CoherentSplit split;
         const double ms = timeEvaluations(eval, c, args.repeats, kWalks, &split);
         if (v.coherent && v.tree)
-          std::printf("%10ld   (%s, %d thread%s, slack %g mm: best walk %d steps collecting the leaf lists, %.3f ms "
+          std::printf("%10ld   (%s, %d thread%s, slack %g mm: best walk %d steps collecting the lists, %.3f ms "
                       "each, %d not (reusing them, or plain while paused), %.3f ms each)\n",
                       total, v.name, threads, threads > 1 ? "s" : "", 1e3 * o.coherenceSlack, split.refreshes,
                       split.refreshMs, split.reuses, split.reuseMs);

@@ -26,25 +26,30 @@ typedef std::int64_t V4l __attribute__((vector_size(32)));
 typedef double V8d __attribute__((vector_size(64)));
 typedef std::int64_t V8l __attribute__((vector_size(64)));
 
+// The three vertices of pairs [n, n + W), sheared (RayQuery.cpp shear()): a = p - o, then (ax - sx az, ay - sy az,
+// sz az).
+template <class V>
+__attribute__((always_inline)) inline void shearVertices(const WatertightPairs& q, int n, V* X, V* Y, V* Z) {
+  const auto ld = [&](const double* a) { return loadAt<V>(a, n); };
+  const V ox = ld(q.o[0]), oy = ld(q.o[1]), oz = ld(q.o[2]);
+  const V sx = ld(q.s[0]), sy = ld(q.s[1]), sz = ld(q.s[2]);
+  for (int a = 0; a < 3; ++a) {
+    const V ax = ld(q.p[3 * a + 0]) - ox;
+    const V ay = ld(q.p[3 * a + 1]) - oy;
+    const V az = ld(q.p[3 * a + 2]) - oz;
+    X[a] = ax - sx * az;
+    Y[a] = ay - sy * az;
+    Z[a] = sz * az;
+  }
+}
+
 // One vector of pairs [n, n + W): intersectTriangle()'s operations, lane by lane.
 template <class V, class M>
 __attribute__((always_inline)) inline void testPairs(WatertightPairs& q, bool opposingOnly) {
-  constexpr int W = sizeof(V) / sizeof(double);
-  const int count = q.count;
-  for (int n = 0; n < count; n += W) {
+  for (int n = 0; n < q.count; n += static_cast<int>(sizeof(V) / sizeof(double))) {
     auto ld = [&](const double* a) { return loadAt<V>(a, n); };
-    const V ox = ld(q.o[0]), oy = ld(q.o[1]), oz = ld(q.o[2]);
-    const V sx = ld(q.s[0]), sy = ld(q.s[1]), sz = ld(q.s[2]);
-    // Shear (RayQuery.cpp shear()): a = p - o, then (ax - sx az, ay - sy az, sz az).
     V X[3], Y[3], Z[3];
-    for (int a = 0; a < 3; ++a) {
-      const V ax = ld(q.p[3 * a + 0]) - ox;
-      const V ay = ld(q.p[3 * a + 1]) - oy;
-      const V az = ld(q.p[3 * a + 2]) - oz;
-      X[a] = ax - sx * az;
-      Y[a] = ay - sy * az;
-      Z[a] = sz * az;
-    }
+    shearVertices(q, n, X, Y, Z);
     // Edge functions in canonical vertex order (RayQuery.cpp edge()).
     auto edge = [&](int pi, int qi) {
       const V px = X[pi], py = Y[pi], qx = X[qi], qy = Y[qi];
@@ -69,6 +74,33 @@ __attribute__((always_inline)) inline void testPairs(WatertightPairs& q, bool op
     std::memcpy(q.v + n, &v, sizeof v);
     std::memcpy(q.w + n, &w, sizeof w);
     std::memcpy(q.t + n, &t, sizeof t);
+    std::memcpy(q.hit + n, &ok, sizeof ok);
+  }
+}
+
+// One vector of pairs at a time: WatertightPairs::testReach(). Edge functions as in testPairs (their rounding is
+// ~1e-16 of the products, far below the reach).
+template <class V, class M>
+__attribute__((always_inline)) inline void reachPairs(WatertightPairs& q) {
+  for (int n = 0; n < q.count; n += static_cast<int>(sizeof(V) / sizeof(double))) {
+    V X[3], Y[3], Z[3];  // Z unused: the reach test ignores t
+    shearVertices(q, n, X, Y, Z);
+    const V sz = loadAt<V>(q.s[2], n);
+    const V reach = loadAt<V>(q.reach, n);
+    const V r2 = reach * reach * (sz * sz);
+    // e(P, Q) = Px Qy - Py Qx is |PQ| times the signed distance of the origin from the line PQ: within r of the line
+    // when e^2 <= r^2 |PQ|^2 (no square root).
+    auto edge = [&](int pi, int qi) { return X[pi] * Y[qi] - Y[pi] * X[qi]; };
+    auto nearLine = [&](const V& e, int pi, int qi) {
+      const V dx = X[qi] - X[pi], dy = Y[qi] - Y[pi];
+      return e * e <= r2 * (dx * dx + dy * dy);
+    };
+    const V u = edge(2, 1), v = edge(0, 2), w = edge(1, 0);
+    const M nu = nearLine(u, 2, 1), nv = nearLine(v, 0, 2), nw = nearLine(w, 1, 0);
+    const V z0 = {};
+    const M positive = ((u >= z0) | nu) & ((v >= z0) | nv) & ((w >= z0) | nw);
+    const M negative = ((u <= z0) | nu) & ((v <= z0) | nv) & ((w <= z0) | nw);
+    const M ok = positive | negative;
     std::memcpy(q.hit + n, &ok, sizeof ok);
   }
 }
@@ -137,6 +169,8 @@ __attribute__((target("avx512f"))) std::uint32_t slabAvx512(const SegmentBlock& 
 }
 
 void testSse2(WatertightPairs& q, bool opposingOnly) { testPairs<V2d, V2l>(q, opposingOnly); }
+void reachSse2(WatertightPairs& q) { reachPairs<V2d, V2l>(q); }
+__attribute__((target("avx2"))) void reachAvx2(WatertightPairs& q) { reachPairs<V4d, V4l>(q); }
 __attribute__((target("avx2"))) void testAvx2(WatertightPairs& q, bool opposingOnly) {
   testPairs<V4d, V4l>(q, opposingOnly);
 }
@@ -200,6 +234,20 @@ void WatertightPairs::test(bool opposingOnly, TriangleKernel kernel) {
     testAvx2(*this, opposingOnly);
   else
     testSse2(*this, opposingOnly);
+}
+
+void WatertightPairs::testReach(TriangleKernel kernel) {
+  if (count == 0) return;
+  const int width = kernel == TriangleKernel::Sse2 ? 2 : 4;
+  for (int n = count; n % width != 0; ++n) {
+    for (auto* a : {&p[0], &p[1], &p[2], &p[3], &p[4], &p[5], &p[6], &p[7], &p[8], &o[0], &o[1], &o[2], &s[0], &s[1],
+                    &s[2], &reach})
+      (*a)[n] = (*a)[count - 1];
+  }
+  if (kernel == TriangleKernel::Sse2)
+    reachSse2(*this);
+  else
+    reachAvx2(*this);
 }
 
 void WatertightPairs::reduce(RayHit* best) {

@@ -91,6 +91,13 @@ struct WatertightPairs {
   }
   // Tests every pair (kernel: a resolved vector kernel, not Scalar or Auto). opposingOnly: FacingFilter::Opposing.
   void test(bool opposingOnly, TriangleKernel kernel);
+  // Instead of test(): hit[n] = whether pair n's segment can cross its triangle after a rigid motion that moves
+  // none of its points by more than reach[n] [m]. Conservative (never false where it can): in the sheared plane the
+  // moved segment's points lie within reach[n] |sz| of the origin (the shear is the projection along the direction,
+  // of norm 1 / |d_kz| = |sz|), so the origin must lie within that distance of the sheared triangle, i.e. on the
+  // inner side of each edge line offset outward by it, for one of the two orientations. The t range is not used.
+  void testReach(TriangleKernel kernel);
+  alignas(64) double reach[kCapacity];  // testReach()'s distances [m]
   // Folds the hits into best[ray] in the isBetterHit order (as intersectTriangle() does), then empties the set.
   void reduce(RayHit* best);
 };

@@ -1,4 +1,5 @@
 #include "geometry/Bvh.h"
+#include "geometry/BvhFloatRay.h"
 #include "geometry/BvhRounding.h"
 
 #include <immintrin.h>
@@ -20,7 +21,6 @@ namespace {
 constexpr int kStackSize = 256;       // traversal stack entries (build depth stays below kMaxBuildDepth + 32)
 constexpr int kMaxBuildDepth = 96;    // past this depth the builders split at the median
 constexpr double kMarginRelative = 4e-6;  // box inflation, relative to the mesh diagonal (see Bvh.h)
-constexpr float kTinyDirection = 1e-20f;  // |d_i| below this is traversed as ±this (float slab test only)
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) {
@@ -29,6 +29,10 @@ double secondsSince(Clock::time_point t0) {
 
 using bvh_rounding::floatDown;
 using bvh_rounding::floatUp;
+using bvh_float_ray::applyBound;
+using bvh_float_ray::FloatRay;
+using bvh_float_ray::kTinyDirection;
+using bvh_float_ray::makeFloatRay;
 
 struct Box {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -55,74 +59,6 @@ double halfArea(const float lo[3], const float hi[3]) {
 }
 
 // ---- traversal helpers ----
-
-// The query segment in the float, re-centred BVH frame: p(t') = o' + t' d', t' = t - tm.
-struct FloatRay {
-  float o[3];     // origin o + tm d - origin_B [m]
-  float d[3];     // direction
-  float inv[3];   // 1 / d (|d_i| clamped to kTinyDirection)
-  float oi[3];    // -o * inv
-  int neg[3];     // d_i < 0
-  float lo, hi;   // current segment [t'] (inflated by the margin)
-  float bound;    // current |t| bound plus margin [m]
-  double tm;      // re-centring shift [m]
-  double c0, c1;  // segment clipped to the root box, in t [m]
-};
-
-// Re-centres the segment on its midpoint. A finite segment no longer than `reach` (twice the mesh diagonal)
-// whose midpoint is within `reach` of the BVH origin is used as it is (the float rounding stays far below the
-// margin); any other segment is first clipped to the (inflated, double) root box. False when it misses the box.
-bool makeFloatRay(const Ray& ray, const Vec3& rootLo, const Vec3& rootHi, const Vec3& origin, double reach,
-                  FloatRay& r) {
-  double c0 = ray.tMin, c1 = ray.tMax;
-  bool clip = !(c1 - c0 <= reach);  // also true for infinite or NaN bounds
-  if (!clip) {
-    const double tm = 0.5 * (c0 + c1);
-    const Vec3 mid = ray.origin + tm * ray.direction - origin;
-    clip = !(mid.squaredNorm() <= reach * reach);
-  }
-  if (clip) {
-    for (int a = 0; a < 3; ++a) {
-      const double da = ray.direction[a], oa = ray.origin[a];
-      if (da == 0) {
-        if (oa < rootLo[a] || oa > rootHi[a]) return false;
-        continue;
-      }
-      double t0 = (rootLo[a] - oa) / da, t1 = (rootHi[a] - oa) / da;
-      if (t0 > t1) std::swap(t0, t1);
-      c0 = std::max(c0, t0);
-      c1 = std::min(c1, t1);
-    }
-    if (!(c0 <= c1)) return false;
-  }
-  r.c0 = c0;
-  r.c1 = c1;
-  r.tm = 0.5 * (c0 + c1);
-  for (int a = 0; a < 3; ++a) {
-    r.o[a] = static_cast<float>(ray.origin[a] + r.tm * ray.direction[a] - origin[a]);
-    float da = static_cast<float>(ray.direction[a]);
-    if (std::fabs(da) < kTinyDirection) da = std::signbit(da) ? -kTinyDirection : kTinyDirection;
-    r.d[a] = da;
-    r.inv[a] = 1.0f / da;
-    r.oi[a] = -r.o[a] * r.inv[a];
-    r.neg[a] = da < 0;
-  }
-  return true;
-}
-
-// Narrows the float segment to the hits that could still come before `best`: |t| <= |best.t|.
-void applyBound(const RayHit& best, double margin, FloatRay& r) {
-  double lo = r.c0, hi = r.c1, bound = std::numeric_limits<double>::infinity();
-  if (best.found()) {
-    bound = std::fabs(best.t);
-    lo = std::max(lo, -bound);
-    hi = std::min(hi, bound);
-  }
-  r.lo = static_cast<float>(lo - r.tm - margin);
-  r.hi = static_cast<float>(hi - r.tm + margin);
-  r.bound = static_cast<float>(bound + margin);
-  if (lo > hi) r.lo = 1, r.hi = 0;  // nothing can come before best: empty segment
-}
 
 // Distance, along the line, from the ray's origin (t = 0, i.e. t' = -tm) to the box's piece [tn, tf] of it.
 inline float keyOf(float tn, float tf, float zero) {
@@ -329,6 +265,20 @@ Bvh::Bvh(const TriangleMesh& mesh, const BvhBuildOptions& options) : options_(op
   for (std::int32_t k = 0; k < n; ++k)
     for (int v = 0; v < 3; ++v)
       for (int a = 0; a < 3; ++a) leafTriangles_[k].p[v][a] = vertices_B_[triangles_[order_[k]][v]][a];
+  // Each triangle's own box, as the nodes' boxes are made (BVH frame, margin, rounded outward): the coherent
+  // triangle lists test them (BvhSegmentLists.cpp).
+  triangleBoxes_.resize(n);
+  double largest = 0;  // of the BVH-frame coordinates
+  for (std::int32_t k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) {
+      const LeafTriangle& l = leafTriangles_[k];
+      const double lo = std::min({l.p[0][a], l.p[1][a], l.p[2][a]}) - origin_B_[a];
+      const double hi = std::max({l.p[0][a], l.p[1][a], l.p[2][a]}) - origin_B_[a];
+      triangleBoxes_[k].lo[a] = floatDown(lo - margin_);
+      triangleBoxes_[k].hi[a] = floatUp(hi + margin_);
+      largest = std::max({largest, std::fabs(lo - margin_), std::fabs(hi + margin_)});
+    }
+  largestCoordinate_ = largest;
 
   stats_.triangles = n;
   stats_.binaryNodes = static_cast<std::int64_t>(nodes_.size()) - 1;

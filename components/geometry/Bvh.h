@@ -197,6 +197,21 @@ class Bvh {
                            const BvhLeafCandidates& candidates, RayHit* hits,
                            TriangleKernel kernel = TriangleKernel::Auto) const;
 
+  // Per-segment triangle lists for temporal coherence (BvhSegmentLists.cpp). For each segment i < count (at most
+  // kBvhMaxBatch): the leaf positions (indices into triangleOrder() / leafTriangles()) of the candidates' triangles
+  // whose boxes, grown by `grow` [m] on every side, segment i crosses, appended to `positions`; counts[i] = how
+  // many. A triangle that the segment can hit after a rigid motion that moves none of its points by more than
+  // `grow` is listed, provided the candidates include every leaf whose box grown by `grow` meets the segment.
+  void listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandidates& candidates, double grow,
+                              std::vector<std::int32_t>& positions, std::int32_t* counts) const;
+  // hits[i] = the nearest hit (isBetterHit order) of segment i among its listed triangles, leaf positions
+  // positions[first[i] .. first[i] + counts[i]); exactly intersect(rays[i], facing) when the list holds every
+  // triangle the segment can hit. The same watertight test as every other query (the same bits). count <=
+  // kBvhMaxBatch.
+  void intersectListed(const Ray* rays, int count, FacingFilter facing, const std::int32_t* positions,
+                       const std::int32_t* first, const std::int32_t* counts, RayHit* hits,
+                       TriangleKernel kernel = TriangleKernel::Auto) const;
+
   // Builds another layout after construction (for comparisons).
   void buildLayout(BvhKind kind);
   bool hasLayout(BvhKind kind) const;
@@ -238,6 +253,11 @@ class Bvh {
   std::vector<std::int32_t> order_;     // binary/wide leaf position -> mesh triangle
   std::vector<std::int32_t> leafPosition_;  // mesh triangle -> binary/wide leaf position (CPU only)
   std::vector<LeafTriangle> leafTriangles_;
+  struct TriangleBox {
+    float lo[3], hi[3];
+  };
+  std::vector<TriangleBox> triangleBoxes_;  // by leaf position (BVH frame, margin-inflated, rounded outward)
+  double largestCoordinate_ = 0;            // of every box, BVH frame [m]
   std::vector<std::int32_t> obbOrder_;  // OBB leaf position -> mesh triangle
   std::vector<LeafTriangle> obbLeafTriangles_;
   BvhStats stats_;

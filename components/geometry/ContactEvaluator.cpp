@@ -29,10 +29,8 @@ namespace {
 // |t| bound of the near parts of the segments t in [-maxProximity, -minProximity] (infinite: one pass). Two passes
 // only pay where the target's leaves are small beside the near part (bench/README.md): with larger leaves the near
 // parts' boxes meet the same leaves as the whole segments'.
-double nearLimitOf(const ContactOptions& o, const Bvh& target) {
-  const double tMin = -o.maxProximity, tMax = -o.minProximity;
-  if (!(o.nearFraction > 0 && o.nearFraction < 1) || !(tMin < tMax)) return std::numeric_limits<double>::infinity();
-  const double nearLength = o.nearFraction * (tMax - tMin);
+// The mean over the target's leaves of their largest box extent [m].
+double meanLeafExtent(const Bvh& target) {
   double extentSum = 0;
   long leaves = 0;
   for (const BvhNode& n : target.nodes()) {
@@ -40,7 +38,14 @@ double nearLimitOf(const ContactOptions& o, const Bvh& target) {
     extentSum += std::max({double(n.hi[0]) - n.lo[0], double(n.hi[1]) - n.lo[1], double(n.hi[2]) - n.lo[2]});
     ++leaves;
   }
-  if (!(leaves > 0 && extentSum / leaves < nearLength)) return std::numeric_limits<double>::infinity();
+  return leaves > 0 ? extentSum / leaves : 0.0;
+}
+
+double nearLimitOf(const ContactOptions& o, const Bvh& target) {
+  const double tMin = -o.maxProximity, tMax = -o.minProximity;
+  if (!(o.nearFraction > 0 && o.nearFraction < 1) || !(tMin < tMax)) return std::numeric_limits<double>::infinity();
+  const double nearLength = o.nearFraction * (tMax - tMin);
+  if (!(meanLeafExtent(target) < nearLength)) return std::numeric_limits<double>::infinity();
   const double nearest = tMin <= 0 && tMax >= 0 ? 0.0 : std::min(std::fabs(tMin), std::fabs(tMax));
   return nearest + nearLength;
 }
@@ -98,6 +103,10 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
     pool_ = std::make_shared<ContactThreadPool>(options_.threadCount);
   }
   chunkCount_ = rayTree_.workCount();
+  // Per-segment triangle lists pay where the target's triangles are large beside the slack and the mesh fits in
+  // cache: measured faster at 13,000 triangles (leaves ~1.5 mm), equal at 52,000 and 130,000, slower from 832,000.
+  listTriangles_ = options_.coherencePlan == CoherencePlan::Triangles ||
+                   (options_.coherencePlan == CoherencePlan::Auto && meanLeafExtent(target.bvh()) >= 1e-3);
   const std::vector<std::int32_t>& order = casting.bvh().triangleOrder();
   const TriangleMesh& m = casting.mesh();
   cast_.resize(n);
@@ -158,25 +167,11 @@ struct ContactEvaluator::ChunkState {
   Ray parts[kBvhMaxBatch];        // the part of each segment searched in a pass
   RayHit partHits[kBvhMaxBatch];
   int index[kBvhMaxBatch];        // pass 2: which segments
+  std::int32_t listFirst[kBvhMaxBatch], listCount[kBvhMaxBatch];  // listed triangles of each segment's part
+  std::int32_t nearCounts[kBvhMaxBatch], farCounts[kBvhMaxBatch];  // a collection: list lengths per segment
   BvhLeafCandidates candidates;     // near parts (or whole segments)
   BvhLeafCandidates farCandidates;  // far parts
 };
-
-namespace {
-
-void appendLeaves(const BvhLeafCandidates& c, std::vector<BvhNode>& out) {
-  for (int j = 0; j < c.count; ++j)
-    out.push_back(BvhNode{{c.lo[0][j], c.lo[1][j], c.lo[2][j]}, c.first[j], {c.hi[0][j], c.hi[1][j], c.hi[2][j]},
-                          c.triangles[j]});
-}
-
-// Recorded leaf records back into a candidate set (they came from one, so they fit).
-void fillCandidates(const BvhNode* leaves, int count, BvhLeafCandidates& c) {
-  c.count = 0;
-  for (int j = 0; j < count; ++j) c.add(leaves[j].lo, leaves[j].hi, leaves[j].index, leaves[j].count);
-}
-
-}  // namespace
 
 void ContactEvaluator::batchCallback(void* context, const ContactRayTree::Batch& batch) {
   ChunkState& state = *static_cast<ChunkState*>(context);
@@ -221,7 +216,7 @@ void ContactEvaluator::castNearThenFar(ChunkState& state, int m, const BvhLeafCa
   }
   if (count == 0) return;
   const BvhLeafCandidates* leaves = &state.farCandidates;
-  if ((far.kind == FarSearch::Frontier && !collectFarLeaves(state, *far.batch)) || far.kind == FarSearch::Root)
+  if (far.kind == FarSearch::Root || (far.kind == FarSearch::Frontier && !collectFarLeaves(state, *far.batch)))
     leaves = nullptr;
   if (!leaves)
     bvh.intersectBatch(parts, nullptr, count, FacingFilter::Opposing, state.partHits, options_.triangleKernel);
@@ -257,6 +252,8 @@ void ContactEvaluator::evaluateChunk(int chunk) {
       if (record) {
         state.record = &plans_[chunk];
         state.record->batches.clear();
+        state.record->segments.clear();
+        state.record->triangles.clear();
         state.record->leaves.clear();
       }
       rayTree_.traverse(chunk, target_.bvh(), R_TC_, p_TC_, &ContactEvaluator::batchCallback, &state,
@@ -303,6 +300,7 @@ void ContactEvaluator::evaluateGroup(ChunkState& state, std::int32_t begin, std:
   }
   if (batch && (batch->frontier.count == 0 || (collected && state.candidates.count == 0 && !farNear)))
     return clearBatch(begin, m);  // nothing near: no hits
+  if (batch && state.record) return recordBatch(state, *batch, collected, farNear);
   clearAt_[begin] = 0;
   // Seeds for the per-group BVH queries only: in the dual traversal a seed saves no triangle test (bench/README.md).
   const bool seeded = options_.coherent && haveHits_ && options_.method == ContactQueryMethod::Bvh && !batch;
@@ -318,7 +316,6 @@ void ContactEvaluator::evaluateGroup(ChunkState& state, std::int32_t begin, std:
       far.kind = FarSearch::Frontier;
       far.batch = batch;
     }
-    if (state.record) far = recordBatch(state, *batch, collected, farNear);
     castNearThenFar(state, m, collected ? &state.candidates : nullptr, far);
   } else if (m == 1) {
     hits[0] = bvh.intersect(state.rays[0], FacingFilter::Opposing, hits[0]);
@@ -328,31 +325,105 @@ void ContactEvaluator::evaluateGroup(ChunkState& state, std::int32_t begin, std:
   accumulate(state, begin, m);
 }
 
-// A collecting evaluation: the batch's near leaves (state.candidates, when collected) and, where a leaf is near its
-// far parts, the far leaves, collected now rather than on demand, go into the unit's plan for later evaluations.
-// Returns how this evaluation searches the far parts.
-ContactEvaluator::FarSearch ContactEvaluator::recordBatch(ChunkState& state, const ContactRayTree::Batch& batch,
-                                                          bool collected, bool farNear) const {
+// A collecting evaluation: what the batch's segments will reuse goes into the unit's plan, and this evaluation already
+// uses it (the answers of the plain traversal). A batch whose leaves overflowed the candidate sets is planned as a
+// root query.
+void ContactEvaluator::recordBatch(ChunkState& state, const ContactRayTree::Batch& batch, bool collected,
+                                   bool farNear) {
   ChunkPlan& plan = *state.record;
-  PlannedBatch planned{batch.begin, batch.end, static_cast<std::int32_t>(plan.leaves.size()), -1, 0, 0, farNear};
-  if (collected) {
-    planned.nearCount = state.candidates.count;
-    appendLeaves(state.candidates, plan.leaves);
+  if (!collected) farNear = batch.hasFar;
+  if (!collected || (farNear && !collectFarLeaves(state, batch))) {
+    plan.batches.push_back(PlannedBatch{PlannedBatch::Root, batch.begin, batch.end, 0, 0, 0, 0, farNear});
+    return evaluatePlanned(state, plan, plan.batches.back());
   }
-  FarSearch far;
+  if (listTriangles_) return recordLists(state, batch, farNear);
+  recordLeaves(state, batch, farNear);
+}
+
+namespace {
+
+void appendLeaves(const BvhLeafCandidates& c, std::vector<BvhNode>& out) {
+  for (int j = 0; j < c.count; ++j)
+    out.push_back(BvhNode{{c.lo[0][j], c.lo[1][j], c.lo[2][j]}, c.first[j], {c.hi[0][j], c.hi[1][j], c.hi[2][j]},
+                          c.triangles[j]});
+}
+
+// Recorded leaf records back into a candidate set (they came from one, so they fit).
+void fillCandidates(const BvhNode* leaves, int count, BvhLeafCandidates& c) {
+  c.count = 0;
+  for (int j = 0; j < count; ++j) c.add(leaves[j].lo, leaves[j].hi, leaves[j].index, leaves[j].count);
+}
+
+}  // namespace
+
+// CoherencePlan::Leaves: the batch's near leaves (state.candidates) and, where a leaf is near its far parts, its far
+// leaves (state.farCandidates), both collected with boxes grown by the slack.
+void ContactEvaluator::recordLeaves(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear) {
+  ChunkPlan& plan = *state.record;
+  PlannedBatch planned{PlannedBatch::Leaves, batch.begin, batch.end, static_cast<std::int32_t>(plan.leaves.size()),
+                       state.candidates.count, 0, 0, farNear};
+  appendLeaves(state.candidates, plan.leaves);
   if (farNear) {
     planned.farFirst = static_cast<std::int32_t>(plan.leaves.size());
-    if (collectFarLeaves(state, batch)) {
-      planned.farCount = state.farCandidates.count;
-      appendLeaves(state.farCandidates, plan.leaves);
-      far.kind = FarSearch::Candidates;
-    } else {
-      planned.farCount = -1;
-      far.kind = FarSearch::Root;
-    }
+    planned.farCount = state.farCandidates.count;
+    appendLeaves(state.farCandidates, plan.leaves);
   }
   plan.batches.push_back(planned);
-  return far;
+  evaluatePlanned(state, plan, plan.batches.back());
+}
+
+// CoherencePlan::Triangles: each segment's lists, from the leaves near its parts; the segments with nothing within
+// reach are cleared now and left alone by the reusing evaluations.
+void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear) {
+  ChunkPlan& plan = *state.record;
+  const Bvh& bvh = target_.bvh();
+  const int m = batch.end - batch.begin;
+  clearAt_[batch.begin] = 0;
+  makeRays(state, batch.begin, m, false);
+  const double nearMin = std::max(-options_.maxProximity, -nearLimit_);
+  const double nearMax = std::min(-options_.minProximity, nearLimit_);
+  Ray* parts = state.parts;
+  for (int q = 0; q < m; ++q) {
+    parts[q] = state.rays[q];
+    parts[q].tMin = nearMin;
+    parts[q].tMax = nearMax;
+    state.nearCounts[q] = state.farCounts[q] = 0;
+  }
+  const std::int32_t nearFirst = static_cast<std::int32_t>(plan.triangles.size());
+  if (state.candidates.count > 0)
+    bvh.listCandidateTriangles(parts, m, state.candidates, options_.coherenceSlack, plan.triangles, state.nearCounts);
+  const std::int32_t farFirst = static_cast<std::int32_t>(plan.triangles.size());
+  if (farNear && state.farCandidates.count > 0) {
+    const bool below = -options_.maxProximity < -nearLimit_, above = -options_.minProximity > nearLimit_;
+    for (int q = 0; q < m; ++q) {
+      parts[q] = state.rays[q];  // as castNearThenFar's far parts
+      if (!above) parts[q].tMax = -nearLimit_;
+      if (!below) parts[q].tMin = nearLimit_;
+    }
+    bvh.listCandidateTriangles(parts, m, state.farCandidates, options_.coherenceSlack, plan.triangles,
+                               state.farCounts);
+  }
+  const std::int32_t segmentsBegin = static_cast<std::int32_t>(plan.segments.size());
+  std::int32_t nearAt = nearFirst, farAt = farFirst;
+  for (int q = 0; q < m; ++q) {
+    const std::int32_t k = batch.begin + q;
+    if (state.nearCounts[q] + state.farCounts[q] > 0) {
+      plan.segments.push_back(PlannedSegment{k, nearAt, state.nearCounts[q], farAt, state.farCounts[q]});
+    } else {  // nothing within reach while the plan holds: cleared now, left alone by the reusing evaluations
+      hitAt_[k] = -1;
+      depthAt_[k] = 0;
+      pressureAt_[k] = 0;
+    }
+    nearAt += state.nearCounts[q];
+    farAt += state.farCounts[q];
+  }
+  const std::int32_t segmentsEnd = static_cast<std::int32_t>(plan.segments.size());
+  if (segmentsEnd == segmentsBegin) {
+    clearAt_[batch.begin] = 1;  // every position cleared above
+    return;
+  }
+  plan.batches.push_back(PlannedBatch{PlannedBatch::Listed, segmentsBegin, segmentsEnd, 0, 0, 0, 0, false});
+  evaluateListed(state, plan, segmentsBegin, segmentsEnd);
 }
 
 // Positions [begin, begin + count) have no hit. Outputs already cleared by the previous evaluation are left alone.
@@ -364,22 +435,23 @@ void ContactEvaluator::clearBatch(std::int32_t begin, int count) {
   clearAt_[begin] = 1;
 }
 
-// A batch of the coherent plan. Its recorded leaves include every target leaf that its segments' parts can meet
-// now, the casting frame having moved by less than the slack their boxes were grown by (and the answers do not depend
-// on extra candidates, nor on their order).
+// A batch of the coherent plan. The plan holds while the casting frame has moved by less than the slack since its
+// collection, so every target leaf or triangle a segment's part can meet is in its batch's leaves or its own lists
+// (and the answers depend neither on extra candidates nor on their order).
 void ContactEvaluator::evaluatePlanned(ChunkState& state, const ChunkPlan& plan, const PlannedBatch& planned) {
+  if (planned.kind == PlannedBatch::Listed) return evaluateListed(state, plan, planned.begin, planned.end);
   const int m = planned.end - planned.begin;
   const BvhLeafCandidates* near = nullptr;
-  if (planned.nearCount >= 0) {
+  FarSearch far;
+  if (planned.kind == PlannedBatch::Leaves) {
     fillCandidates(plan.leaves.data() + planned.nearFirst, planned.nearCount, state.candidates);
     near = &state.candidates;
-  }
-  FarSearch far;
-  if (planned.farNear && planned.farCount < 0) {
+    if (planned.farNear) {
+      fillCandidates(plan.leaves.data() + planned.farFirst, planned.farCount, state.farCandidates);
+      far.kind = FarSearch::Candidates;
+    }
+  } else if (planned.farNear) {
     far.kind = FarSearch::Root;
-  } else if (planned.farNear && planned.farCount > 0) {
-    fillCandidates(plan.leaves.data() + planned.farFirst, planned.farCount, state.farCandidates);
-    far.kind = FarSearch::Candidates;
   }
   clearAt_[planned.begin] = 0;
   makeRays(state, planned.begin, m, false);
@@ -387,47 +459,98 @@ void ContactEvaluator::evaluatePlanned(ChunkState& state, const ChunkPlan& plan,
   accumulate(state, planned.begin, m);
 }
 
+// Listed segments [first, end) of the plan, in groups: the near parts against their lists, then the far parts of the
+// segments with no near hit, as castNearThenFar does with leaves.
+void ContactEvaluator::evaluateListed(ChunkState& state, const ChunkPlan& plan, std::int32_t first, std::int32_t end) {
+  const Bvh& bvh = target_.bvh();
+  const double nearMin = std::max(-options_.maxProximity, -nearLimit_);
+  const double nearMax = std::min(-options_.minProximity, nearLimit_);
+  const bool below = -options_.maxProximity < -nearLimit_, above = -options_.minProximity > nearLimit_;
+  const std::int32_t* triangles = plan.triangles.data();
+  for (std::int32_t g = first; g < end; g += kBvhMaxBatch) {
+    const int m = static_cast<int>(std::min<std::int32_t>(kBvhMaxBatch, end - g));
+    const PlannedSegment* seg = plan.segments.data() + g;
+    for (int q = 0; q < m; ++q) {
+      const CastTriangle& tri = cast_[seg[q].position];
+      Ray& ray = state.rays[q];
+      ray.origin = R_TC_ * tri.c_C + p_TC_;
+      ray.direction = R_TC_ * tri.n_C;
+      ray.tMin = -options_.maxProximity;
+      ray.tMax = -options_.minProximity;
+      state.parts[q].origin = ray.origin;
+      state.parts[q].direction = ray.direction;
+      state.parts[q].tMin = nearMin;
+      state.parts[q].tMax = nearMax;
+      state.listFirst[q] = seg[q].nearFirst;
+      state.listCount[q] = seg[q].nearCount;
+    }
+    bvh.intersectListed(state.parts, m, FacingFilter::Opposing, triangles, state.listFirst, state.listCount,
+                        state.hits, options_.triangleKernel);
+    int count = 0;
+    for (int q = 0; q < m; ++q) {
+      if (state.hits[q].found() || seg[q].farCount == 0) continue;
+      Ray& p = state.parts[count];
+      p = state.rays[q];
+      if (!above) p.tMax = -nearLimit_;
+      if (!below) p.tMin = nearLimit_;
+      state.listFirst[count] = seg[q].farFirst;
+      state.listCount[count] = seg[q].farCount;
+      state.index[count++] = q;
+    }
+    if (count > 0) {
+      bvh.intersectListed(state.parts, count, FacingFilter::Opposing, triangles, state.listFirst, state.listCount,
+                          state.partHits, options_.triangleKernel);
+      for (int j = 0; j < count; ++j) state.hits[state.index[j]] = state.partHits[j];
+    }
+    for (int q = 0; q < m; ++q) accumulateOne(state, seg[q].position, state.hits[q]);
+  }
+}
+
 // Steps 3 to 5 for casting positions [begin, begin + count), from state.hits.
 void ContactEvaluator::accumulate(ChunkState& state, std::int32_t begin, int count) {
-  const std::vector<double>& h2 = target_.thickness();
-  const double K1 = casting_.confinedModulus(), K2 = target_.confinedModulus();
-  const CastTriangle* tri = cast_.data() + begin;
-  Partial& sum = state.sum;
-  for (int q = 0; q < count; ++q) {
-    const std::int32_t k = begin + q;
-    const RayHit& hit = state.hits[q];
-    hitAt_[k] = hit.triangle;
-    if (!hit.found()) {
-      depthAt_[k] = 0;
-      pressureAt_[k] = 0;
-      continue;
-    }
-    // 3. Depth (Eq. 1), 4. pressure.
-    const double d = -hit.t;
-    const double p =
-        contactPressure(options_.law, options_.formulation, K1, tri[q].thickness, K2, h2[hit.triangle], d);
+  for (int q = 0; q < count; ++q) accumulateOne(state, begin + q, state.hits[q]);
+}
+
+// Steps 3 to 5 for casting position k.
+inline void ContactEvaluator::accumulateOne(ChunkState& state, std::int32_t k, const RayHit& hit) {
+  hitAt_[k] = hit.triangle;
+  if (!hit.found()) {
+    depthAt_[k] = 0;
+    pressureAt_[k] = 0;
+    return;
+  }
+  // 3. Depth (Eq. 1), 4. pressure.
+  const CastTriangle& tri = cast_[k];
+  const double d = -hit.t;
+  if (!options_.computeLoads) {
     depthAt_[k] = d;
-    pressureAt_[k] = p;
-    if (!(p > 0)) continue;
-    // 5. Force on the casting body, summed in the casting frame.
-    const Vec3& c_C = tri[q].c_C;
-    const double pA = p * tri[q].area;
-    const Vec3 f_C = -pA * tri[q].n_C;
-    sum.force_C += f_C;
-    sum.moment_C += c_C.cross(f_C);
-    sum.weightedCentroid_C += pA * c_C;
-    sum.normalForce += pA;
-    sum.area += tri[q].area;
-    sum.maxPressure = std::max(sum.maxPressure, p);
-    state.pressures[sum.triangles++] = p;
-    if (state.regionSum) {
-      Partial& r = state.regionSum[tri[q].region];
-      r.force_C += f_C;
-      r.weightedCentroid_C += pA * c_C;
-      r.normalForce += pA;
-      r.area += tri[q].area;
-      ++r.triangles;
-    }
+    pressureAt_[k] = 0;
+    return;
+  }
+  const double p = contactPressure(options_.law, options_.formulation, casting_.confinedModulus(), tri.thickness,
+                                   target_.confinedModulus(), target_.thickness()[hit.triangle], d);
+  depthAt_[k] = d;
+  pressureAt_[k] = p;
+  if (!(p > 0)) return;
+  // 5. Force on the casting body, summed in the casting frame.
+  Partial& sum = state.sum;
+  const Vec3& c_C = tri.c_C;
+  const double pA = p * tri.area;
+  const Vec3 f_C = -pA * tri.n_C;
+  sum.force_C += f_C;
+  sum.moment_C += c_C.cross(f_C);
+  sum.weightedCentroid_C += pA * c_C;
+  sum.normalForce += pA;
+  sum.area += tri.area;
+  sum.maxPressure = std::max(sum.maxPressure, p);
+  state.pressures[sum.triangles++] = p;
+  if (state.regionSum) {
+    Partial& r = state.regionSum[tri.region];
+    r.force_C += f_C;
+    r.weightedCentroid_C += pA * c_C;
+    r.normalForce += pA;
+    r.area += tri.area;
+    ++r.triangles;
   }
 }
 

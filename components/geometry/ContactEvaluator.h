@@ -27,15 +27,18 @@
 // force and single queries). Work units are fixed casting subtrees of at most kContactChunkSize triangles, run on a
 // persistent thread pool; each sums its own triangles in order and the unit sums are added in unit order, so the
 // results are bitwise identical for any thread count. After construction, evaluate() allocates nothing (with
-// coherent: except when a collection of the leaf lists needs more room than any before).
+// coherent: except when a collection of the lists needs more room than any before).
 //
-// Temporal coherence (coherent, with the dual traversal): an evaluation that collects the batches' target leaves
-// grows every box by coherenceSlack and keeps, per work unit, the batches with leaves near them and those leaves.
-// Later evaluations skip the dual traversal and the collection and test those leaves directly, as long as no casting
-// segment has moved by more than the slack relative to the target since (bounded over the segments' box from the
-// change of pose). Every leaf a segment can cross is then in its batch's list, so the answers are exactly those of a
-// fresh traversal (the extra leaves only cost box tests). Where every step moves further than the slack, the
-// collections are paused now and then (they cost more than they save when never reused).
+// Temporal coherence (coherent, with the dual traversal): an evaluation that collects grows every box of the dual
+// traversal by coherenceSlack and keeps, per work unit, either the batches with target leaves near them and those
+// leaves (CoherencePlan::Leaves), or the segments with target triangles within reach and, per segment, those
+// triangles (CoherencePlan::Triangles: the crossed leaves' triangles whose boxes, grown by the slack, the segment
+// crosses, and that pass a reach test in the segment's sheared plane, BatchKernels.h). Later evaluations skip the
+// dual traversal and the collection and test only what was kept, as long as no casting segment has moved by more
+// than the slack relative to the target since (bounded over the segments' box from the change of pose). Every leaf
+// or triangle a segment can then meet was kept, so the answers are exactly those of a fresh traversal (extra
+// candidates only cost tests). Where every step moves further than the slack, the collections are paused now and
+// then (they cost more than they save when never reused).
 //
 // Frames: X_G_cast and X_G_target place each surface's mesh frame in the common frame G. Rays are cast in the
 // target frame; sums are formed in the casting frame and rotated into G at the end.
@@ -60,6 +63,15 @@ enum class ContactQueryMethod : std::uint8_t {
   BruteForce,  // every target triangle for every casting triangle (reference, benchmarks)
 };
 
+// What a coherent evaluation keeps for reuse (same answers either way).
+enum class CoherencePlan : std::uint8_t {
+  Auto,       // Triangles where the target's leaves are 1 mm or larger on average, else Leaves (bench/README.md:
+              // per-segment lists measured faster on coarse meshes, slower on fine ones)
+  Triangles,  // per casting segment, the target triangles its near and far parts can reach (box, then sheared-plane
+              // reach tests with the slack); later evaluations test only those
+  Leaves,     // per batch of segments, the target leaves near their parts; later evaluations test those leaves
+};
+
 struct ContactOptions {
   double minProximity = 0.0;    // smallest depth searched [m]; < 0 also finds gaps (no pressure)
   double maxProximity = 0.005;  // largest depth searched [m], > minProximity; 5 mm, near a 6 mm total thickness
@@ -81,8 +93,11 @@ struct ContactOptions {
                                 // length (beyond the smallest |t|), is searched first and the rest only for segments
                                 // with no hit there (same answers; smaller boxes, fewer candidate leaves). Used only
                                 // when the target's mean leaf extent is below that length; >= 1: always one pass. > 0
+  CoherencePlan coherencePlan = CoherencePlan::Auto;  // with coherent and rayTree: what the plan keeps
   TriangleKernel triangleKernel = TriangleKernel::Auto;  // how a batch's triangle tests run: vectorised over its
                                 // (segment, triangle) pairs (Auto: widest the CPU has) or Scalar; same bits
+  bool computeLoads = true;     // false: proximity only (per-triangle hits and depths; pressures 0, no totals), e.g.
+                                // for proximity maps, or to time the ray queries alone (bench/contact)
   int threadCount = 1;          // threads of the internal pool (ignored when a pool is given), >= 1
   double topFraction = 0.05;    // fraction of the in-contact triangles averaged for the peak pressure, (0, 1]
   std::vector<std::int32_t> regionLabels;  // per casting triangle, in [0, regionCount); empty: no regions
@@ -161,33 +176,46 @@ class ContactEvaluator {
   struct ChunkState;
   // How a batch's far parts are searched (castNearThenFar).
   struct FarSearch {
-    enum Kind { None, Frontier, Candidates, Leaves, Root } kind = None;
+    enum Kind { None, Frontier, Candidates, Root } kind = None;  // Candidates: state.farCandidates as filled
     const ContactRayTree::Batch* batch = nullptr;  // Frontier: collect below the batch's frontier, if needed
-    const BvhNode* leaves = nullptr;                // Leaves: recorded leaf records
-    int count = 0;
   };
-  // Temporal coherence of the dual traversal: per work unit, the batches that had target leaves near them at the
-  // last refresh, and those leaves (collected with boxes grown by coherenceSlack).
+  // Temporal coherence of the dual traversal: per work unit, a plan that holds while the casting frame stays within
+  // coherenceSlack of the pose it was collected at. Its batches are, in casting position order: runs of listed
+  // segments (CoherencePlan::Triangles: each segment with the target triangles, as leaf positions, that its near and
+  // far parts can reach); batches with the target leaves near their parts (CoherencePlan::Leaves); and batches whose
+  // leaves overflowed the candidate sets, queried from the root.
+  struct PlannedSegment {
+    std::int32_t position;              // casting position
+    std::int32_t nearFirst, nearCount;  // its near part's triangles in ChunkPlan::triangles
+    std::int32_t farFirst, farCount;    // its far part's
+  };
   struct PlannedBatch {
-    std::int32_t begin, end;            // casting positions
-    std::int32_t nearFirst, nearCount;  // the near parts' leaves in ChunkPlan::leaves; nearCount < 0: from the root
-    std::int32_t farFirst, farCount;    // the far parts' leaves; farCount < 0: from the root
-    bool farNear;                       // some leaf is near the far parts (else no far pass)
+    enum Kind : std::uint8_t { Root, Listed, Leaves } kind;
+    std::int32_t begin, end;            // Root, Leaves: casting positions; Listed: indices into ChunkPlan::segments
+    std::int32_t nearFirst, nearCount;  // Leaves: the near parts' leaves in ChunkPlan::leaves
+    std::int32_t farFirst, farCount;    // Leaves: the far parts' leaves
+    bool farNear;                       // Root, Leaves: some leaf is near the far parts (else no far pass)
   };
   struct ChunkPlan {
     std::vector<PlannedBatch> batches;
-    std::vector<BvhNode> leaves;  // leaf records: box, first position, triangle count
+    std::vector<PlannedSegment> segments;  // Listed batches'
+    std::vector<std::int32_t> triangles;   // leaf positions of the target BVH
+    std::vector<BvhNode> leaves;           // Leaves batches': leaf records (box, first position, triangle count)
   };
   void evaluateChunk(int chunk);
   void evaluateGroup(ChunkState& state, std::int32_t begin, std::int32_t end, const ContactRayTree::Batch* batch);
   void evaluatePlanned(ChunkState& state, const ChunkPlan& plan, const PlannedBatch& planned);
+  void evaluateListed(ChunkState& state, const ChunkPlan& plan, std::int32_t first, std::int32_t end);
+  void recordBatch(ChunkState& state, const ContactRayTree::Batch& batch, bool collected, bool farNear);
+  void recordLists(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear);
+  void recordLeaves(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear);
   void makeRays(ChunkState& state, std::int32_t begin, int count, bool seeded);
   void castNearThenFar(ChunkState& state, int count, const BvhLeafCandidates* near, const FarSearch& far);
   bool collectFarLeaves(ChunkState& state, const ContactRayTree::Batch& batch) const;
-  FarSearch recordBatch(ChunkState& state, const ContactRayTree::Batch& batch, bool collected, bool farNear) const;
   double planMotionBound() const;
   void choosePlanUse();
   void accumulate(ChunkState& state, std::int32_t begin, int count);
+  void accumulateOne(ChunkState& state, std::int32_t position, const RayHit& hit);
   void clearBatch(std::int32_t begin, int count);
   static void batchCallback(void* context, const ContactRayTree::Batch& batch);
 
@@ -196,6 +224,7 @@ class ContactEvaluator {
   ContactOptions options_;
   std::shared_ptr<ContactThreadPool> pool_;
   double nearLimit_ = 0;    // |t| bound of the segments' near parts [m] (infinite: one pass)
+  bool listTriangles_ = false;  // the coherent plan lists triangles per segment (else leaves per batch)
   ContactRayTree rayTree_;  // also defines the work units
   int chunkCount_ = 0;
   // Pose of this evaluation (casting frame C in target frame T).

@@ -39,7 +39,7 @@ class ElasticFoundationContact : public Force {
   Property<bool> useLumpedModel{this, "use_lumped_contact_model", true, "", "One layer h = h1 + h2 (true), or two layers in series (false)"};
   Property<std::string> broadphase{this, "broadphase", "cpu", "", "cpu, gpu or auto (GPU if one is usable; kneesim --broadphase overrides)"};
   Property<int> threads{this, "threads", 1, "", "CPU threads for the ray queries (0: all cores)"};
-  Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse each batch's target leaves while the pose moves less than coherence_slack (same answers; 20-35% faster on integration steps, bench/README.md)"};
+  Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse each batch's target leaves, or on coarse meshes each triangle's target triangles within reach, while the pose moves less than coherence_slack (same answers; 20-40% faster on integration steps, bench/README.md)"};
   Property<double> coherenceSlack{this, "coherence_slack", 5e-5, "m", "How far the casting surface may move, relative to the target, before temporal_coherence collects the leaves again"};
   Property<Vec3d> regionPlaneNormal{this, "region_plane_normal", {0, 0, 1}, "", "Normal, in the casting body's frame, of the plane splitting the casting surface into two regions"};
   Property<double> regionPlaneOffset{this, "region_plane_offset", 0.0, "m", "Plane: normal . x = offset (casting mesh frame), if not through the centroid"};

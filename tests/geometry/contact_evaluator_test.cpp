@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -334,7 +335,8 @@ TEST_CASE("CoherentLeafListsGiveTheAnswersOfAFreshTraversalAlongAWalk", "[contac
   // slack while the casting frame has moved less than that. Along a walk of integration steps (1e-5 m, 1e-4 rad), a
   // 2 mm jump and the way back, every evaluation gives bitwise the hits, depths, pressures and totals of an
   // evaluator without coherence: one and two passes, gaps searched (far parts on both sides), regions, two threads,
-  // a slack so small that no list is ever reused (the collections then pause), and one so large (1 cm) that batches overflow into root queries.
+  // a slack so small that no list is ever reused (the collections then pause), and one so large (1 cm) that batches
+  // overflow into root queries; each with per-batch leaf lists and with per-segment triangle lists.
   Knee& k = knee();
   const std::vector<std::int32_t> labels = regionLabelsFromPlanes(k.tibia.mesh(), {RegionPlane{Vec3::UnitX(), 0.0}});
   struct Variant {
@@ -347,9 +349,10 @@ TEST_CASE("CoherentLeafListsGiveTheAnswersOfAFreshTraversalAlongAWalk", "[contac
   walk.push_back(walk.back() * pose(Vec3(0.3, 1, -0.2), 0.01, Vec3(0.6, -0.5, 0.3) * 1e-3));  // a jump
   for (int i = 1; i <= 4; ++i) walk.push_back(walk.back() * pose(Vec3(0, 1, 0), 1e-4, Vec3(1e-5, 0, 0)));
   walk.push_back(k.X_G_femur);  // back to the start
+  for (const CoherencePlan plan : {CoherencePlan::Leaves, CoherencePlan::Triangles})
   for (const Variant& v : {Variant{5e-5, 0.25, 0.0, 1, true}, Variant{5e-5, 0.2, 0.0, 2, false},
                            Variant{1e-4, 0.2, -0.002, 2, true}, Variant{1e-9, 0.25, 0.0, 1, false},
-                           Variant{1e-2, 1.0, 0.0, 1, false}}) {
+                           Variant{1e-2, 1.0, 0.0, 1, false}, Variant{3e-4, 1.0, 0.0, 1, false}}) {
     ContactOptions plain;
     plain.nearFraction = v.nearFraction;
     plain.minProximity = v.minProximity;
@@ -362,8 +365,10 @@ TEST_CASE("CoherentLeafListsGiveTheAnswersOfAFreshTraversalAlongAWalk", "[contac
     ContactOptions coherent = plain;
     coherent.coherent = true;
     coherent.coherenceSlack = v.slack;
+    coherent.coherencePlan = plan;
     ContactEvaluator ref(k.tibia, k.femur, plain), eval(k.tibia, k.femur, coherent);
-    INFO("slack " << v.slack << " nearFraction " << v.nearFraction << " minProximity " << v.minProximity);
+    INFO("slack " << v.slack << " nearFraction " << v.nearFraction << " minProximity " << v.minProximity
+                  << " triangle lists " << (plan == CoherencePlan::Triangles));
     if (v.nearFraction < 0.25) REQUIRE(std::isfinite(eval.nearLimit()));  // two passes in use
     if (v.nearFraction >= 1) REQUIRE(std::isinf(eval.nearLimit()));
     int compared = 0, inContact = 0;
@@ -396,9 +401,13 @@ TEST_CASE("CoherentLeafListsGiveTheAnswersOfAFreshTraversalAlongAWalk", "[contac
 }
 
 TEST_CASE("CoherentEvaluationAllocatesNothingOnceItsListsHaveRoom", "[contact][coherence]") {
-  // The coherent leaf lists keep their capacity: walking the same steps again (two threads) allocates nothing.
+  // The coherent leaf and triangle lists keep their capacity: walking the same steps again (two threads) allocates
+  // nothing.
   Knee& k = knee();
+  for (const CoherencePlan plan : {CoherencePlan::Leaves, CoherencePlan::Triangles}) {
+  INFO("triangle lists " << (plan == CoherencePlan::Triangles));
   ContactOptions o;
+  o.coherencePlan = plan;
   o.coherent = true;
   o.coherenceSlack = 2e-5;
   o.threadCount = 2;
@@ -413,6 +422,7 @@ TEST_CASE("CoherentEvaluationAllocatesNothingOnceItsListsHaveRoom", "[contact][c
   g_countAllocations = false;
   CHECK(g_allocations.load() == 0);
   CHECK(eval.coherenceRefreshes() > before + 1);  // the lists were recollected on the way
+  }
 }
 
 TEST_CASE("BruteForceContactMatchesBvhContact", "[contact]") {
@@ -630,4 +640,28 @@ TEST_CASE("VectorTriangleKernelsGiveTheScalarAnswersBitwise", "[contact][raytree
     }
   }
   CHECK(compared >= 16);
+}
+
+TEST_CASE("ProximityOnlyEvaluationGivesTheSameHitsAndDepthsWithoutLoads", "[contact][coherence]") {
+  // ContactOptions::computeLoads = false: the same per-triangle hits and depths (bitwise) as the full evaluation,
+  // coherent or not, along a short walk; pressures are 0 and the totals empty.
+  Knee& k = knee();
+  for (const bool coherent : {false, true}) {
+    ContactOptions full, proximity;
+    full.coherent = proximity.coherent = coherent;
+    proximity.computeLoads = false;
+    ContactEvaluator a(k.tibia, k.femur, full), b(k.tibia, k.femur, proximity);
+    Isometry3d X = k.X_G_femur;
+    for (int i = 0; i < 6; ++i, X = X * pose(Vec3(0.3, 1, -0.2), 1e-4, Vec3(1e-5, 0, 0))) {
+      const ContactResult& ra = a.evaluate(k.X_G_tibia, X);
+      const ContactResult& rb = b.evaluate(k.X_G_tibia, X);
+      REQUIRE(ra.contactTriangles > 100);
+      CHECK(b.targetTriangle() == a.targetTriangle());
+      CHECK(std::memcmp(b.depth().data(), a.depth().data(), a.depth().size() * sizeof(double)) == 0);
+      CHECK(*std::max_element(b.pressure().begin(), b.pressure().end()) == 0.0);
+      CHECK(rb.contactTriangles == 0);
+      CHECK(rb.normalForce == 0.0);
+      CHECK(rb.onCasting.force_G.norm() == 0.0);
+    }
+  }
 }

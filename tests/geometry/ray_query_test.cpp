@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -384,4 +385,75 @@ TEST_CASE("VectorTriangleTestsMatchTheScalarTestBitwise", "[ray][watertight][sim
   }
   INFO(pairsTested << " pairs, " << pairHits << " hits");
   CHECK(pairHits > 1000);
+}
+
+TEST_CASE("TriangleListsHoldEveryTriangleTheMovedSegmentCanHit", "[ray][coherence]") {
+  // Bvh::listCandidateTriangles (the coherent per-segment lists): after any rigid motion that moves no point of the
+  // segment by more than the slack, every triangle the moved segment hits (either facing) is in its list. Motions:
+  // rotations about the segment's midpoint plus translations, with the largest displacement just below the slack,
+  // many of them sideways (towards the neighbours); slacks from 0.01 to 1 mm; a jittered height field and the
+  // femoral-like surface. The lists must also stay short (they are what a reusing evaluation tests).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::vector<TriangleMesh> meshes = {jitteredHeightField(24, rng), makeFemoralLikeSurface(6500)};
+  long checked = 0, moved = 0, listed = 0, lists = 0;
+  for (const TriangleMesh& m : meshes) {
+    const Bvh bvh(m);
+    for (double slack : {1e-5, 2e-4, 1e-3}) {
+      for (int i = 0; i < 150; ++i) {
+        Ray r;
+        r.direction = (randomUnit(rng) + Vec3(0, 0, i % 2 ? 2.5 : -2.5)).normalized();
+        r.origin = randomSurfacePoint(m, rng) + (u(rng) - 0.5) * 0.002 * randomUnit(rng);
+        r.tMin = -u(rng) * 0.003;
+        r.tMax = u(rng) * 0.003;
+        // Candidates: every leaf near the segment's box grown by the slack (generously).
+        const Vec3 a = r.origin + r.tMin * r.direction - bvh.origin(), b = r.origin + r.tMax * r.direction - bvh.origin();
+        float lo[3], hi[3];
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = static_cast<float>(std::min(a[k], b[k]) - 2 * slack - 1e-6);
+          hi[k] = static_cast<float>(std::max(a[k], b[k]) + 2 * slack + 1e-6);
+        }
+        BvhLeafCandidates candidates;
+        REQUIRE(bvh.collectLeaves(lo, hi, candidates));
+        std::vector<std::int32_t> positions;
+        std::int32_t count = 0;
+        bvh.listCandidateTriangles(&r, 1, candidates, slack, positions, &count);
+        REQUIRE(count == static_cast<std::int32_t>(positions.size()));
+        listed += count;
+        ++lists;
+        const RayHit original = castRayBruteForce(m, r, FacingFilter::Any);
+        const Vec3 mid = r.origin + 0.5 * (r.tMin + r.tMax) * r.direction;
+        const double half = 0.5 * (r.tMax - r.tMin);
+        for (int j = 0; j < 20; ++j) {
+          // Largest displacement of a segment point <= 2 sin(phi / 2) half + |t| <= 0.999 slack.
+          const double share = j % 3 == 0 ? 0.0 : u(rng);
+          const double phi = half > 0 ? share * 0.999 * slack / half : 0.0;
+          Vec3 side = randomUnit(rng);
+          if (j % 2 == 0) side = (side - side.dot(r.direction) * r.direction).normalized();  // sideways
+          const Vec3 t = (1 - share) * 0.999 * slack * side;
+          const Eigen::Matrix3d R = Eigen::AngleAxisd(phi, randomUnit(rng)).toRotationMatrix();
+          Ray q = r;
+          q.origin = R * (r.origin - mid) + mid + t;
+          q.direction = R * r.direction;
+          const WatertightRay wr(q, FacingFilter::Any);
+          for (std::size_t tri = 0; tri < m.triangles.size(); ++tri) {
+            RayHit hit;
+            const Tri& v = m.triangles[tri];
+            if (!intersectTriangle(wr, m.vertices_B[v[0]].data(), m.vertices_B[v[1]].data(), m.vertices_B[v[2]].data(),
+                                   static_cast<std::int32_t>(tri), hit))
+              continue;
+            ++checked;
+            moved += hit.triangle != original.triangle;
+            const std::int32_t position = bvh.leafPositions()[tri];
+            INFO("slack " << slack << " segment " << i << " motion " << j << " triangle " << tri);
+            REQUIRE(std::find(positions.begin(), positions.end(), position) != positions.end());
+          }
+        }
+      }
+    }
+  }
+  INFO(checked << " hits of moved segments checked, " << moved << " on another triangle than before the motion");
+  CHECK(checked > 5000);
+  CHECK(moved > 500);
+  CHECK(double(listed) / lists < 20);
 }
