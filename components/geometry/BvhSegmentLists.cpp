@@ -56,8 +56,8 @@ void Bvh::listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandid
   alignas(64) std::uint32_t leafMask[kBvhBatchCandidates];
   alignas(64) std::uint32_t triangleMask[kBvhBatchCandidates];
   SegmentBlock block, single;
-  // 3. The (segment, triangle) pairs left by the boxes through the reach test in the sheared plane; the pairs are
-  // added segment by segment, so each segment's survivors are contiguous.
+  // Step 3 (used by step 2 below): the (segment, triangle) pairs the boxes leave, through the reach test in the
+  // sheared plane; the pairs are added segment by segment, so each segment's survivors are contiguous.
   WatertightPairs pairs;
   auto flushReach = [&] {
     pairs.testReach(kernel == TriangleKernel::Sse2 ? TriangleKernel::Sse2 : TriangleKernel::Avx2);
