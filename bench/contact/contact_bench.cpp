@@ -477,10 +477,11 @@ void printPairedRatio(const Case& c, const EmbreeScene& es, const std::vector<Ra
         ratios.push_back(embree / ours);
       }
       std::sort(ratios.begin(), ratios.end());
-      std::printf("%10ld   (paired, %d thread%s: embree-rays-1M ms / %s ms, %d interleaved rounds: median %.2f, "
-                  "range %.2f to %.2f)\n",
-                  total, threads, threads > 1 ? "s" : "", loads ? "bvh-coherent" : "bvh-coherent-rays",
-                  args.pairedRounds, ratios[ratios.size() / 2], ratios.front(), ratios.back());
+      std::printf("%10ld   (paired, %d thread%s, slack %.3g mm: embree-rays-1M ms / %s ms, %d interleaved rounds: "
+                  "median %.2f, range %.2f to %.2f)\n",
+                  total, threads, threads > 1 ? "s" : "", 1e3 * eval.coherenceSlack(),
+                  loads ? "bvh-coherent" : "bvh-coherent-rays", args.pairedRounds, ratios[ratios.size() / 2],
+                  ratios.front(), ratios.back());
     }
 }
 #endif
@@ -589,7 +590,7 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
         if (v.coherent && v.tree)
           std::printf("%10ld   (%s, %d thread%s, slack %g mm: best walk %d steps collecting the lists, %.3f ms "
                       "each, %d not (reusing them, or plain while paused), %.3f ms each)\n",
-                      total, v.name, threads, threads > 1 ? "s" : "", 1e3 * o.coherenceSlack, split.refreshes,
+                      total, v.name, threads, threads > 1 ? "s" : "", 1e3 * eval.coherenceSlack(), split.refreshes,
                       split.refreshMs, split.reuses, split.reuseMs);
         if (std::string(v.name) == "bvh" && threads == 1) bvhMs[{total, 1}] = ms;
         if (std::string(v.name) == "bvh-coherent" && threads == 2) coherent2[total] = ms;

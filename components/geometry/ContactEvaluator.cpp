@@ -52,6 +52,8 @@ double nearLimitOf(const ContactOptions& o, const Bvh& target) {
 
 }  // namespace
 
+double autoCoherenceSlack(const Bvh& target) { return std::clamp(0.2 * meanLeafExtent(target), 7.5e-5, 1.5e-4); }
+
 ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactSurface& target, ContactOptions options,
                                    std::shared_ptr<ContactThreadPool> pool)
     : casting_(casting),
@@ -83,9 +85,10 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
                                 "], got " + std::to_string(options_.treeGroupSize));
   if (!(options_.nearFraction > 0))
     throw std::invalid_argument(who + "nearFraction must be > 0, got " + std::to_string(options_.nearFraction));
-  if (!(options_.coherenceSlack >= 0) || !std::isfinite(options_.coherenceSlack))
-    throw std::invalid_argument(who + "coherenceSlack must be finite and >= 0 [m], got " +
+  if (!std::isfinite(options_.coherenceSlack))
+    throw std::invalid_argument(who + "coherenceSlack must be finite (>= 0 [m], or < 0 for automatic), got " +
                                 std::to_string(options_.coherenceSlack));
+  slack_ = options_.coherenceSlack >= 0 ? options_.coherenceSlack : autoCoherenceSlack(target.bvh());
   if (options_.regionCount < 0) throw std::invalid_argument(who + "regionCount must be >= 0");
   if (!options_.regionLabels.empty() || options_.regionCount > 0) {
     if (options_.regionLabels.size() != n)
@@ -257,7 +260,7 @@ void ContactEvaluator::evaluateChunk(int chunk) {
         state.record->leaves.clear();
       }
       rayTree_.traverse(chunk, target_.bvh(), R_TC_, p_TC_, &ContactEvaluator::batchCallback, &state,
-                        record ? options_.coherenceSlack : 0.0);
+                        record ? slack_ : 0.0);
     }
   } else {
     const int batch = options_.method == ContactQueryMethod::Bvh ? options_.batchSize : 1;
@@ -391,7 +394,7 @@ void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batc
   }
   const std::int32_t nearFirst = static_cast<std::int32_t>(plan.triangles.size());
   if (state.candidates.count > 0)
-    bvh.listCandidateTriangles(parts, m, state.candidates, options_.coherenceSlack, plan.triangles, state.nearCounts);
+    bvh.listCandidateTriangles(parts, m, state.candidates, slack_, plan.triangles, state.nearCounts);
   const std::int32_t farFirst = static_cast<std::int32_t>(plan.triangles.size());
   if (farNear && state.farCandidates.count > 0) {
     const bool below = -options_.maxProximity < -nearLimit_, above = -options_.minProximity > nearLimit_;
@@ -400,8 +403,7 @@ void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batc
       if (!above) parts[q].tMax = -nearLimit_;
       if (!below) parts[q].tMin = nearLimit_;
     }
-    bvh.listCandidateTriangles(parts, m, state.farCandidates, options_.coherenceSlack, plan.triangles,
-                               state.farCounts);
+    bvh.listCandidateTriangles(parts, m, state.farCandidates, slack_, plan.triangles, state.farCounts);
   }
   const std::int32_t segmentsBegin = static_cast<std::int32_t>(plan.segments.size());
   std::int32_t nearAt = nearFirst, farAt = farFirst;
@@ -572,9 +574,9 @@ double ContactEvaluator::planMotionBound() const {
 void ContactEvaluator::choosePlanUse() {
   planUse_ = PlanUse::None;
   if (!(options_.coherent && options_.rayTree && options_.method == ContactQueryMethod::Bvh &&
-        options_.coherenceSlack > 0))
+        slack_ > 0))
     return;
-  if (planValid_ && planMotionBound() <= options_.coherenceSlack) {  // false for a NaN pose
+  if (planValid_ && planMotionBound() <= slack_) {  // false for a NaN pose
     planUse_ = PlanUse::Reuse;
     unusedRefreshes_ = 0;
   } else if (pauseLeft_ > 0) {

@@ -82,7 +82,8 @@ struct ContactOptions {
                                 // collected with boxes grown by coherenceSlack and reused, without the dual
                                 // traversal, while the casting frame has moved by less than that since. Without
                                 // rayTree: each query is seeded with the previous evaluation's hit
-  double coherenceSlack = 5e-5; // [m], >= 0; with coherent and rayTree (0: the dual traversal every evaluation)
+  double coherenceSlack = -1;   // [m]; with coherent and rayTree: >= 0 that slack (0: the dual traversal every
+                                // evaluation); < 0 (default): autoCoherenceSlack() of the target
   int batchSize = 16;           // segments per batch sharing one set of target leaves (without rayTree: per BVH
                                 // query from the root), [1, 64]; 1 without rayTree: single queries
   int treeGroupSize = 64;       // with rayTree: segments per dual-traversal group (each group's target frontier is
@@ -139,6 +140,11 @@ struct RegionPlane {
 // 2^planes.size() regions. One plane x = 0 splits medial (label 0, x < 0) from lateral (label 1).
 std::vector<std::int32_t> regionLabelsFromPlanes(const TriangleMesh& casting, const std::vector<RegionPlane>& planes);
 
+// The slack a coherent evaluation uses unless told: 0.2 x the mean extent of the target's BVH leaves, within
+// [0.075, 0.15] mm (bench/README.md, "Automatic slack": measured best or near it from 13,000 to 1.3 million
+// triangles for steps of 1e-5 m and 1e-4 rad; the slack changes no answer, only the time).
+double autoCoherenceSlack(const Bvh& target);
+
 class ContactEvaluator {
  public:
   // The surfaces must outlive the evaluator. Throws std::invalid_argument on bad options or a casting surface
@@ -160,7 +166,8 @@ class ContactEvaluator {
   // Evaluations so far that (re)collected the coherent leaf lists (coherent with rayTree); the others reused them.
   long coherenceRefreshes() const { return refreshes_; }
   const ContactOptions& options() const { return options_; }
-  double nearLimit() const { return nearLimit_; }  // |t| bound of the first pass (infinite: one pass) [m]
+  double nearLimit() const { return nearLimit_; }
+  double coherenceSlack() const { return slack_; }  // in use (options().coherenceSlack resolved) [m]  // |t| bound of the first pass (infinite: one pass) [m]
   int threadCount() const { return pool_->threadCount(); }
 
  private:
@@ -224,6 +231,7 @@ class ContactEvaluator {
   ContactOptions options_;
   std::shared_ptr<ContactThreadPool> pool_;
   double nearLimit_ = 0;    // |t| bound of the segments' near parts [m] (infinite: one pass)
+  double slack_ = 0;        // coherence slack in use [m]
   bool listTriangles_ = false;  // the coherent plan lists triangles per segment (else leaves per batch)
   ContactRayTree rayTree_;  // also defines the work units
   int chunkCount_ = 0;

@@ -30,9 +30,9 @@ void ElasticFoundationContact::validate(DiagnosticList& out) const {
   if (broadphase() != "cpu" && broadphase() != "gpu" && broadphase() != "auto")
     out.error(at(broadphase), describe() + ": broadphase '" + broadphase() + "' is not known", "use cpu, gpu or auto");
   if (threads() < 0) out.error(at(threads), describe() + ": threads must be >= 0", "0 uses every core");
-  if (!(coherenceSlack() >= 0) || !std::isfinite(coherenceSlack()))
-    out.error(at(coherenceSlack), describe() + ": coherence_slack must be a finite length >= 0 [m]",
-              "e.g. 5e-05 (0.05 mm); 0 collects the leaves at every evaluation");
+  if (!std::isfinite(coherenceSlack()))
+    out.error(at(coherenceSlack), describe() + ": coherence_slack must be a finite length [m]",
+              "e.g. 1e-04 (0.1 mm); 0 collects the lists at every evaluation; -1 chooses it from the target mesh");
   if (regionNames().size() != 2) out.error(at(regionNames), describe() + ": region_names needs 2 names", "e.g. medial lateral");
 }
 

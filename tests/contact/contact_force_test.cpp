@@ -124,13 +124,15 @@ TEST_CASE("ForwardSimulationWritesContactOutputsAndAPressureMapSeries") {
 }
 
 TEST_CASE("ForwardSimulationIsTheSameWithAndWithoutTemporalCoherence") {
-  // temporal_coherence (on by default) reuses leaf lists between steps; the dropped ball's whole forward simulation
-  // (states and every force output) must be byte for byte that of the plain traversal, and of a zero slack.
+  // temporal_coherence (on by default, automatic slack) reuses lists between steps; the dropped ball's whole forward
+  // simulation (states and every force output) must be byte for byte that of the plain traversal, of a zero slack
+  // and of a given one.
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   const std::string dir = makeMeshes(0.01);
   std::vector<std::string> forces, states;
   for (const std::string& extra : {std::string(), std::string("<temporal_coherence>false</temporal_coherence>"),
-                                   std::string("<coherence_slack>0</coherence_slack>")}) {
+                                   std::string("<coherence_slack>0</coherence_slack>"),
+                                   std::string("<coherence_slack>5e-05</coherence_slack>")}) {
     const std::string name = "drop" + std::to_string(forces.size());
     test::writeFile(dir + "/" + name + ".osim", ballOnPlate(dir, 0.5, 0.0101, "nonlinear", extra));
     test::writeFile(dir + "/" + name + ".xml", "<OpenSimDocument Version=\"40000\"><ForwardTool name=\"" + name +
@@ -149,8 +151,10 @@ TEST_CASE("ForwardSimulationIsTheSameWithAndWithoutTemporalCoherence") {
   CHECK(forces[0].find("contact.medial_force") != std::string::npos);
   CHECK(forces[0] == forces[1]);
   CHECK(forces[0] == forces[2]);
+  CHECK(forces[0] == forces[3]);
   CHECK(states[0] == states[1]);
   CHECK(states[0] == states[2]);
+  CHECK(states[0] == states[3]);
 }
 
 TEST_CASE("BroadphaseGpuWithoutAGpuIsAClearErrorAndAutoFallsBackToTheCpu") {

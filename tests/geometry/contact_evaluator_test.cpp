@@ -665,3 +665,23 @@ TEST_CASE("ProximityOnlyEvaluationGivesTheSameHitsAndDepthsWithoutLoads", "[cont
     }
   }
 }
+
+TEST_CASE("AutomaticCoherenceSlackFollowsTheTargetResolution", "[contact][coherence]") {
+  // coherenceSlack < 0 (the default): 0.2 x the target's mean leaf extent, within [0.075, 0.15] mm; a given slack
+  // is kept. The coarse knee pair's leaves (~1.4 mm) give the upper bound, a fine target (~0.34 mm) the lower.
+  Knee& k = knee();
+  ContactOptions o;
+  o.coherent = true;
+  ContactEvaluator automatic(k.tibia, k.femur, o);
+  CHECK(automatic.coherenceSlack() == autoCoherenceSlack(k.femur.bvh()));
+  CHECK(automatic.coherenceSlack() == 1.5e-4);
+  const ContactSurface fine(makeFemoralLikeSurface(104000), 0.003, kCartilage);
+  CHECK(autoCoherenceSlack(fine.bvh()) == 7.5e-5);
+  const ContactSurface middle(makeFemoralLikeSurface(26000), 0.003, kCartilage);  // leaves ~0.68 mm
+  CHECK(autoCoherenceSlack(middle.bvh()) > 1.2e-4);
+  CHECK(autoCoherenceSlack(middle.bvh()) < 1.5e-4);
+  o.coherenceSlack = 5e-5;
+  CHECK(ContactEvaluator(k.tibia, k.femur, o).coherenceSlack() == 5e-5);
+  o.coherenceSlack = std::nan("");
+  CHECK_THROWS_WITH(ContactEvaluator(k.tibia, k.femur, o), Catch::Contains("coherenceSlack must be finite"));
+}
