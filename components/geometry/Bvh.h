@@ -200,8 +200,9 @@ class Bvh {
   // Per-segment triangle lists for temporal coherence (BvhSegmentLists.cpp). For each segment i < count (at most
   // kBvhMaxBatch): the leaf positions (indices into triangleOrder() / leafTriangles()) of the candidates' triangles
   // whose boxes, grown by `grow` [m] on every side, segment i crosses and that pass the reach test
-  // (WatertightPairs::testReach), appended to `positions`; counts[i] = how many. A triangle that the segment can hit after a rigid motion that moves none of its points by more than
-  // `grow` is listed, provided the candidates include every leaf whose box grown by `grow` meets the segment.
+  // (WatertightPairs::testReach), appended to `positions`; counts[i] = how many. A triangle that the segment can hit
+  // after a rigid motion that moves none of its points by more than `grow` is listed, provided the candidates include
+  // every leaf whose box grown by `grow` meets the segment.
   void listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandidates& candidates, double grow,
                               std::vector<std::int32_t>& positions, std::int32_t* counts) const;
   // hits[i] = the nearest hit (isBetterHit order) of segment i among its listed triangles, leaf positions

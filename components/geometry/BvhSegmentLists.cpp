@@ -68,10 +68,10 @@ void Bvh::listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandid
       }
     pairs.count = 0;
   };
-  auto addReachPair = [&](const WatertightRay& wr, int segment, std::int32_t position, double reach) {
+  auto addReachPair = [&](const WatertightRay& wr, int segment, std::int32_t position) {
     if (pairs.full()) flushReach();
     const LeafTriangle& l = leafTriangles_[position];
-    pairs.reach[pairs.count] = reach + margin_;
+    pairs.reach[pairs.count] = grow + margin_;
     pairs.add(wr, segment, l.p[0], l.p[1], l.p[2], position);
   };
   for (int i = 0; i < count; ++i) counts[i] = 0;
@@ -108,7 +108,7 @@ void Bvh::listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandid
         const int i = __builtin_ctz(bits);
         const WatertightRay wr(rays[first + i], FacingFilter::Any);
         for (int n = 0; n < triangles.count; ++n)
-          if (triangleMask[n] >> i & 1u) addReachPair(wr, first + i, triangles.position[n], grow);
+          if (triangleMask[n] >> i & 1u) addReachPair(wr, first + i, triangles.position[n]);
       }
       continue;
     }
@@ -126,7 +126,7 @@ void Bvh::listCandidateTriangles(const Ray* rays, int count, const BvhLeafCandid
       auto flush = [&] {
         single.crossedMasks(triangles.lo, triangles.hi, triangles.count, triangleMask, kernel);
         for (int n = 0; n < triangles.count; ++n)
-          if (triangleMask[n] & 1u) addReachPair(wr, first + i, triangles.position[n], grow);
+          if (triangleMask[n] & 1u) addReachPair(wr, first + i, triangles.position[n]);
         triangles.count = 0;
       };
       for (int j = 0; j < leaves.count; ++j) {

@@ -41,18 +41,20 @@ double meanLeafExtent(const Bvh& target) {
   return leaves > 0 ? extentSum / leaves : 0.0;
 }
 
-double nearLimitOf(const ContactOptions& o, const Bvh& target) {
+double nearLimitOf(const ContactOptions& o, double leafExtent) {
   const double tMin = -o.maxProximity, tMax = -o.minProximity;
   if (!(o.nearFraction > 0 && o.nearFraction < 1) || !(tMin < tMax)) return std::numeric_limits<double>::infinity();
   const double nearLength = o.nearFraction * (tMax - tMin);
-  if (!(meanLeafExtent(target) < nearLength)) return std::numeric_limits<double>::infinity();
+  if (!(leafExtent < nearLength)) return std::numeric_limits<double>::infinity();
   const double nearest = tMin <= 0 && tMax >= 0 ? 0.0 : std::min(std::fabs(tMin), std::fabs(tMax));
   return nearest + nearLength;
 }
 
+double slackForLeafExtent(double leafExtent) { return std::clamp(0.2 * leafExtent, 7.5e-5, 1.5e-4); }
+
 }  // namespace
 
-double autoCoherenceSlack(const Bvh& target) { return std::clamp(0.2 * meanLeafExtent(target), 7.5e-5, 1.5e-4); }
+double autoCoherenceSlack(const Bvh& target) { return slackForLeafExtent(meanLeafExtent(target)); }
 
 ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactSurface& target, ContactOptions options,
                                    std::shared_ptr<ContactThreadPool> pool)
@@ -60,7 +62,8 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
       target_(target),
       options_(std::move(options)),
       pool_(std::move(pool)),
-      nearLimit_(nearLimitOf(options_, target.bvh())),
+      leafExtent_(meanLeafExtent(target.bvh())),
+      nearLimit_(nearLimitOf(options_, leafExtent_)),
       rayTree_(casting.mesh(), casting.bvh(), -options_.maxProximity, -options_.minProximity, nearLimit_,
                std::clamp(std::max(options_.batchSize, options_.treeGroupSize), 1, kBvhMaxBatch),
                std::clamp(options_.batchSize, 1, kBvhMaxBatch), kContactChunkSize) {
@@ -88,7 +91,7 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
   if (!std::isfinite(options_.coherenceSlack))
     throw std::invalid_argument(who + "coherenceSlack must be finite (>= 0 [m], or < 0 for automatic), got " +
                                 std::to_string(options_.coherenceSlack));
-  slack_ = options_.coherenceSlack >= 0 ? options_.coherenceSlack : autoCoherenceSlack(target.bvh());
+  slack_ = options_.coherenceSlack >= 0 ? options_.coherenceSlack : slackForLeafExtent(leafExtent_);
   if (options_.regionCount < 0) throw std::invalid_argument(who + "regionCount must be >= 0");
   if (!options_.regionLabels.empty() || options_.regionCount > 0) {
     if (options_.regionLabels.size() != n)
@@ -107,9 +110,9 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
   }
   chunkCount_ = rayTree_.workCount();
   // Per-segment triangle lists pay where the target's triangles are large beside the slack and the mesh fits in
-  // cache: measured faster at 13,000 triangles (leaves ~1.5 mm), equal at 52,000 and 130,000, slower from 832,000.
+  // cache: measured faster at 13,000 triangles (leaves ~1.4 mm), equal or slower at 52,000, slower from 130,000.
   listTriangles_ = options_.coherencePlan == CoherencePlan::Triangles ||
-                   (options_.coherencePlan == CoherencePlan::Auto && meanLeafExtent(target.bvh()) >= 1e-3);
+                   (options_.coherencePlan == CoherencePlan::Auto && leafExtent_ >= 1e-3);
   const std::vector<std::int32_t>& order = casting.bvh().triangleOrder();
   const TriangleMesh& m = casting.mesh();
   cast_.resize(n);
@@ -176,6 +179,31 @@ struct ContactEvaluator::ChunkState {
   BvhLeafCandidates farCandidates;  // far parts
 };
 
+inline Ray ContactEvaluator::segmentAt(std::int32_t position) const {
+  const CastTriangle& tri = cast_[position];
+  Ray ray;
+  ray.origin = R_TC_ * tri.c_C + p_TC_;
+  ray.direction = R_TC_ * tri.n_C;
+  ray.tMin = -options_.maxProximity;
+  ray.tMax = -options_.minProximity;
+  return ray;
+}
+
+inline Ray ContactEvaluator::nearPartOf(const Ray& segment) const {
+  Ray part = segment;
+  part.tMin = std::max(-options_.maxProximity, -nearLimit_);
+  part.tMax = std::min(-options_.minProximity, nearLimit_);
+  return part;
+}
+
+inline Ray ContactEvaluator::farPartOf(const Ray& segment) const {
+  Ray part = segment;
+  // Reaching beyond one end of the near part only: the far part is that piece; beyond both: the whole segment.
+  if (!(-options_.minProximity > nearLimit_)) part.tMax = -nearLimit_;
+  if (!(-options_.maxProximity < -nearLimit_)) part.tMin = nearLimit_;
+  return part;
+}
+
 void ContactEvaluator::batchCallback(void* context, const ContactRayTree::Batch& batch) {
   ChunkState& state = *static_cast<ChunkState*>(context);
   state.self->evaluateGroup(state, batch.begin, batch.end, &batch);
@@ -190,14 +218,7 @@ void ContactEvaluator::castNearThenFar(ChunkState& state, int m, const BvhLeafCa
   const Ray* rays = state.rays;
   RayHit* hits = state.hits;
   Ray* parts = state.parts;
-  const double nearMin = std::max(-options_.maxProximity, -nearLimit_);
-  const double nearMax = std::min(-options_.minProximity, nearLimit_);
-  for (int q = 0; q < m; ++q) {
-    parts[q].origin = rays[q].origin;
-    parts[q].direction = rays[q].direction;
-    parts[q].tMin = nearMin;
-    parts[q].tMax = nearMax;
-  }
+  for (int q = 0; q < m; ++q) parts[q] = nearPartOf(rays[q]);
   if (!near)
     bvh.intersectBatch(parts, nullptr, m, FacingFilter::Opposing, hits, options_.triangleKernel);
   else if (near->count > 0)
@@ -205,16 +226,10 @@ void ContactEvaluator::castNearThenFar(ChunkState& state, int m, const BvhLeafCa
   else
     for (int q = 0; q < m; ++q) hits[q] = RayHit{};
   if (far.kind == FarSearch::None) return;
-  // The far parts (the whole segment when it reaches beyond the near part on both sides).
-  const double tMin = -options_.maxProximity, tMax = -options_.minProximity;
-  const bool below = tMin < -nearLimit_, above = tMax > nearLimit_;
   int count = 0;
   for (int q = 0; q < m; ++q) {
     if (hits[q].found()) continue;
-    Ray& p = parts[count];
-    p = rays[q];
-    if (!above) p.tMax = -nearLimit_;
-    if (!below) p.tMin = nearLimit_;
+    parts[count] = farPartOf(rays[q]);
     state.index[count++] = q;
   }
   if (count == 0) return;
@@ -273,13 +288,8 @@ void ContactEvaluator::evaluateChunk(int chunk) {
 // Step 1: the casting segments [begin, begin + count) in the target frame, and their seeds from the previous hits
 // (seeded) or none.
 void ContactEvaluator::makeRays(ChunkState& state, std::int32_t begin, int count, bool seeded) {
-  const CastTriangle* tri = cast_.data() + begin;
   for (int q = 0; q < count; ++q) {
-    Ray& ray = state.rays[q];
-    ray.origin = R_TC_ * tri[q].c_C + p_TC_;
-    ray.direction = R_TC_ * tri[q].n_C;
-    ray.tMin = -options_.maxProximity;
-    ray.tMax = -options_.minProximity;
+    const Ray& ray = state.rays[q] = segmentAt(begin + q);
     state.hits[q] = seeded ? coherentSeed(target_.bvh(), target_.mesh(), ray, FacingFilter::Opposing,
                                           hitAt_[begin + q])
                            : RayHit{};
@@ -383,13 +393,9 @@ void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batc
   const int m = batch.end - batch.begin;
   clearAt_[batch.begin] = 0;
   makeRays(state, batch.begin, m, false);
-  const double nearMin = std::max(-options_.maxProximity, -nearLimit_);
-  const double nearMax = std::min(-options_.minProximity, nearLimit_);
   Ray* parts = state.parts;
   for (int q = 0; q < m; ++q) {
-    parts[q] = state.rays[q];
-    parts[q].tMin = nearMin;
-    parts[q].tMax = nearMax;
+    parts[q] = nearPartOf(state.rays[q]);
     state.nearCounts[q] = state.farCounts[q] = 0;
   }
   const std::int32_t nearFirst = static_cast<std::int32_t>(plan.triangles.size());
@@ -397,12 +403,7 @@ void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batc
     bvh.listCandidateTriangles(parts, m, state.candidates, slack_, plan.triangles, state.nearCounts);
   const std::int32_t farFirst = static_cast<std::int32_t>(plan.triangles.size());
   if (farNear && state.farCandidates.count > 0) {
-    const bool below = -options_.maxProximity < -nearLimit_, above = -options_.minProximity > nearLimit_;
-    for (int q = 0; q < m; ++q) {
-      parts[q] = state.rays[q];  // as castNearThenFar's far parts
-      if (!above) parts[q].tMax = -nearLimit_;
-      if (!below) parts[q].tMin = nearLimit_;
-    }
+    for (int q = 0; q < m; ++q) parts[q] = farPartOf(state.rays[q]);
     bvh.listCandidateTriangles(parts, m, state.farCandidates, slack_, plan.triangles, state.farCounts);
   }
   const std::int32_t segmentsBegin = static_cast<std::int32_t>(plan.segments.size());
@@ -412,9 +413,7 @@ void ContactEvaluator::recordLists(ChunkState& state, const ContactRayTree::Batc
     if (state.nearCounts[q] + state.farCounts[q] > 0) {
       plan.segments.push_back(PlannedSegment{k, nearAt, state.nearCounts[q], farAt, state.farCounts[q]});
     } else {  // nothing within reach while the plan holds: cleared now, left alone by the reusing evaluations
-      hitAt_[k] = -1;
-      depthAt_[k] = 0;
-      pressureAt_[k] = 0;
+      accumulateOne(state, k, RayHit{});
     }
     nearAt += state.nearCounts[q];
     farAt += state.farCounts[q];
@@ -465,24 +464,13 @@ void ContactEvaluator::evaluatePlanned(ChunkState& state, const ChunkPlan& plan,
 // segments with no near hit, as castNearThenFar does with leaves.
 void ContactEvaluator::evaluateListed(ChunkState& state, const ChunkPlan& plan, std::int32_t first, std::int32_t end) {
   const Bvh& bvh = target_.bvh();
-  const double nearMin = std::max(-options_.maxProximity, -nearLimit_);
-  const double nearMax = std::min(-options_.minProximity, nearLimit_);
-  const bool below = -options_.maxProximity < -nearLimit_, above = -options_.minProximity > nearLimit_;
   const std::int32_t* triangles = plan.triangles.data();
   for (std::int32_t g = first; g < end; g += kBvhMaxBatch) {
     const int m = static_cast<int>(std::min<std::int32_t>(kBvhMaxBatch, end - g));
     const PlannedSegment* seg = plan.segments.data() + g;
     for (int q = 0; q < m; ++q) {
-      const CastTriangle& tri = cast_[seg[q].position];
-      Ray& ray = state.rays[q];
-      ray.origin = R_TC_ * tri.c_C + p_TC_;
-      ray.direction = R_TC_ * tri.n_C;
-      ray.tMin = -options_.maxProximity;
-      ray.tMax = -options_.minProximity;
-      state.parts[q].origin = ray.origin;
-      state.parts[q].direction = ray.direction;
-      state.parts[q].tMin = nearMin;
-      state.parts[q].tMax = nearMax;
+      state.rays[q] = segmentAt(seg[q].position);
+      state.parts[q] = nearPartOf(state.rays[q]);
       state.listFirst[q] = seg[q].nearFirst;
       state.listCount[q] = seg[q].nearCount;
     }
@@ -491,10 +479,7 @@ void ContactEvaluator::evaluateListed(ChunkState& state, const ChunkPlan& plan, 
     int count = 0;
     for (int q = 0; q < m; ++q) {
       if (state.hits[q].found() || seg[q].farCount == 0) continue;
-      Ray& p = state.parts[count];
-      p = state.rays[q];
-      if (!above) p.tMax = -nearLimit_;
-      if (!below) p.tMin = nearLimit_;
+      state.parts[count] = farPartOf(state.rays[q]);
       state.listFirst[count] = seg[q].farFirst;
       state.listCount[count] = seg[q].farCount;
       state.index[count++] = q;

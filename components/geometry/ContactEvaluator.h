@@ -166,8 +166,8 @@ class ContactEvaluator {
   // Evaluations so far that (re)collected the coherent leaf lists (coherent with rayTree); the others reused them.
   long coherenceRefreshes() const { return refreshes_; }
   const ContactOptions& options() const { return options_; }
-  double nearLimit() const { return nearLimit_; }
-  double coherenceSlack() const { return slack_; }  // in use (options().coherenceSlack resolved) [m]  // |t| bound of the first pass (infinite: one pass) [m]
+  double nearLimit() const { return nearLimit_; }  // |t| bound of the first pass (infinite: one pass) [m]
+  double coherenceSlack() const { return slack_; }  // in use (options().coherenceSlack resolved) [m]
   int threadCount() const { return pool_->threadCount(); }
 
  private:
@@ -217,6 +217,9 @@ class ContactEvaluator {
   void recordLists(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear);
   void recordLeaves(ChunkState& state, const ContactRayTree::Batch& batch, bool farNear);
   void makeRays(ChunkState& state, std::int32_t begin, int count, bool seeded);
+  Ray segmentAt(std::int32_t position) const;  // casting segment at `position`, in the target frame
+  Ray nearPartOf(const Ray& segment) const;    // |t| <= nearLimit_
+  Ray farPartOf(const Ray& segment) const;     // the rest (the whole segment when it reaches beyond both ends)
   void castNearThenFar(ChunkState& state, int count, const BvhLeafCandidates* near, const FarSearch& far);
   bool collectFarLeaves(ChunkState& state, const ContactRayTree::Batch& batch) const;
   double planMotionBound() const;
@@ -230,6 +233,7 @@ class ContactEvaluator {
   const ContactSurface& target_;
   ContactOptions options_;
   std::shared_ptr<ContactThreadPool> pool_;
+  double leafExtent_ = 0;   // mean largest extent of the target's BVH leaves [m]
   double nearLimit_ = 0;    // |t| bound of the segments' near parts [m] (infinite: one pass)
   double slack_ = 0;        // coherence slack in use [m]
   bool listTriangles_ = false;  // the coherent plan lists triangles per segment (else leaves per batch)

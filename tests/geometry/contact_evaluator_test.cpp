@@ -405,23 +405,23 @@ TEST_CASE("CoherentEvaluationAllocatesNothingOnceItsListsHaveRoom", "[contact][c
   // nothing.
   Knee& k = knee();
   for (const CoherencePlan plan : {CoherencePlan::Leaves, CoherencePlan::Triangles}) {
-  INFO("triangle lists " << (plan == CoherencePlan::Triangles));
-  ContactOptions o;
-  o.coherencePlan = plan;
-  o.coherent = true;
-  o.coherenceSlack = 2e-5;
-  o.threadCount = 2;
-  ContactEvaluator eval(k.tibia, k.femur, o);
-  std::vector<Isometry3d> walk{k.X_G_femur};
-  for (int i = 1; i <= 12; ++i) walk.push_back(walk.back() * pose(Vec3(0.3, 1, -0.2), 1e-4, Vec3(1e-5, 0, 0)));
-  for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
-  const long before = eval.coherenceRefreshes();
-  g_allocations = 0;
-  g_countAllocations = true;
-  for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
-  g_countAllocations = false;
-  CHECK(g_allocations.load() == 0);
-  CHECK(eval.coherenceRefreshes() > before + 1);  // the lists were recollected on the way
+    INFO("triangle lists " << (plan == CoherencePlan::Triangles));
+    ContactOptions o;
+    o.coherencePlan = plan;
+    o.coherent = true;
+    o.coherenceSlack = 2e-5;
+    o.threadCount = 2;
+    ContactEvaluator eval(k.tibia, k.femur, o);
+    std::vector<Isometry3d> walk{k.X_G_femur};
+    for (int i = 1; i <= 12; ++i) walk.push_back(walk.back() * pose(Vec3(0.3, 1, -0.2), 1e-4, Vec3(1e-5, 0, 0)));
+    for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
+    const long before = eval.coherenceRefreshes();
+    g_allocations = 0;
+    g_countAllocations = true;
+    for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
+    g_countAllocations = false;
+    CHECK(g_allocations.load() == 0);
+    CHECK(eval.coherenceRefreshes() > before + 1);  // the lists were recollected on the way
   }
 }
 
