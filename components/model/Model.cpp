@@ -119,10 +119,10 @@ void Model::validate(DiagnosticList& out) const {
   }
 }
 
-void Model::build() {
+void Model::build(const ModelBuildOptions& options) {
   if (built_) return;
   auto built = std::make_unique<Built>();
-  built->context = std::make_unique<ModelBuildContext>(*this, built->system, built->matter, built->forces);
+  built->context = std::make_unique<ModelBuildContext>(*this, built->system, built->matter, built->forces, options);
   ModelBuildContext& ctx = *built->context;
   SimTK::SimbodyMatterSubsystem& matter = built->matter;
 

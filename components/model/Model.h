@@ -59,7 +59,7 @@ class Model : public ModelComponent {
 
   // Builds the Simbody system. Throws InputError naming the element for models that cannot
   // be built (disconnected bodies, closed loops, bad functions).
-  void build();
+  void build(const ModelBuildOptions& options = {});
   bool isBuilt() const { return built_ != nullptr; }
   const SimTK::MultibodySystem& system() const;
   SimTK::MultibodySystem& updSystem();

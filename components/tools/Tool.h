@@ -1,6 +1,7 @@
 #pragma once
 // A tool is a setup-file root (<ForwardTool>, <JointMechanicsTool>, ...) that runs itself.
 // `kneesim run SETUP.xml` reads the setup with the registry, so plugins can add tools.
+#include "model/ModelBuildOptions.h"
 #include "model/ModelComponent.h"
 
 #include <functional>
@@ -16,6 +17,7 @@ struct ToolOptions {
   std::vector<std::string> extraSkipTypes;  // from the command line
   std::string integratorOverride;           // from the command line
   std::string resultsDirectoryOverride;
+  ModelBuildOptions build;                  // from the command line (--broadphase), for every model the tool builds
   bool quiet = false;
   std::function<void(const std::string&)> log;  // progress and messages; stdout if empty
   void say(const std::string& message) const;

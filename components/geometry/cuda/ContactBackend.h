@@ -14,6 +14,7 @@
 //           "GPU broadphase unavailable (<reason>); using the CPU"
 //         A GPU that is present but fails to set up (e.g. out of memory) also falls back, with the same line.
 // Both backends give the same answers (GpuContactEvaluator.h says how closely) through the same interface.
+#include "geometry/ContactBackendKind.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactThreadPool.h"
@@ -28,8 +29,6 @@
 #include <vector>
 
 namespace kneesim::geometry {
-
-enum class ContactBackend : std::uint8_t { Cpu, Gpu, Auto };
 
 // "cpu", "gpu" or "auto" (any case). Throws std::invalid_argument naming the text and the accepted values.
 ContactBackend parseContactBackend(const std::string& text);
