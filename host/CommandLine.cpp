@@ -56,8 +56,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     else if (cl.command.empty()) cl.command = a;
     else cl.arguments.push_back(a);
   }
-  if (cl.command.empty()) cl.command = "help";
-  return cl;
+  return cl;  // command "" when none was given: main prints the usage and exits 2
 }
 
 }  // namespace kneesim::host

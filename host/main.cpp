@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
   try {
     const host::CommandLine cl = host::parseCommandLine(argc, argv);
     if (cl.command == "help") { std::cout << host::usage(); return 0; }
+    if (cl.command.empty()) { std::cerr << host::usage(); return 2; }  // a usage error, as a wrong command is
     if (cl.command == "version") { std::cout << "kneesim " << KNEESIM_VERSION << "\n"; return 0; }
     // Read by every ElasticFoundationContact when the model is built.
     if (!cl.broadphase.empty()) setenv("KNEESIM_BROADPHASE", cl.broadphase.c_str(), 1);

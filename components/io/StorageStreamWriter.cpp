@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "io/detail/FileOutput.h"
 #include "io/detail/StorageFormat.h"
 
@@ -34,6 +36,9 @@ StorageStreamWriter::StorageStreamWriter(const std::string& path, std::vector<st
   errno = 0;
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) detail::throwFromErrno(path, "create the file");
+  // Unbuffered: pending_ is our buffer, and a failed write must not leave bytes in a stdio buffer that a
+  // later flush would append after the cut.
+  std::setvbuf(file_, nullptr, _IONBF, 0);
   rowCountOffset_ = static_cast<long>(header.rowCountOffset);
   pending_ = header.text;
   try {
@@ -91,9 +96,24 @@ void StorageStreamWriter::writePending() {
   if (!pending_.empty()) {
     if (std::fwrite(pending_.data(), 1, pending_.size(), file_) != pending_.size() ||
         std::fflush(file_) != 0) {
-      detail::throwFromErrno(path_, "write to the file");
+      const int error = errno;
+      // Whole rows or nothing: cut the partly written rows off and forget them.
+      pending_.clear();
+      rowCount_ = committedRows_;
+      std::clearerr(file_);
+      if (::ftruncate(::fileno(file_), committedBytes_) == 0 && std::fseek(file_, 0, SEEK_END) == 0 &&
+          rowCountInFile_ != rowCount_) {
+        try {
+          rewriteRowCount(rowCount_);  // overwrites digits in place: needs no new space
+        } catch (...) {
+        }
+      }
+      errno = error;
+      detail::throwFromErrno(path_, "write to the file (it keeps the " + std::to_string(committedRows_) + " whole rows written before)");
     }
     pending_.clear();
+    committedBytes_ = std::ftell(file_);
+    committedRows_ = rowCount_;
   }
   // The rows are with the OS before nRows counts them, so nRows never exceeds the rows present.
   if (rowCountInFile_ != rowCount_) rewriteRowCount(rowCount_);

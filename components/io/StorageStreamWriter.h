@@ -47,7 +47,8 @@ class StorageStreamWriter {
   StorageStreamWriter& operator=(const StorageStreamWriter&) = delete;
 
   // Adds one row. values.size() must be labels.size() - 1 (time is separate), else
-  // std::invalid_argument. Throws std::logic_error after close(), FileAccessError if writing fails.
+  // std::invalid_argument. Throws std::logic_error after close(), FileAccessError if writing fails;
+  // then the rows not yet written are dropped and the file is cut back to its last whole row.
   void appendRow(double time, const std::vector<double>& values);
 
   // Hands all pending rows to the operating system and updates nRows in the header.
@@ -73,6 +74,10 @@ class StorageStreamWriter {
   long rowCountOffset_ = 0;  // byte offset of the nRows digits in the file
   std::size_t rowCount_ = 0;
   std::size_t rowCountInFile_ = 0;  // what nRows in the file says now
+  // The file's length and rows after the last write that went through whole: a failed write (disk full,
+  // file-size limit) is cut back to here, so the file always ends after a whole row.
+  long committedBytes_ = 0;
+  std::size_t committedRows_ = 0;
   std::string pending_;
 };
 

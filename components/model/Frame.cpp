@@ -1,5 +1,6 @@
 #include "model/Frame.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kneesim {
@@ -20,7 +21,8 @@ SimTK::MassProperties Body::massProperties() const {
 
 void Body::validate(DiagnosticList& out) const {
   const SourceLocation& at = mass.location().known() ? mass.location() : location();
-  if (mass() < 0) out.error(at, describe() + ": mass " + std::to_string(mass()) + " kg is negative", "give a mass >= 0 kg");
+  if (!std::isfinite(mass())) out.error(at, describe() + ": mass " + mass.text() + " is not a finite number", "give a mass >= 0 kg");
+  else if (mass() < 0) out.error(at, describe() + ": mass " + mass.text() + " kg is negative", "give a mass >= 0 kg");
   if (inertia().size() != 6) {
     out.error(inertia.location().known() ? inertia.location() : location(),
               describe() + ": inertia needs 6 numbers (Ixx Iyy Izz Ixy Ixz Iyz), got " + std::to_string(inertia().size()),
@@ -28,6 +30,17 @@ void Body::validate(DiagnosticList& out) const {
     return;
   }
   const auto& I = inertia();
+  for (double v : I)
+    if (!std::isfinite(v)) {
+      out.error(inertia.location().known() ? inertia.location() : location(), describe() + ": inertia " + inertia.text() + " has a non-finite value",
+                "give 6 finite numbers [kg m^2]");
+      return;
+    }
+  // A massless point has no rotational inertia either: Simbody rejects the pair (with an "internal bug" message).
+  if (mass() == 0 && std::any_of(I.begin(), I.end(), [](double v) { return v != 0; }))
+    out.error(inertia.location().known() ? inertia.location() : at,
+              describe() + ": mass is 0 kg but the inertia (" + inertia.text() + ") is not zero",
+              "give the body its mass, or set the inertia to 0 0 0 0 0 0");
   const bool triangle = I[0] + I[1] >= I[2] - 1e-12 && I[1] + I[2] >= I[0] - 1e-12 && I[0] + I[2] >= I[1] - 1e-12;
   if (I[0] < 0 || I[1] < 0 || I[2] < 0 || !triangle)
     out.error(inertia.location().known() ? inertia.location() : location(),

@@ -7,8 +7,10 @@
 #include "model/Model.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/ForceOutputs.h"
+#include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
+#include "tools/ResultsDirectory.h"
 
 #include <chrono>
 #include <cmath>
@@ -21,6 +23,16 @@ namespace kneesim {
 
 namespace fs = std::filesystem;
 
+namespace {
+// More rows than any study writes (1e8 rows of a 50-coordinate model are ~80 GB of text); above it the
+// count is a typo (final_time 1e300) and would overflow the step counting.
+constexpr double kMaxReportedRows = 1e8;
+// An explicit integrator still below this mean step after this much wall time is fighting stiffness
+// (contact and ligaments give steps of 1e-7..1e-6 s with RK-Merson, against 1e-4..1e-3 s with CVODE).
+constexpr int kStiffHintAfterSeconds = 3;
+constexpr double kStiffHintMeanStep = 1e-5;
+}  // namespace
+
 void ForwardTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
   (void)runForward(*this, registry, plugins, options);
 }
@@ -31,8 +43,17 @@ void ForwardTool::validate(DiagnosticList& out) const {
               "set final_time > initial_time");
   if (accuracy() <= 0 || accuracy() >= 1)
     out.error(accuracy.location(), describe() + ": integrator_error_tolerance must be in (0, 1)", "1e-5 is a good start");
-  if (reportingInterval() <= 0)
+  if (!std::isfinite(initialTime()) || !std::isfinite(finalTime()))
+    out.error(finalTime.location().known() ? finalTime.location() : location(), describe() + ": initial_time and final_time must be finite",
+              "give times in seconds, e.g. 0 and 1");
+  if (!(reportingInterval() > 0) || !std::isfinite(reportingInterval()))
     out.error(reportingInterval.location(), describe() + ": reporting_interval must be > 0 s", "e.g. 0.01");
+  else if (std::isfinite(initialTime()) && std::isfinite(finalTime()) &&
+           (finalTime() - initialTime()) / reportingInterval() > kMaxReportedRows)
+    out.error(finalTime.location().known() ? finalTime.location() : location(),
+              describe() + ": " + initialTime.text() + " to " + finalTime.text() + " s every " + reportingInterval.text() +
+                  " s would write more than " + std::to_string(static_cast<long long>(kMaxReportedRows)) + " rows",
+              "shorten the time range or lengthen reporting_interval");
   if (minStepSize() <= 0 || maxStepSize() < minStepSize())
     out.error(minStepSize.location().known() ? minStepSize.location() : location(),
               describe() + ": need 0 < minimum_integrator_step_size <= maximum_integrator_step_size", "e.g. 1e-8 and 1");
@@ -58,11 +79,14 @@ std::vector<std::string> stateLabels(const Model& model) {
 void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::string& file, double t0) {
   const io::StorageTable table = io::readStorage(file);
   const auto time = table.time();
+  if (time.empty()) throw InputError(file + ": the states file has no data rows; give at least the row at initial_time");
   std::size_t row = 0;
   while (row + 1 < time.size() && time[row + 1] <= t0) ++row;
+  int matched = 0;
   for (Coordinate* c : model.coordinates()) {
     for (const std::string& label : {c->path() + "/value", c->name()}) {
       if (int col = table.columnIndex(label); col >= 0) {
+        ++matched;
         double v = table.rows[row][col];
         if (table.inDegrees && c->motionType() != Coordinate::MotionType::Translational) v *= SimTK::Pi / 180;
         model.setCoordinateValue(s, *c, v);
@@ -75,6 +99,10 @@ void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::str
         break;
       }
   }
+  if (matched == 0 && !model.coordinates().empty())
+    throw InputError(file + ": no column of the states file names a coordinate of the model (e.g. " +
+                     model.coordinates().front()->path() + "/value or " + model.coordinates().front()->name() +
+                     "); the file may belong to another model");
 }
 
 }  // namespace
@@ -119,6 +147,13 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
     if (!controlSource->actuatorsWithoutControls().empty())
       say("note: " + std::to_string(controlSource->actuatorsWithoutControls().size()) + " actuator(s) have no column in " +
           controls + " and get zero control (first: " + controlSource->actuatorsWithoutControls().front() + ")");
+    for (const auto& w : controlSource->warnings()) say("warning: " + w);
+    if (!controlSource->unusedColumns().empty()) {
+      std::string names;
+      for (const auto& c : controlSource->unusedColumns()) names += (names.empty() ? "" : ", ") + c;
+      say("warning: " + controls + ": " + std::to_string(controlSource->unusedColumns().size()) +
+          " column(s) name no actuator and are not used: " + names);
+    }
     model.setControlSource(controlSource);
   }
   model.build();
@@ -133,12 +168,13 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
   settings.minStep = tool.minStepSize();
   settings.maxStep = tool.maxStepSize();
   settings.maxSteps = tool.maxSteps();
-  auto integrator = simulation::makeIntegrator(simulation::parseIntegratorKind(integratorName), model.system(), settings);
+  const simulation::IntegratorKind integratorKind = simulation::parseIntegratorKind(integratorName);
+  auto integrator = simulation::makeIntegrator(integratorKind, model.system(), settings);
 
   // 4. Outputs, written row by row.
   const std::string outDir = options.resultsDirectoryOverride.empty() ? tool.resolve(tool.resultsDirectory())
                                                                       : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
+  createResultsDirectory(outDir);
   const std::string base = (fs::path(outDir) / (tool.name().empty() ? "forward" : tool.name())).string();
   ForwardRunResult result{base + "_states.sto", base + "_forces.sto", base + "_log.txt"};
   io::StreamWriterOptions writerOptions;
@@ -151,6 +187,7 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
   writerOptions.name = "forces";
   io::StorageStreamWriter forces(result.forcesFile, forceLabels, writerOptions);
   std::ofstream log(result.logFile);
+  log << std::unitbuf;  // every line reaches the file at once: a killed run keeps its log
   log << "KneeSim forward simulation\nsetup: " << setupFile << "\nmodel: " << model.location().file << "\nintegrator: "
       << integrator->name() << ", accuracy " << settings.accuracy << "\n";
 
@@ -173,6 +210,7 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
   const double t0 = tool.initialTime(), tf = tool.finalTime(), dt = tool.reportingInterval();
   const long intervals = std::max<long>(1, static_cast<long>(std::ceil((tf - t0) / dt - 1e-9)));
   auto lastProgress = std::chrono::steady_clock::now();
+  bool stiffnessHinted = false;
   {
     std::ostringstream line;  // default stream precision: "0.3", not the property's round-trip "0.29999999999999999"
     line << "simulating " << model.name() << " from t = " << t0 << " to " << tf << " s with " << integrator->name();
@@ -186,6 +224,16 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
       integrator->stepTo(t);
       record(integrator->getState());
       const auto now = std::chrono::steady_clock::now();
+      if (!stiffnessHinted && integratorKind == simulation::IntegratorKind::RungeKuttaMerson &&
+          now - wallStart > std::chrono::seconds(kStiffHintAfterSeconds) && integrator->stepsTaken() > 0 &&
+          (t - t0) / integrator->stepsTaken() < kStiffHintMeanStep) {
+        stiffnessHinted = true;
+        std::ostringstream hint;
+        hint << "note: RungeKuttaMerson is taking tiny steps (mean " << (t - t0) / integrator->stepsTaken()
+             << " s): the model is stiff; CVODE or CPodes (<integrator>CVODE</integrator> or --integrator CVODE) is usually far faster";
+        say(hint.str());
+        log << hint.str() << "\n";
+      }
       if (now - lastProgress > std::chrono::seconds(1)) {
         lastProgress = now;
         std::ostringstream p;
@@ -199,10 +247,14 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
   } catch (const simulation::IntegrationFailure& failure) {
     states.close();
     forces.close();
-    result.reachedTime = integrator->getState().getTime();
-    log << "FAILED: " << failure.what() << "\nrows written: " << result.reportedRows << "\n";
-    throw InputError(std::string(failure.what()) + "\nresults up to t = " + std::to_string(result.reachedTime) + " s are in " +
-                     result.statesFile + " and " + result.forcesFile);
+    // The failure's time is the last one reached; the integrator has no state when initialize() failed.
+    result.reachedTime = failure.time;
+    std::string message = failure.what();
+    if (result.reportedRows == 0)
+      if (const std::string masses = describeMassProblems(model); !masses.empty()) message += "\nlikely cause:\n" + masses;
+    log << "FAILED: " << message << "\nrows written: " << result.reportedRows << "\n";
+    throw InputError(message + "\nresults up to t = " + std::to_string(result.reachedTime) + " s (" + std::to_string(result.reportedRows) +
+                     " rows) are in " + result.statesFile + " and " + result.forcesFile + "; the log is " + result.logFile);
   }
   states.close();
   forces.close();

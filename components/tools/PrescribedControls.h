@@ -15,11 +15,15 @@ class PrescribedControls : public ControlSource {
   PrescribedControls(const std::string& controlsFile, const std::vector<Actuator*>& actuators);
   double control(int actuatorIndex, const SimTK::State& state) const override;
   const std::vector<std::string>& actuatorsWithoutControls() const { return missing_; }
+  // Columns of the file that name no actuator (a typo, or controls for another model).
+  const std::vector<std::string>& unusedColumns() const { return unused_; }
+  // What the storage reader accepted but found suspicious ("FILE:LINE: ...").
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   std::vector<double> time_;
   std::vector<std::vector<double>> columns_;  // per actuator; empty = no data
-  std::vector<std::string> missing_;
+  std::vector<std::string> missing_, unused_, warnings_;
 };
 
 }  // namespace kneesim

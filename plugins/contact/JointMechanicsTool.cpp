@@ -7,6 +7,7 @@
 #include "io/StorageStreamWriter.h"
 #include "tools/ForceOutputs.h"
 #include "tools/ModelLoading.h"
+#include "tools/ResultsDirectory.h"
 
 #include <chrono>
 #include <cmath>
@@ -102,7 +103,7 @@ void JointMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, con
 
   // Outputs: every enabled force's outputs per frame, and a VTP series per contact.
   const std::string outDir = options.resultsDirectoryOverride.empty() ? resolve(resultsDirectory()) : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
+  createResultsDirectory(outDir);
   const std::string base = (fs::path(outDir) / (name().empty() ? "joint_mechanics" : name())).string();
   const ForceOutputs forceOutputs(model);
   std::vector<std::string> labels{"time"};

@@ -7,6 +7,7 @@
 #include "model/Model.h"
 #include "tools/ForceOutputs.h"
 #include "tools/ModelLoading.h"
+#include "tools/ResultsDirectory.h"
 
 #include <algorithm>
 #include <chrono>
@@ -64,13 +65,23 @@ const SimTK::MobilizedBody* findBody(const Model& model, const std::string& name
   throw InputError("PassiveMechanicsTool: the model has no body '" + name + "'");
 }
 
+// Far more frames than a flexion sweep needs (0-180 deg at 0.001 deg); above it the step is a typo, and the
+// frame count would overflow.
+constexpr int kMaxFlexionFrames = 200000;
+
 bool isRotational(const Coordinate& c) { return c.motionType() != Coordinate::MotionType::Translational; }
 
 }  // namespace
 
 void PassiveMechanicsTool::validate(DiagnosticList& out) const {
-  if (!(flexionStep() > 0)) out.error(flexionStep.location(), describe() + ": flexion_step must be > 0", "e.g. 5");
-  if (flexionEnd() < flexionStart()) out.error(flexionEnd.location(), describe() + ": flexion_end must be >= flexion_start");
+  if (!(flexionStep() > 0) || !std::isfinite(flexionStep())) out.error(flexionStep.location(), describe() + ": flexion_step must be > 0", "e.g. 5");
+  if (!std::isfinite(flexionStart()) || !std::isfinite(flexionEnd()))
+    out.error(flexionEnd.location().known() ? flexionEnd.location() : location(), describe() + ": flexion_start and flexion_end must be finite [deg]");
+  else if (flexionEnd() < flexionStart()) out.error(flexionEnd.location(), describe() + ": flexion_end must be >= flexion_start");
+  else if (flexionStep() > 0 && (flexionEnd() - flexionStart()) / flexionStep() > kMaxFlexionFrames)
+    out.error(flexionStep.location(), describe() + ": flexion_step " + flexionStep.text() + " deg from " + flexionStart.text() + " to " + flexionEnd.text() +
+                                          " deg would make more than " + std::to_string(kMaxFlexionFrames) + " quasi-static frames",
+              "use a step of 0.1 deg or more");
   if (laxityLoadSteps() < 1) out.error(laxityLoadSteps.location(), describe() + ": laxity_load_steps must be >= 1");
   if (!(forceTolerance() > 0)) out.error(forceTolerance.location(), describe() + ": force_tolerance must be > 0");
   if (!(momentTolerance() > 0)) out.error(momentTolerance.location(), describe() + ": moment_tolerance must be > 0");
@@ -143,7 +154,7 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
   };
 
   const std::string outDir = options.resultsDirectoryOverride.empty() ? resolve(resultsDirectory()) : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
+  createResultsDirectory(outDir);
   const std::string stem = name().empty() ? "passive_flexion" : name();
   const std::string base = (fs::path(outDir) / stem).string();
 
@@ -200,8 +211,11 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
     for (std::size_t i = 0; i < free.size(); ++i) kin.push_back(isRotational(*free[i]) ? rec.freeValues[i] / kDeg : rec.freeValues[i]);
     kinWriter.appendRow(angle, kin);
     outWriter.appendRow(angle, rec.outputs);
+    // A frame costs a quasi-static solve: hand each one to the OS, so a killed run keeps every frame it finished.
+    kinWriter.flush();
+    outWriter.flush();
     conv << angle << "," << (r.converged ? "yes" : "NO") << "," << r.iterations << "," << r.residualEvaluations << "," << r.maxForceResidual << ","
-         << r.maxMomentResidual << ",\"" << r.message << "\"\n";
+         << r.maxMomentResidual << ",\"" << r.message << "\"" << std::endl;
     if (!r.converged)
       options.say("  WARNING: flexion " + shortNumber(angle) + " deg did not converge (" + r.message + "; max residual " +
                   shortNumber(r.maxForceResidual) + " N, " + shortNumber(r.maxMomentResidual) + " N m)");

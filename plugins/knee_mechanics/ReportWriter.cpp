@@ -1,6 +1,7 @@
 #include "ReportWriter.h"
 
 #include "SvgPlot.h"
+#include "io/WholeFile.h"
 
 #include <cmath>
 #include <filesystem>
@@ -370,8 +371,7 @@ std::string writeReport(const ReportData& d, const std::string& directory, const
     << "_outputs.sto</code>: every force's outputs (ligament length/strain/force; contact force, area, pressures, medial/lateral)</li><li><code>" << stem
     << "_convergence.csv</code></li><li><code>" << stem << "_laxity.csv</code></li></ul>\n</body></html>\n";
   const std::string path = (fs::path(directory) / (stem + "_report.html")).string();
-  std::ofstream f(path);
-  f << h.str();
+  io::writeWholeFile(path, h.str());
   return fs::absolute(path).string();
 }
 

@@ -1,4 +1,5 @@
 #include "SvgPlot.h"
+#include "io/WholeFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,9 +97,7 @@ void writeSvg(const Plot& plot, const std::string& path, int width, int height) 
       << "\">" << esc(s.name) << "</text>\n";
   }
   o << "</svg>\n";
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << o.str();
+  io::writeWholeFile(path, o.str());
 }
 
 }  // namespace kneesim::knee

@@ -10,9 +10,27 @@
 
 namespace kneesim::osim {
 
+namespace {
+
+// Below this sine of the angle between two moving axes (0.06 degrees), or this volume of three unit axes,
+// the mobilizer's axis matrix is numerically singular: Simbody would abort building it.
+constexpr double kParallelAxesSine = 1e-3;
+constexpr double kCoplanarAxesVolume = 1e-6;
+
+SimTK::Vec3 unitAxis(const TransformAxis& ax) {
+  const Vec3d& a = ax.axis();
+  return SimTK::Vec3(a[0], a[1], a[2]).normalize();
+}
+
+}  // namespace
+
 void TransformAxis::validate(DiagnosticList& out) const {
   const Vec3d& a = axis();
-  if (std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) < 1e-12)
+  const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  if (!std::isfinite(norm))
+    out.error(axis.location().known() ? axis.location() : location(), describe() + " has a non-finite axis (" + axis.text() + ")",
+              "give three finite numbers");
+  else if (norm < 1e-12)
     out.error(axis.location().known() ? axis.location() : location(), describe() + " has a zero axis", "give a nonzero direction");
   if (!function && coordinateNames().size() > 1)
     out.error(location(), describe() + " takes several coordinates but has no function", "add a function of those coordinates");
@@ -20,6 +38,40 @@ void TransformAxis::validate(DiagnosticList& out) const {
 
 std::array<const TransformAxis*, 6> SpatialTransform::axes() const {
   return {rotation1.get(), rotation2.get(), rotation3.get(), translation1.get(), translation2.get(), translation3.get()};
+}
+
+void SpatialTransform::validate(DiagnosticList& out) const {
+  const auto all = axes();
+  for (int group = 0; group < 2; ++group) {
+    // The axes of this group (rotations, then translations) that carry a coordinate and have a usable direction;
+    // zero and non-finite axes are reported by TransformAxis::validate.
+    std::vector<const TransformAxis*> moving;
+    for (int i = 3 * group; i < 3 * group + 3; ++i) {
+      const TransformAxis* ax = all[i];
+      if (!ax || ax->coordinateNames().empty()) continue;
+      const Vec3d& a = ax->axis();
+      const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      if (std::isfinite(norm) && norm >= 1e-12) moving.push_back(ax);
+    }
+    const char* kind = group == 0 ? "rotation" : "translation";
+    const std::string joint = parent() ? parent()->describe() : describe();
+    bool parallel = false;
+    for (std::size_t i = 0; i < moving.size(); ++i)
+      for (std::size_t j = i + 1; j < moving.size(); ++j)
+        if (SimTK::cross(unitAxis(*moving[i]), unitAxis(*moving[j])).norm() < kParallelAxesSine) {
+          parallel = true;
+          const TransformAxis& second = *moving[j];
+          out.error(second.axis.location().known() ? second.axis.location() : second.location(),
+                    joint + ": " + kind + " axes " + moving[i]->name() + " (" + moving[i]->axis.text() + ") and " + second.name() +
+                        " (" + second.axis.text() + ") are parallel, so their coordinates move the joint the same way",
+                    "give each moving " + std::string(kind) + " axis its own direction (e.g. 1 0 0, 0 1 0, 0 0 1)");
+        }
+    if (!parallel && moving.size() == 3 &&
+        std::abs(~unitAxis(*moving[0]) * SimTK::cross(unitAxis(*moving[1]), unitAxis(*moving[2]))) < kCoplanarAxesVolume)
+      out.error(moving[2]->axis.location().known() ? moving[2]->axis.location() : moving[2]->location(),
+                joint + ": the three " + kind + " axes lie in one plane, so they cannot span three directions",
+                "give three independent axes (e.g. 1 0 0, 0 1 0, 0 0 1)");
+  }
 }
 
 int CustomJoint::coordinateIndex(const std::string& name) const {

@@ -28,6 +28,9 @@ class SpatialTransform : public ModelComponent {
   ObjectProperty<TransformAxis> translation3{this, "translation3", "Third translation", true};
   // The six axes in mobilizer order; nullptr where one is missing.
   std::array<const TransformAxis*, 6> axes() const;
+  // The moving rotation axes, and the moving translation axes, must be independent directions:
+  // Simbody's function-based mobilizer cannot be built on parallel ones.
+  void validate(DiagnosticList& out) const override;
 };
 
 class CustomJoint : public Joint {

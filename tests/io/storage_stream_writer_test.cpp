@@ -5,8 +5,11 @@
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 #define KNEESIM_IO_TEST_CAN_FORK 1
 #endif
 
@@ -93,6 +96,42 @@ TEST_CASE("StreamWriterFileSurvivesAProcessDyingMidRun") {
   CHECK(table.rowCount() < appended);   // the rows still in memory died with the process
   CHECK(table.warnings.empty());        // nRows was kept in step with the rows on disk
   checkRowsAsAppended(table);
+}
+#endif
+
+#ifdef KNEESIM_IO_TEST_CAN_FORK
+TEST_CASE("StreamWriterOnAFullDiskKeepsWholeRowsOnly") {
+  // A real short write: the child's file-size limit (RLIMIT_FSIZE) makes write(2) stop mid-row with EFBIG,
+  // as a full disk stops it with ENOSPC. The file must end after a whole row that the reader accepts.
+  ScratchFolder folder("stream_full");
+  const std::string path = folder.path("full.sto");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of killing the process
+    const rlimit limit{5000, 5000};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 3;  // the limit was never hit
+    try {
+      StorageStreamWriter writer(path, kLabels, StreamWriterOptions{"", false, 8, {}, {}, 700});
+      for (std::size_t i = 0; i < 10000; ++i) writer.appendRow(timeAt(i), valuesAt(i));
+      writer.close();
+    } catch (const kneesim::io::FileAccessError& e) {
+      code = std::string(e.what()).find("whole rows") != std::string::npos ? 0 : 4;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const StorageTable table = readStorage(path);
+  CHECK(table.rowCount() > 10);
+  CHECK(table.warnings.empty());  // nRows agrees with the rows present
+  checkRowsAsAppended(table);
+  const std::string text = readText(path);
+  REQUIRE_FALSE(text.empty());
+  CHECK(text.back() == '\n');
 }
 #endif
 

@@ -104,7 +104,8 @@ TEST_CASE("TotalDrawerLaxityUsesTheLoadOfItsSource") {
   // ACL absent: Markolf 1984 at +-200 N (11.0 mm at full extension); 0.03 mm/N each way = 12 mm passes, 0.06 mm/N = 24 mm fails.
   ReportData d = flexionData([](double a) { return 0.2 * a; }, false);
   d.laxity.push_back(drawer(0, 0.03, 0.03));
-  const ValidationCheck* c = find(validate(d), "Total anterior-posterior laxity at 0 deg (+-200 N)");
+  const auto firstChecks = validate(d);  // kept: c points into it
+  const ValidationCheck* c = find(firstChecks, "Total anterior-posterior laxity at 0 deg (+-200 N)");
   REQUIRE(c);
   CHECK(c->pass);
   d.laxity.back() = drawer(0, 0.06, 0.06);

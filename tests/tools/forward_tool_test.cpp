@@ -160,3 +160,107 @@ TEST_CASE("Gait2354ForwardSetupWithGroundReactionsRuns") {
   CHECK(fy > 300);
   CHECK(fy < 1500);
 }
+
+TEST_CASE("AMassMatrixThatCannotStartNamesTheMasslessBodyWithEveryIntegrator") {
+  const std::string dir = test::tempDirectory("massless");
+  test::writeFile(dir + "/massless.osim", test::pendulumModelXml(0.0, 1.0, 0.3));
+  for (const char* integrator : {"RungeKuttaMerson", "CPodes", "CVODE"}) {
+    test::writeFile(dir + "/setup.xml", std::string(R"(<OpenSimDocument Version="40000"><ForwardTool name="massless">
+<model_file>massless.osim</model_file><results_directory>out</results_directory>
+<final_time>0.1</final_time><integrator>)") + integrator + R"(</integrator>
+</ForwardTool></OpenSimDocument>)");
+    ForwardRunOptions options;
+    options.quiet = true;
+    INFO(integrator);
+    try {
+      runForwardTool(dir + "/setup.xml", test::registry(), test::pluginLoader(), options);
+      FAIL("expected the integrator to fail to start");
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      CHECK_THAT(what, Contains("Body 'bob'") && Contains("mass 0 kg") && Contains("massless.osim:"));
+      CHECK_THAT(what, !Contains("before initialize"));
+    }
+    // The log says why, line by line.
+    CHECK_THAT(test::readFileText(dir + "/out/massless_log.txt"), Contains("FAILED:") && Contains("Body 'bob'"));
+  }
+}
+
+TEST_CASE("AFinalTimeOfTenToThe300IsRejectedBeforeAnyStepWithTheRowCount") {
+  const std::string dir = test::tempDirectory("hugetime");
+  test::writeFile(dir + "/pendulum.osim", test::pendulumModelXml(1.0, 1.0, 0.3));
+  test::writeFile(dir + "/setup.xml", R"(<OpenSimDocument Version="40000"><ForwardTool name="huge">
+<model_file>pendulum.osim</model_file><results_directory>out</results_directory>
+<final_time>1e300</final_time>
+</ForwardTool></OpenSimDocument>)");
+  ForwardRunOptions options;
+  options.quiet = true;
+  CHECK_THROWS_WITH(runForwardTool(dir + "/setup.xml", test::registry(), test::pluginLoader(), options),
+                    Contains("setup.xml:3") && Contains("more than 100000000 rows") && Contains("reporting_interval"));
+}
+
+namespace {
+
+// A pendulum with one coordinate actuator "drive", run from `setupExtras` for 0.05 s.
+std::string runActuatedPendulum(const std::string& dir, const std::string& setupExtras, std::vector<std::string>* said = nullptr) {
+  test::writeFile(dir + "/pendulum.osim",
+                  test::pendulumModelXml(1.0, 1.0, 0.3, "<CoordinateActuator name=\"drive\"><coordinate>theta</coordinate></CoordinateActuator>"));
+  test::writeFile(dir + "/setup.xml", R"(<OpenSimDocument Version="40000"><ForwardTool name="p">
+<model_file>pendulum.osim</model_file><results_directory>out</results_directory>
+<final_time>0.05</final_time>)" + setupExtras + R"(
+</ForwardTool></OpenSimDocument>)");
+  ForwardRunOptions options;
+  options.log = [said](const std::string& line) { if (said) said->push_back(line); };
+  runForwardTool(dir + "/setup.xml", test::registry(), test::pluginLoader(), options);
+  return "";
+}
+
+std::string sto(const std::string& labels, const std::string& rows) {
+  return "controls\nversion=1\ninDegrees=no\nendheader\n" + labels + "\n" + rows;
+}
+
+}  // namespace
+
+TEST_CASE("ControlsWhoseTimeGoesBackwardsAreAnErrorNamingTheRow") {
+  const std::string dir = test::tempDirectory("controls_back");
+  test::writeFile(dir + "/c.sto", sto("time\tdrive", "0\t0.1\n0.02\t0.2\n0.01\t0.3\n"));
+  CHECK_THROWS_WITH(runActuatedPendulum(dir, "<controls_file>c.sto</controls_file>"),
+                    Contains("c.sto") && Contains("data row 3") && Contains("increasing time"));
+}
+
+TEST_CASE("ControlColumnsThatNameNoActuatorAreListed") {
+  const std::string dir = test::tempDirectory("controls_unused");
+  test::writeFile(dir + "/c.sto", sto("time\tdrive\tdrvie_typo", "0\t0.1\t0\n0.1\t0.2\t0\n"));
+  std::vector<std::string> said;
+  runActuatedPendulum(dir, "<controls_file>c.sto</controls_file>", &said);
+  bool listed = false;
+  for (const auto& line : said) listed = listed || (line.find("not used: drvie_typo") != std::string::npos);
+  CHECK(listed);
+}
+
+TEST_CASE("AControlsFileThatNamesNoActuatorIsAnError") {
+  const std::string dir = test::tempDirectory("controls_none");
+  test::writeFile(dir + "/c.sto", sto("time\tsoleus_r", "0\t0.1\n0.1\t0.2\n"));
+  CHECK_THROWS_WITH(runActuatedPendulum(dir, "<controls_file>c.sto</controls_file>"),
+                    Contains("no column names an actuator") && Contains("soleus_r") && Contains("drive"));
+}
+
+TEST_CASE("AStatesFileWhoseColumnsMatchNoCoordinateIsAnError") {
+  const std::string dir = test::tempDirectory("states_none");
+  test::writeFile(dir + "/s.sto", sto("time\tknee_angle_r", "0\t0.1\n"));
+  CHECK_THROWS_WITH(runActuatedPendulum(dir, "<states_file>s.sto</states_file>"),
+                    Contains("s.sto") && Contains("no column of the states file names a coordinate") && Contains("theta"));
+}
+
+TEST_CASE("AResultsDirectoryThatCannotBeCreatedIsNamedWithTheReasonAndTheFix") {
+  const std::string dir = test::tempDirectory("results_blocked");
+  test::writeFile(dir + "/blocker", "a file where a folder should be");
+  test::writeFile(dir + "/pendulum.osim", test::pendulumModelXml(1.0, 1.0, 0.3));
+  test::writeFile(dir + "/setup.xml", R"(<OpenSimDocument Version="40000"><ForwardTool name="p">
+<model_file>pendulum.osim</model_file><results_directory>blocker/out</results_directory><final_time>0.01</final_time>
+</ForwardTool></OpenSimDocument>)");
+  ForwardRunOptions options;
+  options.quiet = true;
+  CHECK_THROWS_WITH(runForwardTool(dir + "/setup.xml", test::registry(), test::pluginLoader(), options),
+                    Contains("results directory '") && Contains("blocker/out' cannot be created") && Contains("Not a directory") &&
+                        Contains("--results-dir"));
+}

@@ -1,0 +1,279 @@
+// The bad-input catalogue: files and commands a hostile but realistic user gives kneesim. Each row must end in
+// the expected exit status, never a crash, and a message that names the file (and the line where there is one)
+// and says what to do. The rows are grouped by what is wrong; each group is one test.
+#include "BadInputCase.h"
+
+#include "TestSupport.h"
+#include "io/StorageReader.h"
+#include "io/TrcReader.h"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+using namespace kneesim;
+using test::BadInputCase;
+using test::forwardSetup;
+using test::oneBodyModel;
+
+namespace {
+
+const std::string kKneesim = KNEESIM_BINARY;
+
+void checkAll(const std::vector<BadInputCase>& cases) {
+  for (const auto& c : cases) test::checkBadInput(c, kKneesim);
+}
+
+// Model files: line 6 holds the body's properties, line 12 the first extra set (see oneBodyModel).
+std::vector<BadInputCase> modelCases() {
+  const std::string inspect = "inspect model.osim";
+  return {
+      {"an empty model file", {{"model.osim", ""}}, inspect, 1, {"model.osim"}},
+      {"a model file with only an XML declaration", {{"model.osim", "<?xml version=\"1.0\"?>\n"}}, inspect, 1, {"model.osim", "no root element"}},
+      {"a declaration and a comment, no element", {{"model.osim", "<?xml version=\"1.0\"?>\n<!-- nothing -->\n"}}, inspect, 1,
+       {"model.osim", "no root element"}},
+      {"malformed XML (an unclosed tag)", {{"model.osim", "<OpenSimDocument><Model name=\"m\">\n<Ground name=\"ground\">\n</Model>"}}, inspect, 1,
+       {"model.osim:", "malformed XML"}},
+      {"a model path that is a directory", {{"model.osim/keep", ""}}, inspect, 1, {"model.osim", "is a directory"}, {"malformed XML"}},
+      {"a model file that does not exist", {}, "inspect missing.osim", 1, {"missing.osim"}},
+      {"an unknown component type", {{"model.osim", oneBodyModel("<mass>1</mass>", "<ForceSet name=\"forceset\"><objects><Spring2000 name=\"s\"/></objects></ForceSet>")}},
+       inspect, 1, {"model.osim:12", "Spring2000"}},
+      {"an unknown property", {{"model.osim", oneBodyModel("<mass>1</mass><masss>2</masss>")}}, inspect, 1, {"model.osim:6", "masss"}},
+      {"a mass that is a word", {{"model.osim", oneBodyModel("<mass>heavy</mass>")}}, inspect, 1, {"model.osim:6", "heavy"}, {"missing required"}},
+      {"a mass of two numbers", {{"model.osim", oneBodyModel("<mass>1 2</mass>")}}, inspect, 1, {"model.osim:6", "mass"}, {"missing required"}},
+      {"a mass of NaN", {{"model.osim", oneBodyModel("<mass>nan</mass>")}}, inspect, 1, {"model.osim:6", "mass"}, {"missing required"}},
+      {"an infinite mass", {{"model.osim", oneBodyModel("<mass>inf</mass>")}}, inspect, 1, {"model.osim:6", "mass"}, {"missing required"}},
+      {"a negative mass", {{"model.osim", oneBodyModel("<mass>-3</mass>")}}, inspect, 1, {"model.osim:6", "negative"}},
+      {"zero mass with non-zero inertia", {{"model.osim", oneBodyModel("<mass>0</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>")}}, inspect, 1,
+       {"model.osim:6", "Body 'b'", "mass is 0 kg but the inertia"}},
+      {"an inertia of five numbers", {{"model.osim", oneBodyModel("<mass>1</mass><inertia>1 1 1 0 0</inertia>")}}, inspect, 1,
+       {"model.osim:6", "6 numbers"}},
+      {"inertia moments breaking the triangle inequality", {{"model.osim", oneBodyModel("<mass>1</mass><inertia>1 1 5 0 0 0</inertia>")}}, inspect, 1,
+       {"model.osim:6", "triangle inequality"}},
+      {"a property given twice", {{"model.osim", oneBodyModel("<mass>3.6</mass><mass>99</mass>")}}, inspect, 1, {"model.osim:6", "mass", "twice"}},
+      {"a missing required property", {{"model.osim", oneBodyModel("<inertia>0.1 0.1 0.1 0 0 0</inertia>")}}, inspect, 1,
+       {"model.osim:6", "missing required property <mass>"}},
+      {"a socket path that names nothing",
+       {{"model.osim", oneBodyModel("<mass>1</mass>", "<MarkerSet name=\"markerset\"><objects><Marker name=\"m1\"><socket_parent_frame>/bodyset/nobody</socket_parent_frame></Marker></objects></MarkerSet>")}},
+       inspect, 1, {"model.osim:12", "/bodyset/nobody"}},
+      {"gravity of two numbers", {{"model.osim", oneBodyModel("<mass>1</mass>", "<gravity>0 -9.8</gravity>")}}, inspect, 1, {"model.osim:12", "gravity"}},
+      {"a body that no joint moves",
+       {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}}, "run setup.xml", 1, {"loose"}},
+  };
+}
+
+std::string customJoint(const std::string& translation2Axis) {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<OpenSimDocument Version="40000"><Model name="m">
+<Ground name="ground"/>
+<BodySet name="bodyset"><objects><Body name="b"><mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia></Body></objects></BodySet>
+<JointSet name="jointset"><objects>
+<CustomJoint name="knee"><socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>
+<coordinates><Coordinate name="flex"/><Coordinate name="tx"/><Coordinate name="ty"/></coordinates>
+<SpatialTransform>
+<TransformAxis name="rotation1"><coordinates>flex</coordinates><axis>0 0 1</axis></TransformAxis>
+<TransformAxis name="rotation2"><axis>1 0 0</axis></TransformAxis>
+<TransformAxis name="rotation3"><axis>0 1 0</axis></TransformAxis>
+<TransformAxis name="translation1"><coordinates>tx</coordinates><axis>1 0 0</axis></TransformAxis>
+<TransformAxis name="translation2"><coordinates>ty</coordinates><axis>)" + translation2Axis + R"(</axis></TransformAxis>
+<TransformAxis name="translation3"><axis>0 0 1</axis></TransformAxis>
+</SpatialTransform></CustomJoint>
+</objects></JointSet>
+</Model></OpenSimDocument>
+)";
+}
+
+std::vector<BadInputCase> jointCases() {
+  const std::string setup = forwardSetup("model.osim", "");
+  return {
+      {"parallel translation axes (inspect)", {{"model.osim", customJoint("2 0 0")}}, "inspect model.osim", 1,
+       {"model.osim:13", "parallel"}},
+      {"parallel translation axes (run: no abort)", {{"model.osim", customJoint("-1 0 0")}, {"setup.xml", setup}}, "run setup.xml", 1,
+       {"model.osim:13", "parallel"}},
+      {"a zero translation axis", {{"model.osim", customJoint("0 0 0")}}, "inspect model.osim", 1, {"model.osim:13", "zero axis"}},
+      {"a NaN translation axis", {{"model.osim", customJoint("nan 0 0")}}, "inspect model.osim", 1, {"model.osim:13"}},
+      {"a nearly parallel translation axis", {{"model.osim", customJoint("1 0.0001 0")}}, "inspect model.osim", 1, {"model.osim:13", "parallel"}},
+  };
+}
+
+std::vector<BadInputCase> setupCases() {
+  const std::string model = oneBodyModel();
+  auto withSetup = [&](const std::string& setup) { return std::vector<std::pair<std::string, std::string>>{{"model.osim", model}, {"setup.xml", setup}}; };
+  return {
+      {"a setup file with only a declaration", {{"setup.xml", "<?xml version=\"1.0\"?>\n"}}, "run setup.xml", 1, {"setup.xml", "no root element"}},
+      {"a setup file with a comment and no element", {{"setup.xml", "<?xml version=\"1.0\"?>\n<!-- forward -->\n"}}, "run setup.xml", 1,
+       {"setup.xml", "no root element"}},
+      {"a setup file that does not exist", {}, "run nothere.xml", 1, {"nothere.xml"}},
+      {"an unknown tool", {{"setup.xml", "<OpenSimDocument><ForwardToool name=\"x\"/></OpenSimDocument>"}}, "run setup.xml", 1,
+       {"setup.xml:1", "ForwardToool", "ForwardTool"}},
+      {"final_time before initial_time", withSetup(forwardSetup("model.osim", "<initial_time>1</initial_time>", "0.5")), "run setup.xml", 1,
+       {"setup.xml:6", "final_time"}},
+      {"final_time of 1e300", withSetup(forwardSetup("model.osim", "", "1e300")), "run setup.xml", 1, {"setup.xml:6", "rows"}},
+      {"a reporting interval of zero", withSetup(forwardSetup("model.osim", "<reporting_interval>0</reporting_interval>")), "run setup.xml", 1,
+       {"setup.xml:7", "reporting_interval"}},
+      {"an unknown integrator", withSetup(forwardSetup("model.osim", "<integrator>RK4</integrator>")), "run setup.xml", 1,
+       {"setup.xml:7", "RK4", "CVODE"}},
+      {"a tolerance of 2", withSetup(forwardSetup("model.osim", "<integrator_error_tolerance>2</integrator_error_tolerance>")), "run setup.xml", 1,
+       {"setup.xml:7", "integrator_error_tolerance"}},
+      {"a model_file that does not exist", {{"setup.xml", forwardSetup("nomodel.osim", "")}}, "run setup.xml", 1, {"nomodel.osim"}},
+      {"a model_file that is a directory", {{"setup.xml", forwardSetup("models", "")}, {"models/keep", ""}}, "run setup.xml", 1,
+       {"models", "is a directory"}, {"malformed XML"}},
+      {"a setup missing final_time", withSetup(R"(<OpenSimDocument><ForwardTool name="r"><model_file>model.osim</model_file></ForwardTool></OpenSimDocument>)"),
+       "run setup.xml", 1, {"setup.xml:1", "final_time"}},
+      {"an unknown setup property", withSetup(forwardSetup("model.osim", "<final_tme>1</final_tme>")), "run setup.xml", 1, {"setup.xml:7", "final_tme"}},
+      {"a results directory blocked by a file", {{"model.osim", model}, {"setup.xml", forwardSetup("model.osim", "")}, {"out", "a file"}}, "run setup.xml", 1,
+       {"results directory", "cannot be created", "--results-dir"}},
+      {"a missing external loads file", withSetup(forwardSetup("model.osim", "<external_loads_file>grf.xml</external_loads_file>")), "run setup.xml", 1,
+       {"grf.xml"}},
+      {"a missing controls file", withSetup(forwardSetup("model.osim", "<controls_file>c.sto</controls_file>")), "run setup.xml", 1, {"c.sto"}},
+      {"a missing plugin in the setup", withSetup(forwardSetup("model.osim", "<plugins>libnothere.so</plugins>")), "run setup.xml", 1, {"libnothere.so"}},
+      {"a flexion_step so small that the frame count overflows",
+       {{"setup.xml", "<OpenSimDocument><PassiveMechanicsTool name=\"p\">\n<model_file>knee.osim</model_file>\n<flexion_coordinate>knee_flex_r</flexion_coordinate>\n"
+                      "<flexion_step>1e-12</flexion_step>\n</PassiveMechanicsTool></OpenSimDocument>"}},
+       "run setup.xml", 1, {"setup.xml:4", "flexion_step"}},
+      {"a massless body the integrator cannot start", {{"model.osim", oneBodyModel("<mass>0</mass>")}, {"setup.xml", forwardSetup("model.osim", "")}},
+       "run setup.xml", 1, {"Body 'b'", "mass 0 kg"}, {"before initialize"}},
+  };
+}
+
+std::string storage(const std::string& header, const std::string& labels, const std::string& rows) {
+  return "controls\nversion=1\n" + header + "inDegrees=no\nendheader\n" + labels + "\n" + rows;
+}
+
+std::vector<BadInputCase> storageCases() {
+  const std::string actuated = oneBodyModel(
+      "<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+      "<ForceSet name=\"forceset\"><objects><CoordinateActuator name=\"drive\"><coordinate>q</coordinate></CoordinateActuator></objects></ForceSet>");
+  auto controls = [&](const std::string& sto) {
+    return std::vector<std::pair<std::string, std::string>>{
+        {"model.osim", actuated}, {"setup.xml", forwardSetup("model.osim", "<controls_file>c.sto</controls_file>")}, {"c.sto", sto}};
+  };
+  auto states = [&](const std::string& sto) {
+    return std::vector<std::pair<std::string, std::string>>{
+        {"model.osim", actuated}, {"setup.xml", forwardSetup("model.osim", "<states_file>s.sto</states_file>")}, {"s.sto", sto}};
+  };
+  const std::string run = "run setup.xml";
+  return {
+      {"controls whose time goes backwards", controls(storage("", "time\tdrive", "0\t0\n0.2\t1\n0.1\t2\n")), run, 1, {"c.sto", "increasing"}},
+      {"controls with a repeated time", controls(storage("", "time\tdrive", "0\t0\n0.1\t1\n0.1\t2\n")), run, 1, {"c.sto"}},
+      {"controls naming no actuator", controls(storage("", "time\tsoleus_r", "0\t0\n0.1\t1\n")), run, 1, {"c.sto", "no column names an actuator"}},
+      {"controls with a word for a number", controls(storage("", "time\tdrive", "0\t0\n0.1\tlots\n")), run, 1, {"c.sto:7"}},
+      {"controls without endheader", controls("controls\nversion=1\ntime\tdrive\n0\t0\n"), run, 1, {"c.sto"}},
+      {"controls with a repeated column label", controls(storage("", "time\tdrive\tdrive", "0\t0\t1\n0.1\t1\t1\n")), run, 1, {"c.sto:5", "drive"}},
+      {"controls whose first column is not time", controls(storage("", "drive\ttime", "0\t0\n1\t0.1\n")), run, 1, {"c.sto:5", "time"}},
+      {"controls with a row short of values", controls(storage("", "time\tdrive", "0\t0\n0.1\n")), run, 1, {"c.sto:7"}},
+      {"controls with NaN", controls(storage("", "time\tdrive", "0\tnan\n0.1\t1\n")), run, 1, {"c.sto", "NaN"}},
+      {"states with no data rows", states(storage("", "time\tq", "")), run, 1, {"s.sto"}},
+      {"states whose columns name no coordinate", states(storage("", "time\tknee_angle_r", "0\t0.1\n")), run, 1, {"s.sto", "names a coordinate"}},
+      {"storage with nRows disagreeing with the rows", states(storage("nRows=5\n", "time\tq", "0\t0.1\n")), run, 0, {"s.sto", "nRows"}},
+  };
+}
+
+std::string contactModel(const std::string& meshFile) {
+  return oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                      "<ContactGeometrySet name=\"contactgeometryset\"><objects><Smith2018ContactMesh name=\"insert\">"
+                      "<socket_frame>/bodyset/b</socket_frame><mesh_file>" + meshFile + "</mesh_file><thickness>0.003</thickness>"
+                      "</Smith2018ContactMesh></objects></ContactGeometrySet>");
+}
+
+std::string binaryStlHeaderClaiming(std::uint32_t triangles) {
+  std::string s(80, ' ');
+  for (int i = 0; i < 4; ++i) s.push_back(static_cast<char>((triangles >> (8 * i)) & 0xff));
+  s.append(50, '\0');  // one triangle of zeros, then nothing
+  return s;
+}
+
+std::vector<BadInputCase> meshCases() {
+  const std::string inspect = "inspect model.osim";
+  auto with = [&](const std::string& name, const std::string& content) {
+    return std::vector<std::pair<std::string, std::string>>{{"model.osim", contactModel(name)}, {name, content}};
+  };
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0.01 0 0\n0 0.01 0\n";
+  const std::string vtp = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n"
+                          "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 0.01 0 0 0 0.01 0</DataArray></Points>\n"
+                          "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 ";
+  return {
+      {"a missing contact mesh", {{"model.osim", contactModel("insert.stl")}}, inspect, 1, {"insert.stl"}},
+      {"an empty STL file", with("insert.stl", ""), inspect, 1, {"insert.stl"}},
+      {"a binary STL shorter than its triangle count", with("insert.stl", binaryStlHeaderClaiming(1000)), inspect, 1, {"insert.stl", "1000"}},
+      {"an ASCII STL with a word for a coordinate",
+       with("insert.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 abc\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n"), inspect, 1,
+       {"insert.stl:5"}},
+      {"an OBJ face naming a vertex that does not exist", with("insert.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nf 1 2 4\n"), inspect, 1, {"insert.obj:4"}},
+      {"an OBJ face index above 2^32 that would wrap", with("insert.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nf 1 2 4294967299\n"), inspect, 1,
+       {"insert.obj:4"}},
+      {"an OBJ vertex of NaN", with("insert.obj", "v nan 0 0\nv 0.01 0 0\nv 0 0.01 0\nf 1 2 3\n"), inspect, 1, {"insert.obj"}},
+      {"a PLY face index of 2^31", with("insert.ply", ply + "3 0 1 2147483648\n"), inspect, 1, {"insert.ply"}},
+      {"a PLY file cut short", with("insert.ply", ply), inspect, 1, {"insert.ply"}},
+      {"a VTP connectivity value of 1e30", with("insert.vtp", vtp + "1e30</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n"),
+       inspect, 1, {"insert.vtp"}},
+      {"a VTP connectivity value that is negative", with("insert.vtp", vtp + "-7</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n"),
+       inspect, 1, {"insert.vtp"}},
+      {"a mesh format kneesim does not read", with("insert.3ds", "MM"), inspect, 1, {"insert.3ds"}},
+  };
+}
+
+std::vector<BadInputCase> commandLineCases() {
+  return {
+      {"no arguments at all", {}, "", 2, {"usage: kneesim"}},
+      {"an unknown command", {}, "frobnicate", 2, {"unknown command 'frobnicate'"}},
+      {"an unknown option", {}, "inspect x.osim --frobnicate", 2, {"unknown option --frobnicate"}},
+      {"an option missing its value", {}, "run setup.xml --integrator", 2, {"--integrator needs a value"}},
+      {"run without a setup file", {}, "run", 1, {"usage: kneesim run SETUP.xml"}},
+      {"an unknown integrator on the command line", {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}},
+       "run setup.xml --integrator Euler", 1, {"Euler", "CVODE"}},
+      {"an unknown broadphase on the command line", {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}},
+       "run setup.xml --broadphase cuda", 2, {"cuda", "cpu, gpu or auto"}},
+      {"a plugin that does not exist", {}, "list-types --plugin ./libnothere.so", 1, {"libnothere.so"}},
+      {"a tool type that does not exist", {}, "tool NoSuchTool a=1", 1, {"NoSuchTool"}},
+      {"a tool assignment without =", {}, "tool ForwardTool final_time", 1, {"expected key=value"}},
+      {"a tool property that does not exist", {}, "tool ForwardTool final_tim=1", 1, {"final_tim", "final_time"}},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("BadModelFilesAreReportedWithTheirFileAndLineAndNeverCrash") { checkAll(modelCases()); }
+TEST_CASE("JointsSimbodyCannotBuildAreRejectedAtLoadTimeWithTheirLine") { checkAll(jointCases()); }
+TEST_CASE("BadSetupFilesAreReportedWithTheirFileAndLineAndNeverCrash") { checkAll(setupCases()); }
+TEST_CASE("BadStorageFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(storageCases()); }
+TEST_CASE("BadMeshFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(meshCases()); }
+TEST_CASE("BadCommandLinesAreUsageErrorsOrNameWhatIsMissing") { checkAll(commandLineCases()); }
+
+namespace {
+
+struct ReaderCase {
+  std::string name, content, mustSay;
+};
+
+std::string trc(const std::string& rows, const std::string& frames = "2") {
+  return "PathFileType\t4\t(X/Y/Z)\tm.trc\n"
+         "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+         "100\t100\t" + frames + "\t2\tmm\t100\t1\t" + frames + "\n"
+         "Frame#\tTime\tRKNE\t\t\tLKNE\t\t\n"
+         "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n\n" + rows;
+}
+
+}  // namespace
+
+TEST_CASE("BadMarkerFilesAreErrorsNamingTheFileAndLine") {
+  const std::vector<ReaderCase> cases = {
+      {"a first line that is not PathFileType 4", "PathFileType\t3\n", "m.trc:1"},
+      {"a header without NumMarkers", "PathFileType\t4\t(X/Y/Z)\tm.trc\nDataRate\tNumFrames\tUnits\n100\t2\tmm\n", "m.trc:"},
+      {"a word for a coordinate", trc("1\t0\t1\t2\tthree\t4\t5\t6\n2\t0.01\t1\t2\t3\t4\t5\t6\n"), "m.trc:7"},
+      {"a missing time", trc("1\t\t1\t2\t3\t4\t5\t6\n"), "m.trc:7"},
+      {"times out of order", trc("1\t0.02\t1\t2\t3\t4\t5\t6\n2\t0.01\t1\t2\t3\t4\t5\t6\n"), "m.trc:8"},
+      {"more values than markers", trc("1\t0\t1\t2\t3\t4\t5\t6\t7\t8\t9\n"), "m.trc:7"},
+      {"fewer marker names than NumMarkers says",
+       "PathFileType\t4\t(X/Y/Z)\tm.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n100\t100\t1\t3\tmm\nFrame#\tTime\tRKNE\t\t\n\t\tX1\tY1\tZ1\n\n1\t0\t1\t2\t3\n",
+       "m.trc:"},
+  };
+  for (const auto& c : cases) {
+    const std::string dir = test::tempDirectory("bad_trc");
+    test::writeFile(dir + "/m.trc", c.content);
+    INFO("case: " << c.name);
+    CHECK_THROWS_WITH(io::readTrc(dir + "/m.trc"), Catch::Contains(c.mustSay));
+  }
+}
