@@ -76,8 +76,10 @@ std::vector<std::string> stateLabels(const Model& model) {
   return labels;
 }
 
-void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::string& file, double t0) {
+void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::string& file, double t0,
+                             const std::function<void(const std::string&)>& say) {
   const io::StorageTable table = io::readStorage(file);
+  for (const auto& w : table.warnings) say("warning: " + w);
   const auto time = table.time();
   if (time.empty()) throw InputError(file + ": the states file has no data rows; give at least the row at initial_time");
   std::size_t row = 0;
@@ -161,7 +163,7 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
   // 3. Initial state and integrator.
   SimTK::State s0 = model.initialState();
   s0.setTime(tool.initialTime());
-  if (!tool.statesFile().empty()) setInitialStateFromFile(model, s0, tool.resolve(tool.statesFile()), tool.initialTime());
+  if (!tool.statesFile().empty()) setInitialStateFromFile(model, s0, tool.resolve(tool.statesFile()), tool.initialTime(), say);
   const std::string integratorName = options.integratorOverride.empty() ? tool.integrator() : options.integratorOverride;
   simulation::IntegratorSettings settings;
   settings.accuracy = tool.accuracy();

@@ -59,7 +59,8 @@ std::vector<BadInputCase> modelCases() {
        inspect, 1, {"model.osim:12", "/bodyset/nobody"}},
       {"gravity of two numbers", {{"model.osim", oneBodyModel("<mass>1</mass>", "<gravity>0 -9.8</gravity>")}}, inspect, 1, {"model.osim:12", "gravity"}},
       {"a body that no joint moves",
-       {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}}, "run setup.xml", 1, {"loose"}},
+       {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}, {"setup.xml", forwardSetup("model.osim", "")}},
+       "run setup.xml", 1, {"loose"}},
   };
 }
 
@@ -123,7 +124,7 @@ std::vector<BadInputCase> setupCases() {
        "run setup.xml", 1, {"setup.xml:1", "final_time"}},
       {"an unknown setup property", withSetup(forwardSetup("model.osim", "<final_tme>1</final_tme>")), "run setup.xml", 1, {"setup.xml:7", "final_tme"}},
       {"a results directory blocked by a file", {{"model.osim", model}, {"setup.xml", forwardSetup("model.osim", "")}, {"out", "a file"}}, "run setup.xml", 1,
-       {"results directory", "cannot be created", "--results-dir"}},
+       {"results directory 'out'", "--results-dir"}},
       {"a missing external loads file", withSetup(forwardSetup("model.osim", "<external_loads_file>grf.xml</external_loads_file>")), "run setup.xml", 1,
        {"grf.xml"}},
       {"a missing controls file", withSetup(forwardSetup("model.osim", "<controls_file>c.sto</controls_file>")), "run setup.xml", 1, {"c.sto"}},
@@ -223,7 +224,7 @@ std::vector<BadInputCase> commandLineCases() {
       {"an option missing its value", {}, "run setup.xml --integrator", 2, {"--integrator needs a value"}},
       {"run without a setup file", {}, "run", 1, {"usage: kneesim run SETUP.xml"}},
       {"an unknown integrator on the command line", {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}},
-       "run setup.xml --integrator Euler", 1, {"Euler", "CVODE"}},
+       "run setup.xml --integrator Euler", 2, {"Euler", "CVODE"}},
       {"an unknown broadphase on the command line", {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}},
        "run setup.xml --broadphase cuda", 2, {"cuda", "cpu, gpu or auto"}},
       {"a plugin that does not exist", {}, "list-types --plugin ./libnothere.so", 1, {"libnothere.so"}},

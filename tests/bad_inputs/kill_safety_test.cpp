@@ -81,7 +81,8 @@ TEST_CASE("AForwardRunKilledMidwayKeepsWholeRowsAndItsLog") {
 <model_file>pendulum.osim</model_file><results_directory>out</results_directory>
 <final_time>100000</final_time><reporting_interval>0.001</reporting_interval>
 </ForwardTool></OpenSimDocument>)");
-  REQUIRE(runAndKill("setup.xml", dir, dir + "/out/long_states.sto", 2000));
+  // The tool hands both files to the OS together once a second: wait for the smaller one's first rows.
+  REQUIRE(runAndKill("setup.xml", dir, dir + "/out/long_forces.sto", 1));
   checkWholeRows(dir + "/out/long_states.sto", 1);
   checkWholeRows(dir + "/out/long_forces.sto", 1);
   CHECK_THAT(test::readFileText(dir + "/out/long_log.txt"), Contains("KneeSim forward simulation") && Contains("integrator:"));
