@@ -1,0 +1,5 @@
+file(GLOB KNEESIM_MUSCLES_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT KNEESIM_MUSCLES_TEST_SOURCES OR NOT TARGET kneesim_muscle_curves)
+  return()
+endif()
+kneesim_add_test(NAME muscles_tests SOURCES ${KNEESIM_MUSCLES_TEST_SOURCES} LIBS kneesim_muscle_curves)
