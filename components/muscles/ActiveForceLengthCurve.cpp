@@ -61,6 +61,6 @@ std::vector<BezierControlPoints> segments(const ActiveForceLengthCurveParameters
 }  // namespace
 
 ActiveForceLengthCurve::ActiveForceLengthCurve(const ActiveForceLengthCurveParameters& parameters)
-    : parameters_(validated(parameters)), curve_(segments(parameters_)) {}
+    : MillardCurve(QuinticBezierCurve(segments(validated(parameters)))), parameters_(parameters) {}
 
 }  // namespace kneesim::muscles

@@ -10,7 +10,7 @@
 // The steep ascending limb rises from 0 at l0 to y1 = 1 - shallow_ascending_slope (l2 - 0.05 - l1) at l1; the
 // shallow limb rises with slope shallow_ascending_slope to the plateau. Outside [l0, l3] the curve stays at
 // minimum_value (slope 0). Peak: f_L(1) = 1, f_L'(1) = 0. C2 everywhere.
-#include "muscles/QuinticBezierCurve.h"
+#include "muscles/MillardCurve.h"
 
 namespace kneesim::muscles {
 
@@ -23,21 +23,16 @@ struct ActiveForceLengthCurveParameters {
   double minimum_value = 0.1;                    // [1] floor of the curve; > 0 for an equilibrium model (OpenSim docs)
 };
 
-class ActiveForceLengthCurve {
+class ActiveForceLengthCurve : public MillardCurve {
  public:
   // Throws std::invalid_argument naming the property when
   // 0 < min < transition < 1 < max, 0 <= slope < 1/(1 - transition) or 0 <= minimum_value < 1 fails.
   explicit ActiveForceLengthCurve(const ActiveForceLengthCurveParameters& parameters = {});
 
-  double value(double normFiberLength) const { return curve_.value(normFiberLength); }
-  double derivative(double normFiberLength) const { return curve_.derivative(normFiberLength); }
-  double secondDerivative(double normFiberLength) const { return curve_.secondDerivative(normFiberLength); }
-  const QuinticBezierCurve& curve() const { return curve_; }
   const ActiveForceLengthCurveParameters& parameters() const { return parameters_; }
 
  private:
   ActiveForceLengthCurveParameters parameters_;
-  QuinticBezierCurve curve_;
 };
 
 }  // namespace kneesim::muscles

@@ -53,6 +53,7 @@ FiberForceLengthCurve::FiberForceLengthCurve(const FiberForceLengthCurveParamete
 
 FiberForceLengthCurve::FiberForceLengthCurve(const FiberForceLengthCurveParameters& p, double kLow, double kIso,
                                              double curviness)
-    : kLow_(kLow), kIso_(kIso), curviness_(curviness), curve_(segments(p, kLow, kIso, curviness)) {}
+    : MillardCurve(QuinticBezierCurve(segments(p, kLow, kIso, curviness))), kLow_(kLow), kIso_(kIso),
+      curviness_(curviness) {}
 
 }  // namespace kneesim::muscles

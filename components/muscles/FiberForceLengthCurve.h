@@ -9,7 +9,7 @@
 // x_iso. C2 everywhere. integral() is the normalized stored energy (multiply by F_max l_M0 for joules).
 #include <optional>
 
-#include "muscles/QuinticBezierCurve.h"
+#include "muscles/MillardCurve.h"
 
 namespace kneesim::muscles {
 
@@ -23,29 +23,22 @@ struct FiberForceLengthCurveParameters {
   std::optional<double> curviness;                         // [1] in [0, 1], default 0.75 (OpenSim docs)
 };
 
-class FiberForceLengthCurve {
+class FiberForceLengthCurve : public MillardCurve {
  public:
   // Throws std::invalid_argument naming the property when e0 < e1, k_iso > 1/(e1 - e0),
   // 0 < k_low < 1/(e1 - e0), 0 <= curviness <= 1, or "all optional or none" fails.
   explicit FiberForceLengthCurve(const FiberForceLengthCurveParameters& parameters = {});
 
-  double value(double normFiberLength) const { return curve_.value(normFiberLength); }
-  double derivative(double normFiberLength) const { return curve_.derivative(normFiberLength); }
-  double secondDerivative(double normFiberLength) const { return curve_.secondDerivative(normFiberLength); }
-  // int_{-inf}^{l~} f_PE: the normalized elastic energy of the parallel element.
-  double integral(double normFiberLength) const { return curve_.integral(normFiberLength); }
-  // l~ at which f_PE = normForce (> 0); 1 + strain_at_zero_force for 0.
-  double inverse(double normForce) const { return curve_.inverse(normForce); }
+  // value(l~), derivatives; integral(l~) = int f_PE, the normalized elastic energy of the parallel element;
+  // inverse(f) = the l~ at which f_PE = f (1 + strain_at_zero_force for 0): see MillardCurve.
 
   double stiffnessAtLowForceInUse() const { return kLow_; }
   double stiffnessAtOneNormForceInUse() const { return kIso_; }
   double curvinessInUse() const { return curviness_; }
-  const QuinticBezierCurve& curve() const { return curve_; }
 
  private:
   FiberForceLengthCurve(const FiberForceLengthCurveParameters& p, double kLow, double kIso, double curviness);
   double kLow_, kIso_, curviness_;
-  QuinticBezierCurve curve_;
 };
 
 }  // namespace kneesim::muscles

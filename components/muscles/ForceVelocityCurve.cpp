@@ -43,6 +43,7 @@ std::vector<BezierControlPoints> forceVelocitySegments(const ForceVelocityCurveP
 }
 
 ForceVelocityCurve::ForceVelocityCurve(const ForceVelocityCurveParameters& parameters)
-    : parameters_(parameters), curve_(forceVelocitySegments(parameters, "ForceVelocityCurve")) {}
+    : MillardCurve(QuinticBezierCurve(forceVelocitySegments(parameters, "ForceVelocityCurve"))),
+      parameters_(parameters) {}
 
 }  // namespace kneesim::muscles

@@ -11,6 +11,7 @@
 // the curve continues along its end slopes. C2 everywhere.
 #include <vector>
 
+#include "muscles/MillardCurve.h"
 #include "muscles/QuinticBezierCurve.h"
 
 namespace kneesim::muscles {
@@ -33,19 +34,14 @@ struct ForceVelocityCurveParameters {
 std::vector<BezierControlPoints> forceVelocitySegments(const ForceVelocityCurveParameters& parameters,
                                                        const char* caller);
 
-class ForceVelocityCurve {
+class ForceVelocityCurve : public MillardCurve {
  public:
   explicit ForceVelocityCurve(const ForceVelocityCurveParameters& parameters = {});
 
-  double value(double normFiberVelocity) const { return curve_.value(normFiberVelocity); }
-  double derivative(double normFiberVelocity) const { return curve_.derivative(normFiberVelocity); }
-  double secondDerivative(double normFiberVelocity) const { return curve_.secondDerivative(normFiberVelocity); }
-  const QuinticBezierCurve& curve() const { return curve_; }
   const ForceVelocityCurveParameters& parameters() const { return parameters_; }
 
  private:
   ForceVelocityCurveParameters parameters_;
-  QuinticBezierCurve curve_;
 };
 
 }  // namespace kneesim::muscles

@@ -41,6 +41,7 @@ TendonForceLengthCurve::TendonForceLengthCurve(const TendonForceLengthCurveParam
                                  int(p.curviness.has_value())) {}
 
 TendonForceLengthCurve::TendonForceLengthCurve(double e0, double kIso, double fToe, double curviness, int given)
-    : e0_(e0), kIso_(kIso), fToe_(fToe), curviness_(curviness), curve_(segments(e0, kIso, fToe, curviness, given)) {}
+    : MillardCurve(QuinticBezierCurve(segments(e0, kIso, fToe, curviness, given))), e0_(e0), kIso_(kIso), fToe_(fToe),
+      curviness_(curviness) {}
 
 }  // namespace kneesim::muscles

@@ -10,7 +10,7 @@
 // integral() is the normalized strain energy (multiply by F_max l_Ts for joules).
 #include <optional>
 
-#include "muscles/QuinticBezierCurve.h"
+#include "muscles/MillardCurve.h"
 
 namespace kneesim::muscles {
 
@@ -23,30 +23,23 @@ struct TendonForceLengthCurveParameters {
   std::optional<double> curviness;                     // [1] in [0, 1], default 0.5 (OpenSim docs)
 };
 
-class TendonForceLengthCurve {
+class TendonForceLengthCurve : public MillardCurve {
  public:
   // Throws std::invalid_argument naming the property when e0 > 0, k_iso > 1/e0, 0 < f_toe < 1,
   // 0 <= curviness <= 1 or "all optional or none" fails.
   explicit TendonForceLengthCurve(const TendonForceLengthCurveParameters& parameters = {});
 
-  double value(double normTendonLength) const { return curve_.value(normTendonLength); }
-  double derivative(double normTendonLength) const { return curve_.derivative(normTendonLength); }
-  double secondDerivative(double normTendonLength) const { return curve_.secondDerivative(normTendonLength); }
-  // int_{-inf}^{l~_T} f_T: the normalized strain energy of the tendon.
-  double integral(double normTendonLength) const { return curve_.integral(normTendonLength); }
-  // l~_T at which f_T = normForce (>= 0): the tendon length from its force (equilibrium solvers).
-  double inverse(double normForce) const { return curve_.inverse(normForce); }
+  // value(l~_T), derivatives; integral(l~_T) = int f_T, the normalized strain energy of the tendon;
+  // inverse(f) = the l~_T at which f_T = f, the tendon length from its force: see MillardCurve.
 
   double strainAtOneNormForce() const { return e0_; }
   double stiffnessAtOneNormForceInUse() const { return kIso_; }
   double normForceAtToeEndInUse() const { return fToe_; }
   double curvinessInUse() const { return curviness_; }
-  const QuinticBezierCurve& curve() const { return curve_; }
 
  private:
   TendonForceLengthCurve(double e0, double kIso, double fToe, double curviness, int given);
   double e0_, kIso_, fToe_, curviness_;
-  QuinticBezierCurve curve_;
 };
 
 }  // namespace kneesim::muscles

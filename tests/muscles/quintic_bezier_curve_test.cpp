@@ -65,7 +65,8 @@ TEST_CASE("EachMillardCurveIsC2AtEverySegmentJoint") {
       CHECK(std::abs(left.second - right.second) <= 1e-9 * scale);
     }
     // The straight extrapolations join C2 too.
-    CHECK(std::abs(curve.evaluateSegment(0, 0.0).second) <= 1e-9 * (1.0 + std::abs(curve.evaluateSegment(0, 0.5).second)));
+    CHECK(std::abs(curve.evaluateSegment(0, 0.0).second) <=
+          1e-9 * (1.0 + std::abs(curve.evaluateSegment(0, 0.5).second)));
     const std::size_t last = curve.segmentCount() - 1;
     CHECK(std::abs(curve.evaluateSegment(last, 1.0).second) <=
           1e-9 * (1.0 + std::abs(curve.evaluateSegment(last, 0.5).second)));
