@@ -11,6 +11,17 @@ using namespace kneesim::muscles;
 using kneesim::muscles::test::centralDifference;
 using Catch::Matchers::Contains;
 
+namespace {
+// Optimal fibre length [m] and pennation angle [rad], OpenSim's maximum angle, Thelen's floor 0.01 l_M0.
+FixedWidthPennationParameters thelenLikePennation(double optimalFiberLength, double pennationAngle) {
+  FixedWidthPennationParameters p;
+  p.optimal_fiber_length = optimalFiberLength;
+  p.pennation_angle_at_optimal = pennationAngle;
+  p.minimum_fiber_length_floor = 0.01 * optimalFiberLength;
+  return p;
+}
+}  // namespace
+
 TEST_CASE("ActivationRisesWithTheActivationAndFallsWithTheDeactivationTimeConstant") {
   const FirstOrderActivationParameters p = thelen2003ActivationDefaults();
   // Thelen 2003 Eq. 1: tau_a (0.5 + 1.5 a) when rising, tau_d / (0.5 + 1.5 a) when falling.
@@ -39,11 +50,7 @@ TEST_CASE("ActivationRisesWithTheActivationAndFallsWithTheDeactivationTimeConsta
 }
 
 TEST_CASE("PennationKeepsTheFibreThicknessConstant") {
-  FixedWidthPennationParameters p;
-  p.optimal_fiber_length = 0.08;
-  p.pennation_angle_at_optimal = 0.3;
-  p.minimum_fiber_length_floor = 0.01 * p.optimal_fiber_length;
-  const FixedWidthPennation pennation(p);
+  const FixedWidthPennation pennation(thelenLikePennation(0.08, 0.3));
   const double h = 0.08 * std::sin(0.3);
   CHECK(pennation.height() == Approx(h).epsilon(1e-15));
   CHECK(pennation.pennationAngle(0.08) == Approx(0.3).epsilon(1e-14));
@@ -67,10 +74,7 @@ TEST_CASE("PennationKeepsTheFibreThicknessConstant") {
 }
 
 TEST_CASE("PennationStopsTheFibreAtTheMaximumPennationAngle") {
-  FixedWidthPennationParameters p;
-  p.optimal_fiber_length = 0.05;
-  p.pennation_angle_at_optimal = 0.4;
-  p.minimum_fiber_length_floor = 0.01 * p.optimal_fiber_length;
+  const FixedWidthPennationParameters p = thelenLikePennation(0.05, 0.4);
   const FixedWidthPennation pennation(p);
   const double lMin = pennation.height() / std::sin(std::acos(0.1));
   CHECK(pennation.minimumFiberLength() == Approx(lMin).epsilon(1e-14));
