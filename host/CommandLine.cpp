@@ -18,14 +18,16 @@ commands:
                        the same as tool JointMechanicsTool: pose a model from a coordinates
                        file and record contact and force outputs (+ VTP pressure maps), e.g.
                        kneesim joint-mechanics model_file=M.osim coordinates_file=q.sto
-  list-types           list every registered component type and its plugin
+  list-types [TYPE]    list every registered component type and its plugin; with TYPE, its
+                       properties (types, allowed values, defaults, units) and sockets
   --version            print the version
   --help               print this help
 
 options:
   --plugin PATH        load a plugin library (repeatable)
   --skip-type TAG      leave out components of this XML type (repeatable)
-  --integrator NAME    override the setup: RungeKuttaMerson, CPodes or CVODE
+  --integrator NAME    override the setup's integrator (run and tool): RungeKuttaMerson,
+                       CPodes or CVODE
   --results-dir DIR    override the setup's results_directory
   --broadphase KIND    contact ray queries on cpu, gpu or auto (overrides the models' <broadphase>)
   --no-default-plugins do not load the plugins shipped with kneesim

@@ -38,6 +38,8 @@ template <> inline const char* typeName<std::vector<double>>() { return "list of
 template <> inline const char* typeName<std::vector<std::string>>() { return "list of names"; }
 
 std::string trim(const std::string& s);
+// ASCII case-insensitive equality (choice names: "cvode" is "CVODE").
+bool equalsIgnoringCase(const std::string& a, const std::string& b);
 
 }  // namespace property_text
 }  // namespace kneesim

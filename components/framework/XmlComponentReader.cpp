@@ -45,6 +45,12 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
   }
   Context ctx{path, &result};
   const tinyxml2::XMLElement* top = doc.RootElement();
+  if (!top) {
+    result.diagnostics.error({path, 0}, "no root element",
+                             "the file holds no XML element; put the " + (expectedClass.empty() ? std::string("setup") : "<" + expectedClass + ">") +
+                                 " in it, inside <OpenSimDocument Version=\"40000\">");
+    return result;
+  }
   if (std::string(top->Name()) == "OpenSimDocument") {
     result.documentVersion = top->IntAttribute("Version", 0);
     if (expectedClass == "Model" && result.documentVersion != 0 && result.documentVersion < 40000) {
@@ -57,12 +63,19 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
     top = top->FirstChildElement();
     if (!top) {
       result.diagnostics.error({path, doc.RootElement()->GetLineNum()}, "OpenSimDocument is empty",
-                               "put a <" + expectedClass + "> element inside it");
+                               expectedClass.empty() ? "put the setup's element (e.g. <ForwardTool>) inside it"
+                                                     : "put a <" + expectedClass + "> element inside it");
       return result;
     }
   }
   const TypeEntry* entry = registry_.find(top->Name());
-  if (!entry || entry->className != expectedClass) {
+  if (expectedClass.empty() && !entry) {
+    const std::string guess = registry_.nearest(top->Name());
+    result.diagnostics.error(ctx.at(*top), std::string("<") + top->Name() + "> is not a known type",
+                             (guess.empty() ? "" : "did you mean '" + guess + "'? Or ") + "load the plugin that provides it");
+    return result;
+  }
+  if (!expectedClass.empty() && (!entry || entry->className != expectedClass)) {
     result.diagnostics.error(ctx.at(*top),
                              std::string("expected a <") + expectedClass + "> here, found <" + top->Name() + ">",
                              "is this the right file?");

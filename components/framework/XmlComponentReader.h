@@ -37,7 +37,8 @@ class XmlComponentReader {
 
   // Reads the document at `path`. The root object (the child of <OpenSimDocument>, or the
   // document root itself) must create a `expectedClass` (e.g. "Model"). Sockets are connected
-  // and every component validated. Never throws for bad content: see result.diagnostics.
+  // and every component validated. An empty `expectedClass` takes any registered type (a setup file
+  // names its tool); the caller checks what it got. Never throws for bad content: see result.diagnostics.
   ReadResult readFile(const std::string& path, const std::string& expectedClass) const;
   ReadResult readString(const std::string& xml, const std::string& pseudoPath,
                         const std::string& expectedClass) const;

@@ -12,6 +12,7 @@
 //   integ->initialize(state);
 //   for (double t = dt; t <= tEnd; t += dt) { integ->stepTo(t); report(integ->getState()); }
 #include "simulation/IntegrationFailure.h"
+#include "simulation/IntegratorKind.h"
 
 #include <Simbody.h>
 
@@ -36,16 +37,6 @@ struct IntegratorSettings {
 // Throws std::invalid_argument if a value is out of range (accuracy <= 0,
 // negative steps, minStep > maxStep > 0, maxSteps < 1, constraintTolerance <= 0).
 void validate(const IntegratorSettings& settings);
-
-enum class IntegratorKind { RungeKuttaMerson, CPodes, CVODE };
-
-// Case-insensitive, surrounding white space ignored. Accepts "RungeKuttaMerson",
-// "CPodes" and "CVODE". Anything else (including OpenSim integrator names that
-// KneeSim does not provide, e.g. "SemiExplicitEuler2") throws std::invalid_argument
-// whose message lists the valid names.
-IntegratorKind parseIntegratorKind(const std::string& name);
-std::string toString(IntegratorKind kind);
-const std::vector<std::string>& validIntegratorNames();
 
 class StepIntegrator {
  public:

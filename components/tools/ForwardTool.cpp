@@ -1,6 +1,5 @@
 #include "tools/ForwardTool.h"
 
-#include "framework/PluginLoader.h"
 #include "framework/XmlComponentReader.h"
 #include "io/StorageReader.h"
 #include "io/StorageStreamWriter.h"
@@ -12,17 +11,26 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 namespace kneesim {
 
-namespace fs = std::filesystem;
+const Choices<simulation::IntegratorKind>& integratorChoices() {
+  using simulation::IntegratorKind;
+  static const Choices<IntegratorKind> choices{
+      {{IntegratorKind::RungeKuttaMerson, toString(IntegratorKind::RungeKuttaMerson), {}},
+       {IntegratorKind::CPodes, toString(IntegratorKind::CPodes), {}},
+       {IntegratorKind::CVODE, toString(IntegratorKind::CVODE), {}}},
+      [](const std::string& name) {
+        return simulation::isOpenSimOnlyIntegrator(name) ? std::string("is an OpenSim integrator that KneeSim does not provide") : std::string();
+      }};
+  return choices;
+}
 
 void ForwardTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
-  (void)runForward(*this, registry, plugins, options);
+  (void)simulate(registry, plugins, options);
 }
 
 void ForwardTool::validate(DiagnosticList& out) const {
@@ -36,11 +44,6 @@ void ForwardTool::validate(DiagnosticList& out) const {
   if (minStepSize() <= 0 || maxStepSize() < minStepSize())
     out.error(minStepSize.location().known() ? minStepSize.location() : location(),
               describe() + ": need 0 < minimum_integrator_step_size <= maximum_integrator_step_size", "e.g. 1e-8 and 1");
-  try {
-    (void)simulation::parseIntegratorKind(integrator());
-  } catch (const std::exception& e) {
-    out.error(integrator.location().known() ? integrator.location() : location(), describe() + ": " + e.what());
-  }
   if (analysisSet.isSet())
     out.warning(analysisSet.location(), "<AnalysisSet> is not run: KneeSim writes states and all force outputs itself");
 }
@@ -86,63 +89,58 @@ ForwardRunResult runForwardTool(const std::string& setupFile, Registry& registry
   if (setupRead.diagnostics.hasErrors()) throw InputError("setup file " + setupFile + " has errors:", setupRead.diagnostics);
   for (const auto& d : setupRead.diagnostics.all())
     if (d.severity == Severity::Warning) options.say(d.format());
-  return runForward(dynamic_cast<ForwardTool&>(*setupRead.root), registry, plugins, options);
+  return static_cast<ForwardTool&>(*setupRead.root).simulate(registry, plugins, options);
 }
 
 ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader& plugins, const ForwardRunOptions& options) {
+  return tool.simulate(registry, plugins, options);
+}
+
+void ForwardTool::addToModel(Model& model, const Registry& registry, const ToolOptions& options) const {
+  addForceSetFiles(model, forceSetFiles(), replaceForceSet(), registry, [&](const std::string& f) { return resolve(f); });
+  if (!externalLoadsFile().empty()) addExternalLoads(model, resolve(externalLoadsFile()), registry);
+
+  std::string controls = resolve(controlsFile());
+  if (controllerSet)
+    for (auto& c : controllerSet.get()->objects)
+      if (auto* csc = dynamic_cast<ControlSetController*>(c.get()); csc && !csc->isDisabled() && !csc->controlsFile().empty())
+        controls = resolve(csc->controlsFile());
+  if (controls.empty()) return;
+  auto controlSource = std::make_shared<PrescribedControls>(controls, model.actuators());
+  if (!controlSource->actuatorsWithoutControls().empty())
+    options.say("note: " + std::to_string(controlSource->actuatorsWithoutControls().size()) + " actuator(s) have no column in " +
+                controls + " and get zero control (first: " + controlSource->actuatorsWithoutControls().front() + ")");
+  model.setControlSource(controlSource);
+}
+
+ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
   const auto wallStart = std::chrono::steady_clock::now();
   auto say = [&](const std::string& msg) { options.say(msg); };
-  const std::string setupFile = tool.location().file;
-  for (const auto& p : tool.plugins()) plugins.load(tool.resolve(p));
+  const std::string setupFile = location().file;
 
-  // 2. The model, with the forces, loads and controls the setup adds.
-  ModelLoadOptions loadOptions;
-  loadOptions.skipTypes.insert(tool.skipTypes().begin(), tool.skipTypes().end());
-  loadOptions.skipTypes.insert(options.extraSkipTypes.begin(), options.extraSkipTypes.end());
-  LoadedModel loaded = loadModel(tool.resolve(tool.modelFile()), registry, loadOptions);
-  Model& model = *loaded.model;
-  for (const auto& d : loaded.diagnostics.all())
-    if (d.severity == Severity::Warning) say(d.format());
-  if (!loaded.skipped.empty()) say(describeSkipped(loaded.skipped));
-
-  addForceSetFiles(model, tool.forceSetFiles(), tool.replaceForceSet(), registry, [&](const std::string& f) { return tool.resolve(f); });
-  if (!tool.externalLoadsFile().empty()) addExternalLoads(model, tool.resolve(tool.externalLoadsFile()), registry);
-
-  std::string controls = tool.resolve(tool.controlsFile());
-  if (tool.controllerSet)
-    for (auto& c : tool.controllerSet.get()->objects)
-      if (auto* csc = dynamic_cast<ControlSetController*>(c.get()); csc && !csc->isDisabled() && !csc->controlsFile().empty())
-        controls = tool.resolve(csc->controlsFile());
-  std::shared_ptr<PrescribedControls> controlSource;
-  if (!controls.empty()) {
-    controlSource = std::make_shared<PrescribedControls>(controls, model.actuators());
-    if (!controlSource->actuatorsWithoutControls().empty())
-      say("note: " + std::to_string(controlSource->actuatorsWithoutControls().size()) + " actuator(s) have no column in " +
-          controls + " and get zero control (first: " + controlSource->actuatorsWithoutControls().front() + ")");
-    model.setControlSource(controlSource);
-  }
-  model.build();
+  // 1-2. Plugins, the model, and the forces, loads and controls the setup adds (ModelTool's prelude).
+  const std::unique_ptr<Model> built = loadAndBuildModel(registry, plugins, options);
+  Model& model = *built;
+  if (solveForEquilibrium())
+    say("solve_for_equilibrium_for_auxiliary_states: " + model.name() +
+        " has no auxiliary (muscle) states to equilibrate; starting from the initial state as it is");
 
   // 3. Initial state and integrator.
   SimTK::State s0 = model.initialState();
-  s0.setTime(tool.initialTime());
-  if (!tool.statesFile().empty()) setInitialStateFromFile(model, s0, tool.resolve(tool.statesFile()), tool.initialTime());
-  const std::string integratorName = options.integratorOverride.empty() ? tool.integrator() : options.integratorOverride;
+  s0.setTime(initialTime());
+  if (!statesFile().empty()) setInitialStateFromFile(model, s0, resolve(statesFile()), initialTime());
   simulation::IntegratorSettings settings;
-  settings.accuracy = tool.accuracy();
-  settings.minStep = tool.minStepSize();
-  settings.maxStep = tool.maxStepSize();
-  settings.maxSteps = tool.maxSteps();
-  auto integrator = simulation::makeIntegrator(simulation::parseIntegratorKind(integratorName), model.system(), settings);
+  settings.accuracy = accuracy();
+  settings.minStep = minStepSize();
+  settings.maxStep = maxStepSize();
+  settings.maxSteps = maxSteps();
+  auto integrator = simulation::makeIntegrator(options.integrator.value_or(this->integrator()), model.system(), settings);
 
   // 4. Outputs, written row by row.
-  const std::string outDir = options.resultsDirectoryOverride.empty() ? tool.resolve(tool.resultsDirectory())
-                                                                      : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
-  const std::string base = (fs::path(outDir) / (tool.name().empty() ? "forward" : tool.name())).string();
+  const std::string base = outputBase(options, "forward");
   ForwardRunResult result{base + "_states.sto", base + "_forces.sto", base + "_log.txt"};
   io::StreamWriterOptions writerOptions;
-  writerOptions.precision = tool.outputPrecision();
+  writerOptions.precision = outputPrecision();
   writerOptions.name = "states";
   io::StorageStreamWriter states(result.statesFile, stateLabels(model), writerOptions);
   const ForceOutputs forceOutputs(model);
@@ -164,13 +162,13 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
     states.appendRow(s.getTime(), stateRow);
     forceOutputs.compute(s, forceRow);
     forces.appendRow(s.getTime(), forceRow);
-    if (tool.visualizationInterval() > 0 && result.reportedRows % tool.visualizationInterval() == 0)
+    if (visualizationInterval() > 0 && result.reportedRows % visualizationInterval() == 0)
       for (const Force* f : forceOutputs.forces()) f->writeFrame(s, base);
     ++result.reportedRows;
   };
 
   // 5. The simulation: report, advance, repeat. Progress every second of wall time.
-  const double t0 = tool.initialTime(), tf = tool.finalTime(), dt = tool.reportingInterval();
+  const double t0 = initialTime(), tf = finalTime(), dt = reportingInterval();
   const long intervals = std::max<long>(1, static_cast<long>(std::ceil((tf - t0) / dt - 1e-9)));
   auto lastProgress = std::chrono::steady_clock::now();
   {

@@ -2,8 +2,6 @@
 
 #include "framework/XmlComponentReader.h"
 
-#include <tinyxml2.h>
-
 #include <filesystem>
 #include <iostream>
 
@@ -23,24 +21,13 @@ std::string Tool::resolve(const std::string& relative) const {
 }
 
 void runToolSetup(const std::string& setupFile, Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
-  // Which tool? The first element inside <OpenSimDocument> (or the root) names it.
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(setupFile.c_str()) != tinyxml2::XML_SUCCESS) {
-    if (!fs::exists(setupFile)) throw InputError(setupFile + ": cannot open setup file (check the path)");
-    throw InputError(setupFile + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " + doc.ErrorStr());
-  }
-  const tinyxml2::XMLElement* top = doc.RootElement();
-  if (std::string(top->Name()) == "OpenSimDocument" && top->FirstChildElement()) top = top->FirstChildElement();
-  const TypeEntry* entry = registry.find(top->Name());
-  if (!entry) {
-    const std::string guess = registry.nearest(top->Name());
-    throw InputError(setupFile + ":" + std::to_string(top->GetLineNum()) + ": unknown tool <" + top->Name() + ">" +
-                     (guess.empty() ? "; load the plugin that provides it" : "; did you mean '" + guess + "'?"));
-  }
-  ReadResult read = XmlComponentReader(registry).readFile(setupFile, entry->className);
+  // Any registered root: the element inside <OpenSimDocument> (or the root itself) names the tool.
+  ReadResult read = XmlComponentReader(registry).readFile(setupFile, "");
   if (read.diagnostics.hasErrors()) throw InputError("setup file " + setupFile + " has errors:", read.diagnostics);
   auto* tool = dynamic_cast<Tool*>(read.root.get());
-  if (!tool) throw InputError(setupFile + ": <" + std::string(top->Name()) + "> is a component, not a tool that can be run");
+  if (!tool)
+    throw InputError(read.root->location().str() + ": <" + read.root->sourceTag() + "> is a component, not a tool that can be run" +
+                     " (a setup file holds a tool, e.g. <ForwardTool>)");
   for (const auto& d : read.diagnostics.all())
     if (d.severity == Severity::Warning) options.say(d.format());
   tool->run(registry, plugins, options);

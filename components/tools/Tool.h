@@ -1,10 +1,13 @@
 #pragma once
 // A tool is a setup-file root (<ForwardTool>, <JointMechanicsTool>, ...) that runs itself.
-// `kneesim run SETUP.xml` reads the setup with the registry, so plugins can add tools.
+// `kneesim run SETUP.xml` reads the setup with the registry, so plugins can add tools. A tool is a
+// plain Component: it is no part of a model's multibody system (ModelTool.h: tools that load a model).
+#include "framework/Component.h"
 #include "model/ModelBuildOptions.h"
-#include "model/ModelComponent.h"
+#include "simulation/IntegratorKind.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,17 +16,18 @@ namespace kneesim {
 class Registry;
 class PluginLoader;
 
+// The command line's choices for one tool run (kneesim run and kneesim tool alike).
 struct ToolOptions {
-  std::vector<std::string> extraSkipTypes;  // from the command line
-  std::string integratorOverride;           // from the command line
-  std::string resultsDirectoryOverride;
+  std::vector<std::string> extraSkipTypes;              // --skip-type, added to the setup's skip_types
+  std::optional<simulation::IntegratorKind> integrator;  // --integrator, overrides the setup's <integrator>
+  std::string resultsDirectoryOverride;                  // --results-dir, overrides the setup's results_directory
   ModelBuildOptions build;                  // from the command line (--broadphase), for every model the tool builds
   bool quiet = false;
   std::function<void(const std::string&)> log;  // progress and messages; stdout if empty
   void say(const std::string& message) const;
 };
 
-class Tool : public ModelComponent {
+class Tool : public Component {
  public:
   static constexpr const char* ClassTypeName = "Tool";
   // Runs the tool read from its setup file. Throws InputError for bad input.
@@ -32,7 +36,7 @@ class Tool : public ModelComponent {
   std::string resolve(const std::string& relative) const;
 };
 
-// Reads any tool setup file and runs it.
+// Reads any tool setup file (one parse: its root element names the tool), says its warnings and runs it.
 void runToolSetup(const std::string& setupFile, Registry& registry, PluginLoader& plugins, const ToolOptions& options);
 
 }  // namespace kneesim

@@ -19,16 +19,26 @@ Eigen::Isometry3d toEigen(const SimTK::Transform& X) {
   return out;
 }
 
+const Choices<geometry::PressureLaw>& pressureLawChoices() {
+  static const Choices<geometry::PressureLaw> choices{
+      {{geometry::PressureLaw::Linear, "linear", {}}, {geometry::PressureLaw::Logarithmic, "nonlinear", {}}}};
+  return choices;
+}
+
+const Choices<geometry::ContactBackend>& contactBackendChoices() {
+  using geometry::ContactBackend;
+  static const Choices<ContactBackend> choices{{{ContactBackend::Cpu, geometry::toString(ContactBackend::Cpu), {}},
+                                                {ContactBackend::Gpu, geometry::toString(ContactBackend::Gpu), {}},
+                                                {ContactBackend::Auto, geometry::toString(ContactBackend::Auto), {}}}};
+  return choices;
+}
+
 void ElasticFoundationContact::validate(DiagnosticList& out) const {
   auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
-  if (formulation() != "linear" && formulation() != "nonlinear")
-    out.error(at(formulation), describe() + ": elastic_foundation_formulation '" + formulation() + "' is not known", "use linear or nonlinear");
   if (maxProximity() <= minProximity())
     out.error(at(maxProximity), describe() + ": max_proximity must exceed min_proximity", "e.g. 0 and 0.01 m");
   if (maxProximity() > 0.1)
     out.error(at(maxProximity), describe() + ": max_proximity " + maxProximity.text() + " m is over 10 cm: is it in millimetres?", "give metres");
-  if (broadphase() != "cpu" && broadphase() != "gpu" && broadphase() != "auto")
-    out.error(at(broadphase), describe() + ": broadphase '" + broadphase() + "' is not known", "use cpu, gpu or auto");
   if (threads() < 0) out.error(at(threads), describe() + ": threads must be >= 0", "0 uses every core");
   if (!std::isfinite(coherenceSlack()))
     out.error(at(coherenceSlack), describe() + ": coherence_slack must be a finite length [m]",
@@ -40,7 +50,7 @@ geometry::ContactOptions ElasticFoundationContact::contactOptions() const {
   geometry::ContactOptions o;
   o.minProximity = minProximity();
   o.maxProximity = maxProximity();
-  o.law = formulation() == "nonlinear" ? geometry::PressureLaw::Logarithmic : geometry::PressureLaw::Linear;
+  o.law = formulation();
   o.formulation = useLumpedModel() ? geometry::ContactFormulation::Lumped : geometry::ContactFormulation::VariableThickness;
   o.coherent = temporalCoherence();
   o.coherenceSlack = coherenceSlack();
@@ -94,15 +104,14 @@ class ContactForceElement : public SimTK::Force::Custom::Implementation {
 void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
   const CartilageMeshLoader& cast = castingMesh.get();
   const CartilageMeshLoader& target = targetMesh.get();
-  // The command line (kneesim --broadphase, via KNEESIM_BROADPHASE) overrides the model's choice.
-  const char* override = std::getenv("KNEESIM_BROADPHASE");
-  const std::string choice = override && *override ? override : broadphase();
+  // The command line (kneesim --broadphase, through the build options) overrides the model's choice.
+  const geometry::ContactBackend choice = ctx.options.broadphase.value_or(broadphase());
   try {
-    evaluator_ = geometry::makeContactEvaluator(geometry::parseContactBackend(choice), cast.surface(), target.surface(), contactOptions(),
+    evaluator_ = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), contactOptions(),
                                                 [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
   } catch (const std::exception& e) {
-    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " + choice + ": " + e.what() +
-                     (choice == "gpu" ? " (use cpu, or auto to fall back to the CPU)" : ""));
+    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " + geometry::toString(choice) + ": " + e.what() +
+                     (choice == geometry::ContactBackend::Gpu ? " (use cpu, or auto to fall back to the CPU)" : ""));
   }
   castingBody_ = &ctx.mobilizedBody(cast.baseBody());
   targetBody_ = &ctx.mobilizedBody(target.baseBody());

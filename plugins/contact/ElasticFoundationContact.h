@@ -15,6 +15,7 @@
 // regions split by a plane; by default normal to the casting body's z axis, through the surface's
 // area centroid, which for a right knee in OpenSim axes puts medial at z < 0 and lateral at z > 0).
 #include "CartilageMeshLoader.h"
+#include "framework/EnumProperty.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/cuda/ContactBackend.h"
 #include "geometry/VtpWriter.h"
@@ -28,6 +29,10 @@
 
 namespace kneesim::contact {
 
+// The names of <elastic_foundation_formulation> (JAM's: linear, nonlinear) and <broadphase> (cpu, gpu, auto).
+const Choices<geometry::PressureLaw>& pressureLawChoices();
+const Choices<geometry::ContactBackend>& contactBackendChoices();
+
 class ElasticFoundationContact : public Force {
   KNEESIM_COMPONENT(ElasticFoundationContact)
  public:
@@ -35,9 +40,11 @@ class ElasticFoundationContact : public Force {
   Socket<CartilageMeshLoader> targetMesh{this, "target_mesh", "Surface the rays hit"};
   Property<double> minProximity{this, "min_proximity", 0.0, "m", "Smallest depth searched"};
   Property<double> maxProximity{this, "max_proximity", 0.01, "m", "Largest depth searched"};
-  Property<std::string> formulation{this, "elastic_foundation_formulation", "linear", "", "linear (p = K d/h) or nonlinear (p = -K ln(1 - d/h))"};
+  EnumProperty<geometry::PressureLaw> formulation{this, "elastic_foundation_formulation", geometry::PressureLaw::Linear, pressureLawChoices(),
+                                                  "linear (p = K d/h) or nonlinear (p = -K ln(1 - d/h))"};
   Property<bool> useLumpedModel{this, "use_lumped_contact_model", true, "", "One layer h = h1 + h2 (true), or two layers in series (false)"};
-  Property<std::string> broadphase{this, "broadphase", "cpu", "", "cpu, gpu or auto (GPU if one is usable; kneesim --broadphase overrides)"};
+  EnumProperty<geometry::ContactBackend> broadphase{this, "broadphase", geometry::ContactBackend::Cpu, contactBackendChoices(),
+                                                   "cpu, gpu or auto (GPU if one is usable; kneesim --broadphase overrides)"};
   Property<int> threads{this, "threads", 1, "", "CPU threads for the ray queries (0: all cores)"};
   Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse each batch's target leaves, or on coarse meshes each triangle's target triangles within reach, while the pose moves less than coherence_slack (same answers; 20-40% faster on integration steps, bench/README.md)"};
   Property<double> coherenceSlack{this, "coherence_slack", -1, "m", "How far the casting surface may move, relative to the target, before temporal_coherence collects its lists again; -1 (default): chosen from the target mesh, 0.075 to 0.15 mm (bench/README.md)"};

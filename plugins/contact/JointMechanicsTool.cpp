@@ -1,22 +1,17 @@
 #include "JointMechanicsTool.h"
 
 #include "ElasticFoundationContact.h"
-#include "framework/PluginLoader.h"
 #include "geometry/VtpWriter.h"
 #include "io/StorageReader.h"
 #include "io/StorageStreamWriter.h"
 #include "tools/ForceOutputs.h"
-#include "tools/ModelLoading.h"
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
 namespace kneesim::contact {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -27,36 +22,22 @@ struct Mapping {
   bool offsetFromFirst = false;
 };
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, sep);) out.push_back(part);
-  return out;
-}
-
 }  // namespace
+
+const Choices<AngleUnitsChoice>& angleUnitsChoices() {
+  static const Choices<AngleUnitsChoice> choices{
+      {{AngleUnitsChoice::FromFileHeader, "auto", {}}, {AngleUnitsChoice::Degrees, "yes", {}}, {AngleUnitsChoice::Radians, "no", {}}}};
+  return choices;
+}
 
 void JointMechanicsTool::validate(DiagnosticList& out) const {
   if (frameStep() < 1) out.error(frameStep.location(), describe() + ": frame_step must be >= 1", "1 uses every frame");
-  if (inDegrees() != "auto" && inDegrees() != "yes" && inDegrees() != "no")
-    out.error(inDegrees.location(), describe() + ": coordinates_in_degrees must be auto, yes or no");
-  for (const auto& entry : coordinateMap()) {
-    const auto parts = split(entry, ':');
-    if (parts.size() < 2 || parts.size() > 4)
-      out.error(coordinateMap.location(), describe() + ": coordinate_map entry '" + entry + "' is not COLUMN:COORDINATE[:SCALE[:OFFSET]]");
-  }
 }
 
 void JointMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, const ToolOptions& options) {
   const auto wallStart = std::chrono::steady_clock::now();
-  for (const auto& p : plugins()) pluginLoader.load(resolve(p));
-  ModelLoadOptions loadOptions;
-  loadOptions.skipTypes.insert(skipTypes().begin(), skipTypes().end());
-  loadOptions.skipTypes.insert(options.extraSkipTypes.begin(), options.extraSkipTypes.end());
-  LoadedModel loaded = loadModel(resolve(modelFile()), registry, loadOptions);
-  Model& model = *loaded.model;
-  if (!loaded.skipped.empty()) options.say(describeSkipped(loaded.skipped));
-  model.build();
+  const std::unique_ptr<Model> built = loadAndBuildModel(registry, pluginLoader, options);
+  Model& model = *built;
 
   const std::string path = resolve(coordinatesFile());
   io::StorageTable table;
@@ -66,23 +47,20 @@ void JointMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, con
     throw InputError(std::string("coordinates_file: ") + e.what());
   }
   if (table.hasNonFinite()) throw InputError(path + ": the coordinates contain NaN; fill the gaps first");
-  const bool degrees = inDegrees() == "auto" ? table.inDegrees : inDegrees() == "yes";
+  const bool degrees = inDegrees() == AngleUnitsChoice::FromFileHeader ? table.inDegrees : inDegrees() == AngleUnitsChoice::Degrees;
 
   // Column -> coordinate mappings: explicit ones, then columns named like coordinates.
   std::vector<Mapping> maps;
   std::vector<bool> mapped(table.columnCount(), false);
-  for (const auto& entry : coordinateMap()) {
-    const auto parts = split(entry, ':');
+  for (const CoordinateMapEntry& entry : coordinateMap()) {
     Mapping m;
-    m.column = table.columnIndex(parts[0]);
-    m.coordinate = model.findCoordinate(parts[1]);
-    if (m.column < 0) throw InputError(coordinateMap.location().str() + ": coordinate_map: column '" + parts[0] + "' is not in " + path);
-    if (!m.coordinate) throw InputError(coordinateMap.location().str() + ": coordinate_map: '" + parts[1] + "' is not a coordinate of the model");
-    if (parts.size() > 2) m.scale = std::stod(parts[2]);
-    if (parts.size() > 3) {
-      if (parts[3] == "first") m.offsetFromFirst = true;
-      else m.offset = std::stod(parts[3]);
-    }
+    m.column = table.columnIndex(entry.column);
+    m.coordinate = model.findCoordinate(entry.coordinate);
+    if (m.column < 0) throw InputError(coordinateMap.location().str() + ": coordinate_map: column '" + entry.column + "' is not in " + path);
+    if (!m.coordinate) throw InputError(coordinateMap.location().str() + ": coordinate_map: '" + entry.coordinate + "' is not a coordinate of the model");
+    m.scale = entry.scale;
+    m.offset = entry.offset;
+    m.offsetFromFirst = entry.offsetFromFirst;
     mapped[static_cast<std::size_t>(m.column)] = true;
     maps.push_back(m);
   }
@@ -101,9 +79,7 @@ void JointMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, con
   }
 
   // Outputs: every enabled force's outputs per frame, and a VTP series per contact.
-  const std::string outDir = options.resultsDirectoryOverride.empty() ? resolve(resultsDirectory()) : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
-  const std::string base = (fs::path(outDir) / (name().empty() ? "joint_mechanics" : name())).string();
+  const std::string base = outputBase(options, "joint_mechanics");
   const ForceOutputs forceOutputs(model);
   std::vector<std::string> labels{"time"};
   labels.insert(labels.end(), forceOutputs.labels().begin(), forceOutputs.labels().end());

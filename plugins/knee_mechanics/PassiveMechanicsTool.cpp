@@ -2,11 +2,9 @@
 
 #include "QuasiStaticSettler.h"
 #include "ReportWriter.h"
-#include "framework/PluginLoader.h"
 #include "io/StorageStreamWriter.h"
 #include "model/Model.h"
 #include "tools/ForceOutputs.h"
-#include "tools/ModelLoading.h"
 
 #include <algorithm>
 #include <chrono>
@@ -80,15 +78,9 @@ void PassiveMechanicsTool::validate(DiagnosticList& out) const {
 
 void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, const ToolOptions& options) {
   const auto wallStart = std::chrono::steady_clock::now();
-  for (const auto& p : plugins()) pluginLoader.load(resolve(p));
-  ModelLoadOptions loadOptions;
-  loadOptions.skipTypes.insert(skipTypes().begin(), skipTypes().end());
-  loadOptions.skipTypes.insert(options.extraSkipTypes.begin(), options.extraSkipTypes.end());
   const std::string modelPath = resolve(modelFile());
-  LoadedModel loaded = loadModel(modelPath, registry, loadOptions);
-  Model& model = *loaded.model;
-  if (!loaded.skipped.empty()) options.say(describeSkipped(loaded.skipped));
-  model.build();
+  const std::unique_ptr<Model> built = loadAndBuildModel(registry, pluginLoader, options);
+  Model& model = *built;
 
   // Coordinates and bodies.
   const Coordinate* flexion = model.findCoordinate(flexionCoordinate());
@@ -142,8 +134,7 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
     return row;
   };
 
-  const std::string outDir = options.resultsDirectoryOverride.empty() ? resolve(resultsDirectory()) : options.resultsDirectoryOverride;
-  fs::create_directories(outDir);
+  const std::string outDir = createResultsDirectory(options);
   const std::string stem = name().empty() ? "passive_flexion" : name();
   const std::string base = (fs::path(outDir) / stem).string();
 

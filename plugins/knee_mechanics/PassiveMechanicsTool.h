@@ -12,15 +12,14 @@
 // force's outputs per frame: ligament length/strain/force, contact force/area/pressures),
 // NAME_convergence.csv (per frame), NAME_laxity.csv, SVG plots and NAME_report.html.
 // Right knee, OpenSim axes: +x anterior, +y superior, +z lateral; varus = +adduction, internal = +rotation.
-#include "tools/Tool.h"
+#include "tools/ModelTool.h"
 
 namespace kneesim::knee {
 
-class PassiveMechanicsTool : public Tool {
+class PassiveMechanicsTool : public ModelTool {
   KNEESIM_COMPONENT(PassiveMechanicsTool)
  public:
-  Property<std::string> modelFile{this, "model_file", Required{}, "", "Model (.osim), relative to the setup file"};
-  Property<std::string> resultsDirectory{this, "results_directory", "passive_mechanics", "", "Output folder"};
+  PassiveMechanicsTool() : ModelTool("passive_mechanics") {}
   Property<std::string> flexionCoordinate{this, "flexion_coordinate", "knee_flex_r", "", "The prescribed coordinate"};
   Property<std::vector<std::string>> freeCoordinates{
       this, "free_coordinates", std::vector<std::string>{"knee_add_r", "knee_rot_r", "knee_tx_r", "knee_ty_r", "knee_tz_r", "pf_flex_r", "pf_lift_r"},
@@ -47,8 +46,6 @@ class PassiveMechanicsTool : public Tool {
   Property<double> forceTolerance{this, "force_tolerance", 0.01, "N", "Converged when every translational residual is below this"};
   Property<double> momentTolerance{this, "moment_tolerance", 0.001, "N m", "Converged when every rotational residual is below this"};
   Property<int> maxIterations{this, "max_iterations", 200, "", "Settler iteration limit per frame"};
-  Property<std::vector<std::string>> plugins{this, "plugins", std::vector<std::string>{}, "", "Plugins to load"};
-  Property<std::vector<std::string>> skipTypes{this, "skip_types", std::vector<std::string>{}, "", "Model types to leave out"};
 
   void validate(DiagnosticList& out) const override;
   void run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) override;

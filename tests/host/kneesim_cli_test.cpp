@@ -82,3 +82,25 @@ TEST_CASE("RunTheDefaultExample") {
   CHECK(r.exitCode == 0);
   CHECK_THAT(r.text, Contains("601 rows"));
 }
+
+TEST_CASE("ToolFromTheCommandLineHonoursTheIntegratorOption") {
+  const std::string example = std::string(KNEESIM_SOURCE_DIR) + "/examples/pendulum_test/";
+  const std::string dir = kneesim::test::tempDirectory("cli-tool-integrator");
+  const std::string tool = "tool ForwardTool model_file=" + example + "knee_pendulum.osim final_time=0.2 integrator=RungeKuttaMerson";
+  const auto cvode = runKneesim(tool + " --integrator CVODE --results-dir " + dir);
+  CHECK(cvode.exitCode == 0);
+  CHECK_THAT(cvode.text, Contains("with CVODE") && Contains("21 rows"));
+  CHECK_THAT(kneesim::test::readFileText(dir + "/forward_log.txt"), Contains("integrator: CVODE"));
+  // Without the option the property's integrator runs; a bad name is a usage error that lists the names.
+  CHECK_THAT(runKneesim(tool + " --results-dir " + dir).text, Contains("with RungeKuttaMerson"));
+  const auto bad = runKneesim(tool + " --integrator RK4 --results-dir " + dir);
+  CHECK(bad.exitCode == 2);
+  CHECK_THAT(bad.text, Contains("'RK4' is not known") && Contains("RungeKuttaMerson, CPodes, CVODE"));
+}
+
+TEST_CASE("ListTypesOfAToolShowsTheAllowedIntegrators") {
+  const auto r = runKneesim("list-types ForwardTool");
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.text, Contains("integrator") && Contains("one of RungeKuttaMerson, CPodes, CVODE") && Contains("default RungeKuttaMerson") &&
+                         Contains("model_file") && Contains("required"));
+}

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace kneesim;
@@ -16,7 +17,7 @@ const std::string kExample = std::string(KNEESIM_SOURCE_DIR) + "/examples/pendul
 
 ForwardRunResult runExample(const std::string& integrator, const std::string& dir) {
   ForwardRunOptions options;
-  options.integratorOverride = integrator;
+  options.integrator = simulation::parseIntegratorKind(integrator);
   options.resultsDirectoryOverride = dir;
   options.quiet = true;
   return runForwardTool(kExample, test::registry(), test::pluginLoader(), options);
@@ -159,4 +160,43 @@ TEST_CASE("Gait2354ForwardSetupWithGroundReactionsRuns") {
   const double fy = forces.rows.front()[forces.columnIndex("right.fy")] + forces.rows.front()[forces.columnIndex("left.fy")];
   CHECK(fy > 300);
   CHECK(fy < 1500);
+}
+
+TEST_CASE("SetupFileNamesItsToolAndAnUnknownToolGetsTheNearestName") {
+  const std::string dir = test::tempDirectory("tooltype");
+  ToolOptions options;
+  options.quiet = true;
+  test::writeFile(dir + "/typo.xml", "<OpenSimDocument Version=\"40000\">\n<ForwardTol name=\"x\"/></OpenSimDocument>");
+  CHECK_THROWS_WITH(runToolSetup(dir + "/typo.xml", test::registry(), test::pluginLoader(), options),
+                    Contains("typo.xml:2") && Contains("<ForwardTol> is not a known type") && Contains("did you mean 'ForwardTool'"));
+  test::writeFile(dir + "/declaration.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  CHECK_THROWS_WITH(runToolSetup(dir + "/declaration.xml", test::registry(), test::pluginLoader(), options),
+                    Contains("declaration.xml") && Contains("no root element"));
+  test::writeFile(dir + "/body.xml", "<OpenSimDocument Version=\"40000\">\n<Body name=\"b\"/></OpenSimDocument>");
+  CHECK_THROWS_WITH(runToolSetup(dir + "/body.xml", test::registry(), test::pluginLoader(), options),
+                    Contains("body.xml:2") && Contains("not a tool"));
+}
+
+TEST_CASE("SolveForEquilibriumIsAcceptedAndSaysThereAreNoAuxiliaryStates") {
+  const std::string dir = test::tempDirectory("equilibrium");
+  const std::string exampleDir = std::string(KNEESIM_SOURCE_DIR) + "/examples/pendulum_test/";
+  test::writeFile(dir + "/setup.xml", R"(<OpenSimDocument Version="40000"><ForwardTool name="eq">
+<model_file>)" + exampleDir + R"(knee_pendulum.osim</model_file><final_time>0.05</final_time>
+<solve_for_equilibrium_for_auxiliary_states>true</solve_for_equilibrium_for_auxiliary_states></ForwardTool></OpenSimDocument>)");
+  std::vector<std::string> lines;
+  ToolOptions options;
+  options.log = [&](const std::string& line) { lines.push_back(line); };
+  const ForwardRunResult r = runForwardTool(dir + "/setup.xml", test::registry(), test::pluginLoader(), options);
+  CHECK(r.reportedRows == 6);
+  CHECK(std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return l.find("no auxiliary (muscle) states") != std::string::npos; }) == 1);
+}
+
+TEST_CASE("CommandLineIntegratorOverridesTheSetups") {
+  const std::string dir = test::tempDirectory("override");
+  ForwardRunOptions options;
+  options.integrator = simulation::IntegratorKind::CPodes;
+  options.resultsDirectoryOverride = dir;
+  options.quiet = true;
+  const ForwardRunResult r = runForwardTool(kExample, test::registry(), test::pluginLoader(), options);
+  CHECK_THAT(test::readFileText(r.logFile), Contains("integrator: CPodes"));
 }
