@@ -14,7 +14,7 @@ enum class Law { Linear, Logarithmic };
 
 const Choices<Law>& lawChoices() {
   static const Choices<Law> choices{{{Law::Linear, "linear", {}}, {Law::Logarithmic, "nonlinear", {"logarithmic"}}},
-                                    [](const std::string& t) { return t == "hertz" ? std::string("is not provided yet") : std::string(); }};
+                                    [](const std::string& t) { return property_text::equalsIgnoringCase(t, "hertz") ? std::string("is not provided yet") : std::string(); }};
   return choices;
 }
 

@@ -172,7 +172,7 @@ TEST_CASE("SetupFileNamesItsToolAndAnUnknownToolGetsTheNearestName") {
   test::writeFile(dir + "/declaration.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
   CHECK_THROWS_WITH(runToolSetup(dir + "/declaration.xml", test::registry(), test::pluginLoader(), options),
                     Contains("declaration.xml") && Contains("no root element"));
-  test::writeFile(dir + "/body.xml", "<OpenSimDocument Version=\"40000\">\n<Body name=\"b\"/></OpenSimDocument>");
+  test::writeFile(dir + "/body.xml", "<OpenSimDocument Version=\"40000\">\n<Body name=\"b\"><mass>1</mass></Body></OpenSimDocument>");
   CHECK_THROWS_WITH(runToolSetup(dir + "/body.xml", test::registry(), test::pluginLoader(), options),
                     Contains("body.xml:2") && Contains("not a tool"));
 }
