@@ -110,7 +110,8 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
     evaluator_ = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), contactOptions(),
                                                 [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
   } catch (const std::exception& e) {
-    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " + geometry::toString(choice) + ": " + e.what() +
+    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " +
+                     geometry::toString(choice) + ": " + e.what() +
                      (choice == geometry::ContactBackend::Gpu ? " (use cpu, or auto to fall back to the CPU)" : ""));
   }
   castingBody_ = &ctx.mobilizedBody(cast.baseBody());

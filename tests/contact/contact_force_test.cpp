@@ -4,6 +4,7 @@
 #include "geometry/MeshGenerators.h"
 #include "geometry/cuda/ContactBackend.h"
 #include "simulation/StepIntegrator.h"
+#include "framework/XmlComponentReader.h"
 #include "tools/Tool.h"
 
 #include <catch2/catch.hpp>
@@ -179,4 +180,25 @@ TEST_CASE("BroadphaseGpuWithoutAGpuIsAClearErrorAndAutoFallsBackToTheCpu") {
   }
   auto forced = withBroadphase("gpu");
   CHECK_THROWS_WITH(forced->build(), Catch::Contains("broadphase gpu") && Catch::Contains("ball.osim") && Catch::Contains("use cpu"));
+}
+
+TEST_CASE("BroadphaseIsReadInAnyCaseAndAnUnknownOneIsAnErrorAtItsLine") {
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const std::string dir = makeMeshes(0.01);
+  auto withBroadphase = [&](const std::string& kind) {
+    std::string xml = ballOnPlate(dir, 0.5, 0.0099, "Linear");
+    const std::string tag = "<use_lumped_contact_model>";
+    xml.insert(xml.find(tag), "<broadphase>" + kind + "</broadphase>");
+    return xml;
+  };
+  // The command line's choice (ModelBuildOptions::broadphase) overrides the model's: cpu on a model that asks for the GPU.
+  auto model = test::modelFromXml(withBroadphase("GPU"), dir + "/ball.osim");
+  model->build(ModelBuildOptions{geometry::ContactBackend::Cpu});
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Acceleration);
+  CHECK(s.getUDot()[0] > -9.80665);
+  const ReadResult bad = XmlComponentReader(test::registry()).readString(withBroadphase("cuda"), dir + "/ball.osim", "Model");
+  const std::string errors = bad.diagnostics.format(Severity::Error);
+  CHECK_THAT(errors, Catch::Contains("ball.osim:") && Catch::Contains("<broadphase>") && Catch::Contains("'cuda' is not known") &&
+                         Catch::Contains("one of cpu, gpu, auto"));
 }

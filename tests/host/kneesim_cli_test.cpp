@@ -104,3 +104,9 @@ TEST_CASE("ListTypesOfAToolShowsTheAllowedIntegrators") {
   CHECK_THAT(r.text, Contains("integrator") && Contains("one of RungeKuttaMerson, CPodes, CVODE") && Contains("default RungeKuttaMerson") &&
                          Contains("model_file") && Contains("required"));
 }
+
+TEST_CASE("UnknownBroadphaseIsAUsageErrorNamingTheChoices") {
+  const auto r = runKneesim("run " + std::string(KNEESIM_SOURCE_DIR) + "/examples/pendulum_test/forward_setup.xml --broadphase cuda");
+  CHECK(r.exitCode == 2);
+  CHECK_THAT(r.text, Contains("'cuda'") && Contains("cpu, gpu or auto"));
+}
