@@ -55,6 +55,12 @@ std::string ballOnPlate(const std::string& dir, double mass, double y0, const st
 </Smith2018ArticularContactForce></objects></ForceSet></Model></OpenSimDocument>)";
 }
 
+// The ball-on-plate model with the contact's <broadphase> set to `kind`.
+std::string withBroadphaseOf(std::string xml, const std::string& kind) {
+  xml.insert(xml.find("<use_lumped_contact_model>"), "<broadphase>" + kind + "</broadphase>");
+  return xml;
+}
+
 std::string makeMeshes(double R) {
   const std::string dir = test::tempDirectory("ballplate");
   writeStl(dir + "/ball.stl", geometry::makeIcosphere(R, 5));
@@ -162,10 +168,7 @@ TEST_CASE("BroadphaseGpuWithoutAGpuIsAClearErrorAndAutoFallsBackToTheCpu") {
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   const std::string dir = makeMeshes(0.01);
   auto withBroadphase = [&](const std::string& kind) {
-    std::string xml = ballOnPlate(dir, 0.5, 0.0099, "linear");
-    const std::string tag = "<use_lumped_contact_model>";
-    xml.insert(xml.find(tag), "<broadphase>" + kind + "</broadphase>");
-    return test::modelFromXml(xml, dir + "/ball.osim");
+    return test::modelFromXml(withBroadphaseOf(ballOnPlate(dir, 0.5, 0.0099, "linear"), kind), dir + "/ball.osim");
   };
   std::string why;
   const bool gpu = geometry::gpuAvailable(&why);
@@ -185,12 +188,7 @@ TEST_CASE("BroadphaseGpuWithoutAGpuIsAClearErrorAndAutoFallsBackToTheCpu") {
 TEST_CASE("BroadphaseIsReadInAnyCaseAndAnUnknownOneIsAnErrorAtItsLine") {
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   const std::string dir = makeMeshes(0.01);
-  auto withBroadphase = [&](const std::string& kind) {
-    std::string xml = ballOnPlate(dir, 0.5, 0.0099, "Linear");
-    const std::string tag = "<use_lumped_contact_model>";
-    xml.insert(xml.find(tag), "<broadphase>" + kind + "</broadphase>");
-    return xml;
-  };
+  auto withBroadphase = [&](const std::string& kind) { return withBroadphaseOf(ballOnPlate(dir, 0.5, 0.0099, "Linear"), kind); };
   // The command line's choice (ModelBuildOptions::broadphase) overrides the model's: cpu on a model that asks for the GPU.
   auto model = test::modelFromXml(withBroadphase("GPU"), dir + "/ball.osim");
   model->build(ModelBuildOptions{geometry::ContactBackend::Cpu});
