@@ -1,6 +1,6 @@
 # Each area builds one library. geometry depends on Eigen alone.
 set(KNEESIM_EIGEN_ONLY_AREAS geometry)
-set(KNEESIM_AREAS io functions framework model simulation tools contact)
+set(KNEESIM_AREAS io functions framework model paths simulation tools contact)
 foreach(area ${KNEESIM_EIGEN_ONLY_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -1,6 +1,7 @@
 # The kneesim host executable.
 add_executable(kneesim main.cpp CommandLine.cpp HostSession.cpp InspectCommand.cpp)
-target_link_libraries(kneesim PRIVATE kneesim_tools)
+# kneesim_contact_backend: parses --broadphase (the contact plugin loads it anyway).
+target_link_libraries(kneesim PRIVATE kneesim_tools kneesim_contact_backend)
 target_compile_definitions(kneesim PRIVATE KNEESIM_VERSION="${PROJECT_VERSION}")
 # The plugins the host loads by default are built with it.
 add_dependencies(kneesim kneesim_opensim_basics)

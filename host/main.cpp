@@ -5,6 +5,7 @@
 #include "InspectCommand.h"
 #include "framework/Diagnostics.h"
 #include "framework/XmlComponentReader.h"
+#include "geometry/cuda/ContactBackend.h"
 #include "tools/Tool.h"
 
 #include <cstdlib>
@@ -29,12 +30,21 @@ int listTypes(host::HostSession& session) {
   return 0;
 }
 
+// The command line's choices for every model a tool builds (they reach the components through
+// ModelBuildContext::options). A bad --broadphase is a usage error (std::invalid_argument).
+ModelBuildOptions buildOptions(const host::CommandLine& cl) {
+  ModelBuildOptions build;
+  if (!cl.broadphase.empty()) build.broadphase = geometry::parseContactBackend(cl.broadphase);
+  return build;
+}
+
 int run(host::HostSession& session, const host::CommandLine& cl) {
   if (cl.arguments.size() != 1) throw InputError("usage: kneesim run SETUP.xml");
   ToolOptions options;
   options.extraSkipTypes = cl.skipTypes;
   options.integratorOverride = cl.integrator;
   options.resultsDirectoryOverride = cl.resultsDirectory;
+  options.build = buildOptions(cl);
   options.quiet = cl.quiet;
   runToolSetup(cl.arguments[0], session.registry(), session.plugins(), options);
   return 0;
@@ -66,6 +76,7 @@ int runToolFromCommandLine(host::HostSession& session, const std::string& type, 
   ToolOptions options;
   options.extraSkipTypes = cl.skipTypes;
   options.resultsDirectoryOverride = cl.resultsDirectory;
+  options.build = buildOptions(cl);
   options.quiet = cl.quiet;
   tool->run(session.registry(), session.plugins(), options);
   return 0;
@@ -78,8 +89,6 @@ int main(int argc, char** argv) {
     const host::CommandLine cl = host::parseCommandLine(argc, argv);
     if (cl.command == "help") { std::cout << host::usage(); return 0; }
     if (cl.command == "version") { std::cout << "kneesim " << KNEESIM_VERSION << "\n"; return 0; }
-    // Read by every ElasticFoundationContact when the model is built.
-    if (!cl.broadphase.empty()) setenv("KNEESIM_BROADPHASE", cl.broadphase.c_str(), 1);
     host::HostSession session(cl);
     if (cl.command == "list-types") return listTypes(session);
     if (cl.command == "inspect") {

@@ -28,11 +28,6 @@ void setParentOf(Component& child, Component* parent) { child.parent_ = parent; 
 Component::Component() = default;
 Component::~Component() = default;
 
-const std::string& Component::typeNameCache() const {
-  if (typeNameCache_.empty()) typeNameCache_ = typeName();
-  return typeNameCache_;
-}
-
 Component& Component::root() {
   Component* c = this;
   while (c->parent_) c = c->parent_;

@@ -30,7 +30,7 @@ class Component {
 
   virtual std::string typeName() const = 0;  // the class name, e.g. "LigamentBundle"
   // The XML tag it was read from, which may be an alias ("Blankevoort1991Ligament").
-  const std::string& sourceTag() const { return sourceTag_.empty() ? typeNameCache() : sourceTag_; }
+  std::string sourceTag() const { return sourceTag_.empty() ? typeName() : sourceTag_; }
   void setSourceTag(std::string tag) { sourceTag_ = std::move(tag); }
 
   const std::string& name() const { return name_; }
@@ -59,6 +59,9 @@ class Component {
 
   // Checks property values after reading (ranges, consistency). Errors name this component.
   virtual void validate(DiagnosticList& out) const {}
+  // Reads the data files the component names (e.g. a contact mesh) into its immutable model
+  // data, once, after the tree is validated (loadTreeData). Errors name the file and the fix.
+  virtual void loadData(DiagnosticList& out) {}
 
   // Error helper: "<Type> 'name'" for messages.
   std::string describe() const;
@@ -68,11 +71,9 @@ class Component {
   friend class PropertyBase;
   friend class SocketBase;
   friend void setParentOf(Component&, Component*);
-  const std::string& typeNameCache() const;
 
   std::string name_;
   std::string sourceTag_;
-  mutable std::string typeNameCache_;
   SourceLocation location_;
   Component* parent_ = nullptr;
   std::vector<PropertyBase*> properties_;

@@ -72,6 +72,7 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
   if (!result.root) return result;
   connectSockets(*result.root, result.diagnostics);
   validateTree(*result.root, result.diagnostics);
+  loadTreeData(*result.root, result.diagnostics);
   return result;
 }
 
@@ -255,6 +256,10 @@ void connectSockets(Component& root, DiagnosticList& out) {
       }
     }
   });
+}
+
+void loadTreeData(Component& root, DiagnosticList& out) {
+  root.forEach([&](Component& c) { c.loadData(out); });
 }
 
 void validateTree(const Component& root, DiagnosticList& out) {

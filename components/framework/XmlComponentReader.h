@@ -58,5 +58,7 @@ class XmlComponentReader {
 void connectSockets(Component& root, DiagnosticList& out);
 // Required properties and sockets present, and each component's own validate().
 void validateTree(const Component& root, DiagnosticList& out);
+// Each component's loadData(): the data files it names (e.g. contact meshes), after validation.
+void loadTreeData(Component& root, DiagnosticList& out);
 
 }  // namespace kneesim

@@ -270,10 +270,11 @@ class ContactEvaluator {
   std::vector<double> pressureAt_, depthAt_;
   std::vector<std::int32_t> hitAt_;  // also the coherence cache
   std::vector<std::uint8_t> clearAt_;  // at a batch's first position: its outputs are all cleared
-  // Mesh-order copies for the accessors.
-  mutable std::vector<double> pressure_, depth_;
-  mutable std::vector<std::int32_t> hitTriangle_;
-  mutable int gathered_ = 0;  // bit 0: pressure_, bit 1: depth_, bit 2: hitTriangle_ are up to date
+  // Mesh-order copies for the accessors, gathered from the visiting-order buffers only when asked (a step
+  // needs the totals alone). The geometry core has no Simbody state to hold them in.
+  mutable std::vector<double> pressure_, depth_;     // mutable: gathered lazily by the const accessors
+  mutable std::vector<std::int32_t> hitTriangle_;    // mutable: gathered lazily by the const accessors
+  mutable int gathered_ = 0;  // mutable: which copies are current (bit 0 pressure_, 1 depth_, 2 hitTriangle_)
   std::vector<double> contactPressures_;  // work unit k's in-contact pressures from its first position on
   std::vector<Partial> partials_;         // per chunk
   std::vector<Partial> regionPartials_;   // per chunk and region

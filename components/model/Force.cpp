@@ -1,12 +1,25 @@
 #include "model/Force.h"
 
+#include "model/Model.h"
+
 #include <algorithm>
 
 namespace kneesim {
 
+double ActuatorControl::operator()(const SimTK::State& state) const {
+  const ControlSource* source = model ? model->controlSource() : nullptr;
+  if (!source) return 0.0;
+  return std::clamp(source->control(index, state), min, max);
+}
+
+ActuatorControl Actuator::controlReader(const ModelBuildContext& context) const {
+  return {&context.model, context.actuatorIndex(*this), minControl(), maxControl()};
+}
+
 double Actuator::control(const SimTK::State& state) const {
-  if (!source_) return 0.0;
-  return std::clamp(source_->control(index_, state), minControl(), maxControl());
+  const auto* model = dynamic_cast<const Model*>(&root());
+  if (!model || !model->isBuilt()) return 0.0;
+  return controlReader(model->buildContext())(state);
 }
 
 }  // namespace kneesim

@@ -28,6 +28,19 @@ class Force : public ModelComponent {
 };
 
 class ControlSource;
+class Model;
+class ModelBuildContext;
+
+// Reads one actuator's control at a state: the model's control source (a tool may set or change
+// it after build) at the actuator's index, clamped to [min_control, max_control]; 0 without a
+// source. Made at build (Actuator::controlReader); held by the actuator's Simbody element, so a
+// step reads its control without looking anything up.
+struct ActuatorControl {
+  const Model* model = nullptr;
+  int index = -1;
+  double min = -SimTK::Infinity, max = SimTK::Infinity;
+  double operator()(const SimTK::State& state) const;
+};
 
 // A force whose magnitude is set by a control signal.
 class Actuator : public Force {
@@ -35,14 +48,11 @@ class Actuator : public Force {
   static constexpr const char* ClassTypeName = "Actuator";
   Property<double> minControl{this, "min_control", -SimTK::Infinity, "", "Lower bound of the control"};
   Property<double> maxControl{this, "max_control", SimTK::Infinity, "", "Upper bound of the control"};
-  // The control at this state, clamped to [min_control, max_control]; 0 without a source.
+  // The control at this state, clamped to [min_control, max_control]; 0 without a source or
+  // before the model is built. Looks the actuator up in its model (for outputs, not per step).
   double control(const SimTK::State& state) const;
-  void setControlSource(const ControlSource* source, int index) const { source_ = source; index_ = index; }
-  int controlIndex() const { return index_; }
-
- private:
-  mutable const ControlSource* source_ = nullptr;
-  mutable int index_ = -1;
+  // For the actuator's element, from addToSystem().
+  ActuatorControl controlReader(const ModelBuildContext& context) const;
 };
 
 // Supplies actuator controls: prescribed from a file, or computed by a controller.

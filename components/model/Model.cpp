@@ -34,6 +34,24 @@ CoordinateAddress ModelBuildContext::address(const Coordinate& coordinate) const
   return it->second;
 }
 
+void ModelBuildContext::addElement(const Component& component, ModelElement& element) {
+  if (!elements.emplace(&component, &element).second)
+    throw std::logic_error(component.describe() + " registered a second Simbody element; one per component");
+}
+
+int ModelBuildContext::actuatorIndex(const Actuator& actuator) const {
+  auto it = actuatorIndices.find(&actuator);
+  if (it == actuatorIndices.end()) throw InputError(actuator.location().str() + ": " + actuator.describe() + " is not an actuator of the model");
+  return it->second;
+}
+
+const ModelElement* Model::elementOf(const Component& component) const {
+  if (!built_) return nullptr;
+  const auto& elements = built_->context->elements;
+  auto it = elements.find(&component);
+  return it == elements.end() ? nullptr : it->second;
+}
+
 std::vector<Body*> Model::bodies() const {
   std::vector<Body*> out;
   if (bodySet)
@@ -214,10 +232,9 @@ void Model::build(const ModelBuildOptions& options) {
     if (componentSet)
       for (auto& c : componentSet.get()->objects) c->addToSystem(ctx);
     int actuatorIndex = 0;
-    for (Force* f : forces()) {
-      if (auto* a = dynamic_cast<Actuator*>(f)) a->setControlSource(controls_.get(), actuatorIndex++);
+    for (Actuator* a : actuators()) ctx.actuatorIndices[a] = actuatorIndex++;
+    for (Force* f : forces())
       if (f->enabled()) f->addToSystem(ctx);
-    }
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -226,6 +243,15 @@ void Model::build(const ModelBuildOptions& options) {
 
   built->system.realizeTopology();
   built_ = std::move(built);
+
+  // Values fixed at the default pose (e.g. slack lengths from reference strains), once.
+  bool needed = false;
+  for (const auto& entry : ctx.elements) needed = needed || entry.second->needsDefaultState();
+  if (needed) {
+    const SimTK::State s = initialState();
+    for (const auto& entry : ctx.elements)
+      if (entry.second->needsDefaultState()) entry.second->atDefaultState(s);
+  }
 }
 
 const SimTK::MultibodySystem& Model::system() const {
@@ -275,12 +301,6 @@ void Model::setCoordinateValue(SimTK::State& s, const Coordinate& c, double valu
 void Model::setCoordinateSpeed(SimTK::State& s, const Coordinate& c, double value) const {
   const CoordinateAddress a = buildContext().address(c);
   matter().getMobilizedBody(a.mobod).setOneU(s, a.u, value);
-}
-
-void Model::setControlSource(std::shared_ptr<const ControlSource> source) {
-  controls_ = std::move(source);
-  int index = 0;
-  for (Actuator* a : actuators()) a->setControlSource(controls_.get(), index++);
 }
 
 }  // namespace kneesim

@@ -10,6 +10,7 @@
 #include <Simbody.h>
 
 #include <memory>
+#include <stdexcept>
 
 namespace kneesim {
 
@@ -73,9 +74,14 @@ class Model : public ModelComponent {
   void setCoordinateValue(SimTK::State& s, const Coordinate& c, double value) const;
   void setCoordinateSpeed(SimTK::State& s, const Coordinate& c, double value) const;
 
-  // Controls for all actuators (index = position in actuators()).
-  void setControlSource(std::shared_ptr<const ControlSource> source);
+  // Controls for all actuators (index = position in actuators()). May be set or changed after
+  // build: actuators read it at each state.
+  void setControlSource(std::shared_ptr<const ControlSource> source) { controls_ = std::move(source); }
   const ControlSource* controlSource() const { return controls_.get(); }
+
+  // The element `component` made when this model was built (ModelElement.h); nullptr before
+  // build or if it made none (e.g. a force that is not applied).
+  const ModelElement* elementOf(const Component& component) const;
 
   // Directory of the model file, for resolving relative file names in its properties.
   std::string directory() const;
@@ -88,5 +94,21 @@ class Model : public ModelComponent {
   std::unique_ptr<Built> built_;
   std::shared_ptr<const ControlSource> controls_;
 };
+
+// The element of type T that `component` made when its model was built, or nullptr (model not
+// built, component not applied, or not part of a Model).
+template <class T>
+const T* findElementOf(const Component& component) {
+  const auto* model = dynamic_cast<const Model*>(&component.root());
+  return model && model->isBuilt() ? dynamic_cast<const T*>(model->elementOf(component)) : nullptr;
+}
+
+// As findElementOf, but throws std::logic_error naming the component when there is none.
+template <class T>
+const T& elementOf(const Component& component) {
+  if (const T* e = findElementOf<T>(component)) return *e;
+  throw std::logic_error(component.describe() + ": asked for a value at a state before its model was built "
+                         "(or the component is not applied); build the model first");
+}
 
 }  // namespace kneesim

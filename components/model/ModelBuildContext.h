@@ -3,6 +3,7 @@
 #include "model/Coordinate.h"
 #include "model/Frame.h"
 #include "model/ModelBuildOptions.h"
+#include "model/ModelElement.h"
 
 #include <Simbody.h>
 
@@ -10,6 +11,7 @@
 
 namespace kneesim {
 
+class Actuator;
 class Model;
 
 struct CoordinateAddress {
@@ -34,9 +36,16 @@ class ModelBuildContext {
   const SimTK::MobilizedBody& mobilizedBody(const PhysicalFrame& frame) const;
   CoordinateAddress address(const Coordinate& coordinate) const;
 
+  // Registers the element `component` made (see ModelElement.h); one per component.
+  void addElement(const Component& component, ModelElement& element);
+  // The position of an actuator in Model::actuators(): its index in the model's control source.
+  int actuatorIndex(const Actuator& actuator) const;
+
   // Filled by the model as it builds.
   std::map<const PhysicalFrame*, SimTK::MobilizedBodyIndex> bodyIndex;
   std::map<const Coordinate*, CoordinateAddress> coordinateIndex;
+  std::map<const Actuator*, int> actuatorIndices;
+  std::map<const Component*, ModelElement*> elements;  // not owned
 };
 
 }  // namespace kneesim

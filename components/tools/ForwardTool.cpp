@@ -121,7 +121,7 @@ ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader&
           controls + " and get zero control (first: " + controlSource->actuatorsWithoutControls().front() + ")");
     model.setControlSource(controlSource);
   }
-  model.build();
+  model.build(options.build);
 
   // 3. Initial state and integrator.
   SimTK::State s0 = model.initialState();

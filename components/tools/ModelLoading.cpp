@@ -38,6 +38,7 @@ void revalidate(Model& model, const std::string& what) {
   DiagnosticList problems;
   connectSockets(model, problems);
   validateTree(model, problems);
+  loadTreeData(model, problems);
   if (problems.hasErrors()) throw InputError("after adding " + what + ", the model has errors:", problems);
 }
 

@@ -21,12 +21,18 @@ std::string CartilageMeshLoader::meshPath(const std::string& file) const {
   return file;  // not found: the caller reports it under this name
 }
 
-SimTK::Transform CartilageMeshLoader::X_base_mesh() const {
+SimTK::Transform CartilageMeshLoader::X_BM() const {
   return frame.get().X_base() * SimTK::Transform(bodyFixedXYZ(offsetOrientation()), toVec3(offsetTranslation()));
 }
 
 const geometry::ContactSurface& CartilageMeshLoader::surface() const {
-  if (surface_) return *surface_;
+  if (!surface_)
+    throw InputError(location().str() + ": " + describe() + ": mesh_file '" + meshFile() +
+                     "' was not loaded; read the model through the model loader, and fix its errors first");
+  return *surface_;
+}
+
+void CartilageMeshLoader::loadSurface() {
   const std::string where = location().str() + ": " + describe();
   const Vec3d& s = scaleFactors();
   if (s[0] != s[1] || s[1] != s[2])
@@ -87,7 +93,6 @@ const geometry::ContactSurface& CartilageMeshLoader::surface() const {
   } catch (const std::exception& e) {
     throw InputError(where + ": " + e.what());
   }
-  return *surface_;
 }
 
 void CartilageMeshLoader::validate(DiagnosticList& out) const {
@@ -102,9 +107,15 @@ void CartilageMeshLoader::validate(DiagnosticList& out) const {
     out.error(at(thickness), describe() + ": thickness " + thickness.text() + " m is over 5 cm: is it in millimetres?", "give it in metres");
   if (minThickness() <= 0 || maxThickness() < minThickness())
     out.error(at(minThickness), describe() + ": need 0 < min_thickness <= max_thickness", "e.g. 0.0005 and 0.01 m");
-  if (out.hasErrors()) return;
+}
+
+void CartilageMeshLoader::loadData(DiagnosticList& out) {
+  if (surface_) return;
+  DiagnosticList own;
+  validate(own);
+  if (own.hasErrors()) return;  // reported by validation
   try {
-    (void)surface();
+    loadSurface();
   } catch (const InputError& e) {
     out.error(location(), e.what());
   }

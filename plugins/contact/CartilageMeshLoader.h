@@ -6,7 +6,8 @@
 // surface `mesh_back_file` by casting a ray from each triangle into the bone, clamped to
 // [min_thickness, max_thickness] (misses are filled from neighbours, see
 // geometry/CartilageThickness.h); or per vertex from `thickness_file`.
-// The mesh is loaded and checked once, when the model is validated.
+// The mesh is loaded and checked once, after the model is read and validated (loadData), and is
+// immutable model data from then on.
 #include "geometry/ContactSurface.h"
 #include "model/Frame.h"
 
@@ -34,19 +35,25 @@ class CartilageMeshLoader : public ModelComponent {
   IgnoredProperty appearance{this, "Appearance", "display only"};
   IgnoredProperty displayPreference{this, "display_preference", "display only"};
 
-  // The surface, loaded on first use. Throws InputError naming the mesh file and the fix.
+  // The surface loadData() loaded. Throws InputError if it was not loaded (the model was not read
+  // through the XML reader, or had errors).
   const geometry::ContactSurface& surface() const;
-  // Pose of the mesh in its frame's base body.
-  SimTK::Transform X_base_mesh() const;
+  // Pose of the mesh frame M in its frame's base body B.
+  SimTK::Transform X_BM() const;
   const PhysicalFrame& baseBody() const { return frame.get().baseFrame(); }
   std::string meshPath(const std::string& file) const;
   void validate(DiagnosticList& out) const override;
+  // Loads the mesh, its thickness and material once its properties are valid; a file that cannot
+  // be read is an error naming it.
+  void loadData(DiagnosticList& out) override;
   // What loading found (thickness statistics, open boundary); empty before loading.
   const std::vector<std::string>& loadNotes() const { return notes_; }
 
  private:
-  mutable std::unique_ptr<geometry::ContactSurface> surface_;
-  mutable std::vector<std::string> notes_;
+  // Loads the surface; throws InputError naming the mesh file and the fix.
+  void loadSurface();
+  std::unique_ptr<geometry::ContactSurface> surface_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace kneesim::contact

@@ -3,9 +3,9 @@
 #include "model/Model.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <filesystem>
+#include <iostream>
+#include <map>
 #include <thread>
 
 namespace kneesim::contact {
@@ -47,7 +47,7 @@ geometry::ContactOptions ElasticFoundationContact::contactOptions() const {
   o.threadCount = threads() > 0 ? threads() : std::max(1u, std::thread::hardware_concurrency());
   // The plane normal is given in the casting body's frame (OpenSim axes: z lateral for a right
   // knee), whatever the orientation of the mesh file within that body.
-  const SimTK::Vec3 n_M = ~castingMesh.get().X_base_mesh().R() * toVec3(regionPlaneNormal());
+  const SimTK::Vec3 n_M = ~castingMesh.get().X_BM().R() * toVec3(regionPlaneNormal());
   const geometry::Vec3 normal = geometry::Vec3(n_M[0], n_M[1], n_M[2]).normalized();
   const geometry::TriangleMesh& mesh = castingMesh.get().surface().mesh();
   double offset = regionPlaneOffset();
@@ -62,85 +62,16 @@ geometry::ContactOptions ElasticFoundationContact::contactOptions() const {
   return o;
 }
 
-// The Simbody side: poses in, body forces out.
-class ContactForceElement : public SimTK::Force::Custom::Implementation {
- public:
-  explicit ContactForceElement(const ElasticFoundationContact& c) : c_(c) {}
-  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
-                 SimTK::Vector&) const override {
-    const geometry::ContactResult& r = c_.evaluate(s);
-    apply(s, *c_.castingBody_, c_.lastCast_, r.onCasting, bodyForces);
-    apply(s, *c_.targetBody_, c_.lastTarget_, r.onTarget, bodyForces);
-  }
-  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
-    (void)c_.evaluate(s);
-    return c_.potentialEnergy();
-  }
-  bool dependsOnlyOnPositions() const override { return true; }
+namespace {
 
- private:
-  // The evaluator gives the moment about the mesh origin; Simbody wants it about the body origin.
-  static void apply(const SimTK::State& s, const SimTK::MobilizedBody& body, const Eigen::Isometry3d& X_G_mesh,
-                    const geometry::ContactLoad& load, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
-    const SimTK::Vec3 F(load.force_G[0], load.force_G[1], load.force_G[2]);
-    const SimTK::Vec3 M(load.moment_G[0], load.moment_G[1], load.moment_G[2]);
-    const auto& t = X_G_mesh.translation();
-    const SimTK::Vec3 r_bodyToMesh = SimTK::Vec3(t[0], t[1], t[2]) - body.getBodyOriginLocation(s);
-    bodyForces[body.getMobilizedBodyIndex()] += SimTK::SpatialVec(M + SimTK::cross(r_bodyToMesh, F), F);
-  }
-  const ElasticFoundationContact& c_;
-};
-
-void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
-  const CartilageMeshLoader& cast = castingMesh.get();
-  const CartilageMeshLoader& target = targetMesh.get();
-  // The command line (kneesim --broadphase, via KNEESIM_BROADPHASE) overrides the model's choice.
-  const char* override = std::getenv("KNEESIM_BROADPHASE");
-  const std::string choice = override && *override ? override : broadphase();
-  try {
-    evaluator_ = geometry::makeContactEvaluator(geometry::parseContactBackend(choice), cast.surface(), target.surface(), contactOptions(),
-                                                [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
-  } catch (const std::exception& e) {
-    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " + choice + ": " + e.what() +
-                     (choice == "gpu" ? " (use cpu, or auto to fall back to the CPU)" : ""));
-  }
-  castingBody_ = &ctx.mobilizedBody(cast.baseBody());
-  targetBody_ = &ctx.mobilizedBody(target.baseBody());
-  if (castingBody_->getMobilizedBodyIndex() == targetBody_->getMobilizedBodyIndex())
-    throw InputError(location().str() + ": " + describe() + ": both meshes are on the same body; contact needs two bodies");
-  X_Bc_mesh_ = cast.X_base_mesh();
-  X_Bt_mesh_ = target.X_base_mesh();
-  last_ = nullptr;
-  SimTK::Force::Custom(ctx.forces, new ContactForceElement(*this));
-}
-
-Eigen::Isometry3d ElasticFoundationContact::X_G_casting(const SimTK::State& s) const {
-  return toEigen(castingBody_->getBodyTransform(s) * X_Bc_mesh_);
-}
-Eigen::Isometry3d ElasticFoundationContact::X_G_target(const SimTK::State& s) const {
-  return toEigen(targetBody_->getBodyTransform(s) * X_Bt_mesh_);
-}
-
-const geometry::ContactResult& ElasticFoundationContact::evaluate(const SimTK::State& s) const {
-  const Eigen::Isometry3d cast = X_G_casting(s), target = X_G_target(s);
-  // Contact depends on the two poses only: an unchanged pair is not evaluated again
-  // (Simbody asks for forces and potential energy separately).
-  if (!last_ || cast.matrix() != lastCast_.matrix() || target.matrix() != lastTarget_.matrix()) {
-    last_ = &evaluator_->evaluate(cast, target);
-    lastCast_ = cast;
-    lastTarget_ = target;
-  }
-  return *last_;
-}
-
-double ElasticFoundationContact::potentialEnergy() const {
-  // Sum over casting triangles of A * integral of p over the depth. The foundation is a set of
-  // independent springs along the casting normals, so this is the energy the springs store.
-  const auto& cast = castingMesh.get().surface();
-  const auto& target = targetMesh.get().surface();
-  const auto& d = evaluator_->depth();
-  const auto& hit = evaluator_->targetTriangle();
-  const geometry::ContactOptions& o = evaluator_->options();
+// The potential energy of an evaluation: the sum over casting triangles of A * integral of p over
+// the depth. The foundation is a set of independent springs along the casting normals, so this is
+// the energy the springs store. Reads the evaluator's per-triangle depths and hits.
+double storedEnergy(const geometry::ContactEvaluatorInterface& evaluator, const geometry::ContactSurface& cast,
+                    const geometry::ContactSurface& target) {
+  const auto& d = evaluator.depth();
+  const auto& hit = evaluator.targetTriangle();
+  const geometry::ContactOptions& o = evaluator.options();
   const double K1 = cast.confinedModulus(), K2 = target.confinedModulus();
   double energy = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {
@@ -167,22 +98,164 @@ double ElasticFoundationContact::potentialEnergy() const {
   return energy;
 }
 
-void ElasticFoundationContact::writeFrame(const SimTK::State& s, const std::string& outputStem) const {
-  (void)evaluate(s);
-  const std::filesystem::path vtpDir = outputStem + "_" + name() + "_vtp";
-  if (!series_ || seriesStem_ != outputStem) {
-    series_ = std::make_unique<geometry::PvdSeries>(outputStem + "_" + name() + ".pvd");
-    seriesStem_ = outputStem;
-    frames_ = 0;
-    std::filesystem::create_directories(vtpDir);
+// The Simbody side: poses in, body forces out. Made once per build; holds the evaluator, the two
+// bodies, the mesh poses X_BM and the indices of the per-State cache entries.
+class ContactForceElement : public SimTK::Force::Custom::Implementation, public ModelElement {
+ public:
+  ContactForceElement(const ElasticFoundationContact& contact, std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator,
+                      const SimTK::Subsystem& cacheOwner, const SimTK::MobilizedBody& castingBody,
+                      const SimTK::MobilizedBody& targetBody, const SimTK::Transform& X_BM_casting,
+                      const SimTK::Transform& X_BM_target)
+      : contact_(contact), evaluator_(std::move(evaluator)), cacheOwner_(cacheOwner), castingBody_(castingBody),
+        targetBody_(targetBody), X_BM_casting_(X_BM_casting), X_BM_target_(X_BM_target) {}
+
+  void realizeTopology(SimTK::State& state) const override {
+    geometry::ContactResult empty;
+    empty.regions.resize(static_cast<std::size_t>(evaluator_->options().regionCount));  // sized once: no allocation per step
+    resultCache_ = cacheOwner_.allocateLazyCacheEntry(state, SimTK::Stage::Position, new SimTK::Value<geometry::ContactResult>(empty));
+    energyCache_ = cacheOwner_.allocateLazyCacheEntry(state, SimTK::Stage::Position, new SimTK::Value<double>(0.0));
   }
-  const std::string folder = vtpDir.filename().string();
-  const std::string dir = std::filesystem::path(outputStem).parent_path().string();
-  const std::string stem = folder + "/" + name() + "_" + std::to_string(frames_++);
-  geometry::writeVtp((std::filesystem::path(dir) / (stem + "_casting.vtp")).string(), castingMesh.get().surface().mesh(),
-                     X_G_casting(s), {{"pressure_Pa", &pressure()}, {"depth_m", &depth()}});
-  geometry::writeVtp((std::filesystem::path(dir) / (stem + "_target.vtp")).string(), targetMesh.get().surface().mesh(), X_G_target(s));
-  series_->add(s.getTime(), stem + "_casting.vtp");
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override {
+    const geometry::ContactResult& r = result(s);
+    apply(s, castingBody_, X_BM_casting_, r.onCasting, bodyForces);
+    apply(s, targetBody_, X_BM_target_, r.onTarget, bodyForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return energy(s); }
+  bool dependsOnlyOnPositions() const override { return true; }
+
+  SimTK::Transform X_GM_casting(const SimTK::State& s) const { return castingBody_.getBodyTransform(s) * X_BM_casting_; }
+  SimTK::Transform X_GM_target(const SimTK::State& s) const { return targetBody_.getBodyTransform(s) * X_BM_target_; }
+
+  // The contact at this state, from the state's cache.
+  const geometry::ContactResult& result(const SimTK::State& s) const {
+    if (!cacheOwner_.isCacheValueRealized(s, resultCache_)) {
+      auto& cached = SimTK::Value<geometry::ContactResult>::updDowncast(cacheOwner_.updCacheEntry(s, resultCache_)).upd();
+      cached = evaluateAt(s);  // same sizes: copies without allocating
+      cacheOwner_.markCacheValueRealized(s, resultCache_);
+    }
+    return SimTK::Value<geometry::ContactResult>::downcast(cacheOwner_.getCacheEntry(s, resultCache_)).get();
+  }
+
+  double energy(const SimTK::State& s) const {
+    if (!cacheOwner_.isCacheValueRealized(s, energyCache_)) {
+      (void)evaluateAt(s);  // the per-triangle depths of this state
+      SimTK::Value<double>::updDowncast(cacheOwner_.updCacheEntry(s, energyCache_)).upd() =
+          storedEnergy(*evaluator_, contact_.castingMesh.get().surface(), contact_.targetMesh.get().surface());
+      cacheOwner_.markCacheValueRealized(s, energyCache_);
+    }
+    return SimTK::Value<double>::downcast(cacheOwner_.getCacheEntry(s, energyCache_)).get();
+  }
+
+  // STEM_NAME_vtp/NAME_K_casting.vtp and NAME_K_target.vtp, listed in STEM_NAME.pvd.
+  void writeFrame(const SimTK::State& s, const std::string& outputStem) const {
+    (void)evaluateAt(s);  // the per-triangle arrays of this state
+    const std::string& name = contact_.name();
+    const std::filesystem::path vtpDir = outputStem + "_" + name + "_vtp";
+    auto it = series_.find(outputStem);
+    if (it == series_.end()) {
+      it = series_.emplace(outputStem, Series{std::make_unique<geometry::PvdSeries>(outputStem + "_" + name + ".pvd"), 0}).first;
+      std::filesystem::create_directories(vtpDir);
+    }
+    Series& series = it->second;
+    const std::string folder = vtpDir.filename().string();
+    const std::string dir = std::filesystem::path(outputStem).parent_path().string();
+    const std::string stem = folder + "/" + name + "_" + std::to_string(series.frames++);
+    geometry::writeVtp((std::filesystem::path(dir) / (stem + "_casting.vtp")).string(), contact_.castingMesh.get().surface().mesh(),
+                       toEigen(X_GM_casting(s)), {{"pressure_Pa", &evaluator_->pressure()}, {"depth_m", &evaluator_->depth()}});
+    geometry::writeVtp((std::filesystem::path(dir) / (stem + "_target.vtp")).string(), contact_.targetMesh.get().surface().mesh(),
+                       toEigen(X_GM_target(s)));
+    series.pvd->add(s.getTime(), stem + "_casting.vtp");
+  }
+
+  std::string description() const { return evaluator_->description(); }
+
+ private:
+  // The evaluator at this state's poses: evaluated unless it holds them already (its last
+  // evaluation, from whichever State; contact depends on the two poses only).
+  const geometry::ContactResult& evaluateAt(const SimTK::State& s) const {
+    const Eigen::Isometry3d cast = toEigen(X_GM_casting(s)), target = toEigen(X_GM_target(s));
+    if (!last_ || cast.matrix() != lastCast_.matrix() || target.matrix() != lastTarget_.matrix()) {
+      last_ = &evaluator_->evaluate(cast, target);
+      lastCast_ = cast;
+      lastTarget_ = target;
+    }
+    return *last_;
+  }
+
+  // The evaluator gives the moment about the mesh origin; Simbody wants it about the body origin.
+  static void apply(const SimTK::State& s, const SimTK::MobilizedBody& body, const SimTK::Transform& X_BM,
+                    const geometry::ContactLoad& load, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
+    const SimTK::Vec3 F(load.force_G[0], load.force_G[1], load.force_G[2]);
+    const SimTK::Vec3 M(load.moment_G[0], load.moment_G[1], load.moment_G[2]);
+    const SimTK::Vec3 r_BoMo_G = (body.getBodyTransform(s) * X_BM).p() - body.getBodyOriginLocation(s);
+    bodyForces[body.getMobilizedBodyIndex()] += SimTK::SpatialVec(M + SimTK::cross(r_BoMo_G, F), F);
+  }
+
+  struct Series {
+    std::unique_ptr<geometry::PvdSeries> pvd;
+    int frames = 0;
+  };
+
+  const ElasticFoundationContact& contact_;  // its declared properties and meshes
+  const std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator_;
+  const SimTK::Subsystem& cacheOwner_;
+  const SimTK::MobilizedBody& castingBody_;
+  const SimTK::MobilizedBody& targetBody_;
+  const SimTK::Transform X_BM_casting_, X_BM_target_;
+  mutable SimTK::CacheEntryIndex resultCache_, energyCache_;  // mutable: set in Simbody's const realizeTopology
+  // mutable: the poses and result of the evaluator's last evaluation (of whichever State), so
+  // an unchanged pose is not evaluated again; the evaluator itself is not per-State data.
+  mutable Eigen::Isometry3d lastCast_, lastTarget_;
+  mutable const geometry::ContactResult* last_ = nullptr;
+  // mutable: the VTP/PVD series per output stem, written from the const writeFrame hook.
+  mutable std::map<std::string, Series> series_;
+};
+
+}  // namespace
+
+void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
+  const CartilageMeshLoader& cast = castingMesh.get();
+  const CartilageMeshLoader& target = targetMesh.get();
+  // The command line (kneesim --broadphase, in the build options) overrides the model's choice.
+  std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator;
+  const std::string choice = ctx.options.broadphase ? geometry::toString(*ctx.options.broadphase) : broadphase();
+  try {
+    evaluator = geometry::makeContactEvaluator(geometry::parseContactBackend(choice), cast.surface(), target.surface(), contactOptions(),
+                                               [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
+  } catch (const std::exception& e) {
+    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " + choice + ": " + e.what() +
+                     (choice == "gpu" ? " (use cpu, or auto to fall back to the CPU)" : ""));
+  }
+  const SimTK::MobilizedBody& castingBody = ctx.mobilizedBody(cast.baseBody());
+  const SimTK::MobilizedBody& targetBody = ctx.mobilizedBody(target.baseBody());
+  if (castingBody.getMobilizedBodyIndex() == targetBody.getMobilizedBodyIndex())
+    throw InputError(location().str() + ": " + describe() + ": both meshes are on the same body; contact needs two bodies");
+  auto* element = new ContactForceElement(*this, std::move(evaluator), ctx.forces, castingBody, targetBody, cast.X_BM(), target.X_BM());
+  ctx.addElement(*this, *element);
+  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+}
+
+const geometry::ContactResult& ElasticFoundationContact::evaluate(const SimTK::State& s) const {
+  return elementOf<ContactForceElement>(*this).result(s);
+}
+Eigen::Isometry3d ElasticFoundationContact::X_GM_casting(const SimTK::State& s) const {
+  return toEigen(elementOf<ContactForceElement>(*this).X_GM_casting(s));
+}
+Eigen::Isometry3d ElasticFoundationContact::X_GM_target(const SimTK::State& s) const {
+  return toEigen(elementOf<ContactForceElement>(*this).X_GM_target(s));
+}
+double ElasticFoundationContact::potentialEnergy(const SimTK::State& s) const {
+  return elementOf<ContactForceElement>(*this).energy(s);
+}
+std::string ElasticFoundationContact::backendDescription() const {
+  const ContactForceElement* element = findElementOf<ContactForceElement>(*this);
+  return element ? element->description() : "";
+}
+
+void ElasticFoundationContact::writeFrame(const SimTK::State& s, const std::string& outputStem) const {
+  if (const ContactForceElement* element = findElementOf<ContactForceElement>(*this)) element->writeFrame(s, outputStem);
 }
 
 std::vector<std::string> ElasticFoundationContact::outputNames() const {
@@ -196,7 +269,8 @@ std::vector<std::string> ElasticFoundationContact::outputNames() const {
 }
 
 void ElasticFoundationContact::computeOutputs(const SimTK::State& s, double* v) const {
-  const geometry::ContactResult& r = evaluate(s);
+  const ContactForceElement& element = elementOf<ContactForceElement>(*this);
+  const geometry::ContactResult& r = element.result(s);
   for (int i = 0; i < 3; ++i) {
     v[i] = r.onCasting.force_G[i];
     v[3 + i] = r.onCasting.moment_G[i];
@@ -208,7 +282,7 @@ void ElasticFoundationContact::computeOutputs(const SimTK::State& s, double* v) 
   v[14] = r.maxPressure;
   v[15] = r.topFractionMeanPressure;
   v[16] = r.contactTriangles;
-  v[17] = potentialEnergy();
+  v[17] = element.energy(s);
   double* out = v + 18;
   for (std::size_t k = 0; k < 2; ++k) {
     const auto& g = k < r.regions.size() ? r.regions[k] : geometry::ContactRegionResult{};

@@ -14,6 +14,12 @@
 // pressure, mean/max/top-5% pressure, and force, area and centre of pressure per region (two
 // regions split by a plane; by default normal to the casting body's z axis, through the surface's
 // area centroid, which for a right knee in OpenSim axes puts medial at z < 0 and lateral at z > 0).
+//
+// State: the component holds declarations only. Its Simbody element (made in addToSystem) holds
+// the evaluator, the two bodies and mesh poses X_BM, and per-State lazy cache entries (Position
+// stage) for the evaluation's totals and its potential energy, so two States of one model never
+// see each other's values and an unchanged state is not evaluated twice. The VTP/PVD series of
+// writeFrame are kept by the element per output stem.
 #include "CartilageMeshLoader.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/cuda/ContactBackend.h"
@@ -56,30 +62,16 @@ class ElasticFoundationContact : public Force {
   // listed with their times in STEM_NAME.pvd for ParaView.
   void writeFrame(const SimTK::State& s, const std::string& outputStem) const override;
 
-  // The contact at this state (realized to Position). Cached: the same poses are not evaluated twice.
+  // Per state, through the contact's element in its built model (throws std::logic_error before
+  // build). The contact at this state (realized to Position), cached in the state.
   const geometry::ContactResult& evaluate(const SimTK::State& s) const;
-  // Mesh poses in ground at this state.
-  Eigen::Isometry3d X_G_casting(const SimTK::State& s) const;
-  Eigen::Isometry3d X_G_target(const SimTK::State& s) const;
-  // Per casting triangle, from the last evaluation.
-  const std::vector<double>& pressure() const { return evaluator_->pressure(); }
-  const std::vector<double>& depth() const { return evaluator_->depth(); }
-  double potentialEnergy() const;  // of the last evaluation [J]
+  // Poses in ground of the casting and target mesh frames (M) at this state.
+  Eigen::Isometry3d X_GM_casting(const SimTK::State& s) const;
+  Eigen::Isometry3d X_GM_target(const SimTK::State& s) const;
+  double potentialEnergy(const SimTK::State& s) const;  // [J], cached in the state
   geometry::ContactOptions contactOptions() const;
-  // "CPU, 1 threads" or the GPU's name: which backend evaluates this contact (after build).
-  std::string backendDescription() const { return evaluator_ ? evaluator_->description() : ""; }
-
- private:
-  friend class ContactForceElement;
-  mutable std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator_;
-  mutable const SimTK::MobilizedBody* castingBody_ = nullptr;
-  mutable const SimTK::MobilizedBody* targetBody_ = nullptr;
-  mutable SimTK::Transform X_Bc_mesh_, X_Bt_mesh_;
-  mutable Eigen::Isometry3d lastCast_, lastTarget_;
-  mutable const geometry::ContactResult* last_ = nullptr;
-  mutable std::unique_ptr<geometry::PvdSeries> series_;
-  mutable std::string seriesStem_;
-  mutable int frames_ = 0;
+  // "CPU, 1 threads" or the GPU's name: which backend evaluates this contact ("" before build).
+  std::string backendDescription() const;
 };
 
 Eigen::Isometry3d toEigen(const SimTK::Transform& X);

@@ -56,7 +56,7 @@ void JointMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, con
   LoadedModel loaded = loadModel(resolve(modelFile()), registry, loadOptions);
   Model& model = *loaded.model;
   if (!loaded.skipped.empty()) options.say(describeSkipped(loaded.skipped));
-  model.build();
+  model.build(options.build);
 
   const std::string path = resolve(coordinatesFile());
   io::StorageTable table;

@@ -88,7 +88,7 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
   LoadedModel loaded = loadModel(modelPath, registry, loadOptions);
   Model& model = *loaded.model;
   if (!loaded.skipped.empty()) options.say(describeSkipped(loaded.skipped));
-  model.build();
+  model.build(options.build);
 
   // Coordinates and bodies.
   const Coordinate* flexion = model.findCoordinate(flexionCoordinate());

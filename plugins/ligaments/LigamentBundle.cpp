@@ -3,6 +3,7 @@
 #include "model/Model.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 namespace kneesim::ligaments {
@@ -36,26 +37,53 @@ const SourceLocation& at(const PropertyBase& p, const Component& c) {
   return p.location().known() ? p.location() : c.location();
 }
 
-// The Simbody force element: the handle holds no data; per-step work reads the path cache.
-class LigamentForceElement : public SimTK::Force::Custom::Implementation {
+// The Simbody force element: the bundle as built, with its path and its slack length l0.
+class LigamentForceElement : public SimTK::Force::Custom::Implementation, public ModelElement {
  public:
-  explicit LigamentForceElement(const LigamentBundle& ligament) : ligament_(ligament) {}
+  LigamentForceElement(const LigamentBundle& ligament, std::unique_ptr<paths::BuiltPath> path)
+      : ligament_(ligament), path_(std::move(path)),
+        restingLength_(ligament.referenceStrain.isSet() ? -1 : ligament.slackLength()) {}
 
-  void realizeTopology(SimTK::State& state) const override { ligament_.path.get()->allocateCache(state); }
+  const paths::BuiltPath& path() const { return *path_; }
+  paths::BuiltPath& updPath() { return *path_; }
+
+  // Thesis Eq. 4 at the model's default pose, once, after build.
+  bool needsDefaultState() const override { return restingLength_ < 0; }
+  void atDefaultState(const SimTK::State& s) override { restingLength_ = path_->length(s) / (1 + ligament_.referenceStrain()); }
+
+  double restingLength() const {
+    if (restingLength_ < 0) throw std::logic_error(ligament_.describe() + ": reference_strain needs the built model to find the slack length");
+    return restingLength_;
+  }
+  double strain(const SimTK::State& s) const { return (path_->length(s) - restingLength()) / restingLength(); }
+  double strainRate(const SimTK::State& s) const { return path_->lengtheningSpeed(s) / restingLength(); }
+  double tension(const SimTK::State& s) const {
+    const double e = strain(s);
+    if (e <= 0) return 0;  // slack: no tension, and no damping (strain rate not needed)
+    const BlankevoortLaw l = ligament_.law();
+    return l.springForce(e) + l.dampingForce(e, strainRate(s));
+  }
+  double potentialEnergy(const SimTK::State& s) const { return restingLength() * ligament_.law().energyPerSlackLength(strain(s)); }
+
+  void realizeTopology(SimTK::State& state) const override { path_->allocateCache(state); }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
-    const double tension = ligament_.tension(s);  // 0 while slack (no damping either)
-    if (tension > 0) ligament_.path.get()->applyTension(s, tension, bodyForces, mobilityForces);
+    const double t = tension(s);  // 0 while slack (no damping either)
+    if (t > 0) path_->applyTension(s, t, bodyForces, mobilityForces);
   }
 
-  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return ligament_.potentialEnergy(s); }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return potentialEnergy(s); }
 
   bool dependsOnlyOnPositions() const override { return ligament_.dampingCoefficient() == 0; }
 
  private:
-  const LigamentBundle& ligament_;
+  const LigamentBundle& ligament_;  // its declared parameters
+  const std::unique_ptr<paths::BuiltPath> path_;
+  double restingLength_;  // l0 [m]; < 0 until atDefaultState() for reference_strain
 };
+
+const LigamentForceElement& elementOfBundle(const LigamentBundle& l) { return elementOf<LigamentForceElement>(l); }
 
 }  // namespace
 
@@ -85,51 +113,35 @@ void LigamentBundle::validate(DiagnosticList& out) const {
 }
 
 void LigamentBundle::addToSystem(ModelBuildContext& ctx) const {
-  path.get()->prepare(ctx);
-  restingLength_ = referenceStrain.isSet() ? -1 : slackLength();
-  SimTK::Force::Custom(ctx.forces, new LigamentForceElement(*this));
+  auto* element = new LigamentForceElement(*this, path.get()->build(ctx));
+  ctx.addElement(*this, *element);
+  ctx.addElement(*path.get(), element->updPath());
+  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
 }
 
-double LigamentBundle::restingLength() const {
-  if (restingLength_ < 0) {
-    // Thesis Eq. 4 at the model's default pose; once (the pose does not change after build).
-    const auto* model = dynamic_cast<const Model*>(&root());
-    if (!model || !model->isBuilt() || !path.get()->isPrepared())
-      throw std::logic_error(describe() + ": reference_strain needs the built model to find the slack length");
-    const SimTK::State s = model->initialState();
-    restingLength_ = path.get()->length(s) / (1 + referenceStrain());
-  }
-  return restingLength_;
-}
-
-double LigamentBundle::length(const SimTK::State& s) const { return path.get()->length(s); }
-double LigamentBundle::lengtheningSpeed(const SimTK::State& s) const { return path.get()->lengtheningSpeed(s); }
-double LigamentBundle::strain(const SimTK::State& s) const { return (length(s) - restingLength()) / restingLength(); }
-double LigamentBundle::strainRate(const SimTK::State& s) const { return lengtheningSpeed(s) / restingLength(); }
+double LigamentBundle::restingLength() const { return elementOfBundle(*this).restingLength(); }
+double LigamentBundle::length(const SimTK::State& s) const { return elementOfBundle(*this).path().length(s); }
+double LigamentBundle::lengtheningSpeed(const SimTK::State& s) const { return elementOfBundle(*this).path().lengtheningSpeed(s); }
+double LigamentBundle::strain(const SimTK::State& s) const { return elementOfBundle(*this).strain(s); }
+double LigamentBundle::strainRate(const SimTK::State& s) const { return elementOfBundle(*this).strainRate(s); }
 double LigamentBundle::springForce(const SimTK::State& s) const { return law().springForce(strain(s)); }
 double LigamentBundle::dampingForce(const SimTK::State& s) const {
   const double e = strain(s);
   return e > 0 ? law().dampingForce(e, strainRate(s)) : 0.0;
 }
-double LigamentBundle::tension(const SimTK::State& s) const {
-  const double e = strain(s);
-  if (e <= 0) return 0;  // slack: no tension, and no damping (strain rate not needed)
-  const BlankevoortLaw l = law();
-  return l.springForce(e) + l.dampingForce(e, strainRate(s));
-}
-double LigamentBundle::potentialEnergy(const SimTK::State& s) const {
-  return restingLength() * law().energyPerSlackLength(strain(s));
-}
+double LigamentBundle::tension(const SimTK::State& s) const { return elementOfBundle(*this).tension(s); }
+double LigamentBundle::potentialEnergy(const SimTK::State& s) const { return elementOfBundle(*this).potentialEnergy(s); }
 
 void LigamentBundle::computeOutputs(const SimTK::State& s, double* values) const {
-  if (!path.get() || !path.get()->isPrepared()) {  // not applied (appliesForce false): not part of the system
+  const LigamentForceElement* element = findElementOf<LigamentForceElement>(*this);
+  if (!element) {  // not applied (appliesForce false): not part of the system
     for (int i = 0; i < 4; ++i) values[i] = SimTK::NaN;
     return;
   }
-  values[0] = length(s);
-  values[1] = strain(s);
-  values[2] = strainRate(s);
-  values[3] = tension(s);
+  values[0] = element->path().length(s);
+  values[1] = element->strain(s);
+  values[2] = element->strainRate(s);
+  values[3] = element->tension(s);
 }
 
 }  // namespace kneesim::ligaments

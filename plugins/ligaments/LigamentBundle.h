@@ -11,14 +11,15 @@
 // F_s and dF_s/de = k e / e_t are continuous at 0 and at e_t.
 // Damping (OpenSim 4's Blankevoort1991Ligament): F_d = c e' while stretched (e > 0) and
 // lengthening (e' > 0), else 0; c = damping_coefficient in N s per unit strain.
-// Tension F = F_s + F_d >= 0 pulls the path's points together (GeometryPath::applyTension).
+// Tension F = F_s + F_d >= 0 pulls the path's points together (BuiltPath::applyTension).
 // Potential energy (elastic part): V = integral of F_s dL from l0 to L = l0 * integral_0^e F_s de:
 //   V = l0 k e^3 / (6 e_t)                                       0 <= e <= e_t
 //   V = l0 k (e_t^2 / 6 + (e^2 - e_t^2) / 2 - e_t (e - e_t) / 2)   e > e_t
 // Slack length: slack_length directly, or (KneeSim extension) from reference_strain e_ref at
-// the model's default pose (thesis Eq. 4): l0 = L_ref / (1 + e_ref), computed once, the first
-// time it is needed after the model is built.
-#include "GeometryPath.h"
+// the model's default pose (thesis Eq. 4): l0 = L_ref / (1 + e_ref), computed once when the
+// model is built and kept in the bundle's Simbody element with its path (the component holds
+// declarations only).
+#include "paths/GeometryPath.h"
 #include "model/Force.h"
 
 namespace kneesim::ligaments {
@@ -39,7 +40,7 @@ struct BlankevoortLaw {
 class LigamentBundle : public Force {
   KNEESIM_COMPONENT(LigamentBundle)
  public:
-  ObjectProperty<GeometryPath> path{this, "geometrypath", "The path of the bundle (OpenSim's unnamed GeometryPath)", true};
+  ObjectProperty<paths::GeometryPath> path{this, "geometrypath", "The path of the bundle (OpenSim's unnamed GeometryPath)", true};
   Property<double> linearStiffness{this, "linear_stiffness", Required{}, "N",
                                    "k: slope of the linear region, force per unit strain (thesis Table 3)"};
   Property<double> transitionStrain{this, "transition_strain", 0.06, "",
@@ -60,7 +61,9 @@ class LigamentBundle : public Force {
   // l0 [m]: slack_length, or from reference_strain at the default pose (needs the built model).
   double restingLength() const;
 
-  // Per state (built model; Position for length/strain/springForce/potentialEnergy, Velocity for the rest).
+  // Per state (built model; Position for length/strain/springForce/potentialEnergy, Velocity for
+  // the rest). Each finds the bundle's element in its model (for outputs and tests; a step does
+  // not look anything up).
   double length(const SimTK::State& s) const;
   double lengtheningSpeed(const SimTK::State& s) const;
   double strain(const SimTK::State& s) const;
@@ -69,9 +72,6 @@ class LigamentBundle : public Force {
   double dampingForce(const SimTK::State& s) const;
   double tension(const SimTK::State& s) const;
   double potentialEnergy(const SimTK::State& s) const;  // [J]
-
- private:
-  mutable double restingLength_ = -1;  // resolved l0 (< 0 until known)
 };
 
 }  // namespace kneesim::ligaments

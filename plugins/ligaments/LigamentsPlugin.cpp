@@ -1,10 +1,11 @@
 // The plugin that gives the host ligament bundles and the paths they run along: OpenSim's
 // GeometryPath with its path points and wrapping, and Blankevoort1991Ligament as LigamentBundle.
-#include "GeometryPath.h"
+#include "paths/GeometryPath.h"
 #include "LigamentBundle.h"
 #include "framework/PluginApi.h"
 
 using namespace kneesim::ligaments;
+using namespace kneesim::paths;
 
 KNEESIM_PLUGIN("ligaments") {
   registry.add<GeometryPath>("A path through points on bodies, wrapping over surfaces");

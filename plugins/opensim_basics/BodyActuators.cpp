@@ -28,12 +28,13 @@ namespace {
 
 class PointActuatorForce : public SimTK::Force::Custom::Implementation {
  public:
-  PointActuatorForce(const PointActuator& a, const SimTK::MobilizedBody& body) : a_(a), body_(body) {}
+  PointActuatorForce(const PointActuator& a, ActuatorControl control, const SimTK::MobilizedBody& body)
+      : a_(a), control_(control), body_(body) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {
     const SimTK::Transform& X_GB = body_.getBodyTransform(s);
     const SimTK::Vec3 d = toVec3(a_.direction()).normalize();
-    const SimTK::Vec3 F_G = a_.optimalForce() * a_.control(s) * (a_.forceIsGlobal() ? d : X_GB.R() * d);
+    const SimTK::Vec3 F_G = a_.optimalForce() * control_(s) * (a_.forceIsGlobal() ? d : X_GB.R() * d);
     const SimTK::Vec3 p = toVec3(a_.point());
     const SimTK::Vec3 p_B = a_.pointIsGlobal() ? ~X_GB * p : p;
     body_.applyForceToBodyPoint(s, p_B, F_G, bodyForces);
@@ -43,17 +44,19 @@ class PointActuatorForce : public SimTK::Force::Custom::Implementation {
 
  private:
   const PointActuator& a_;
+  const ActuatorControl control_;
   const SimTK::MobilizedBody& body_;
 };
 
 class TorqueActuatorForce : public SimTK::Force::Custom::Implementation {
  public:
-  TorqueActuatorForce(const TorqueActuator& a, const SimTK::MobilizedBody& A, const SimTK::MobilizedBody& B)
-      : a_(a), A_(A), B_(B) {}
+  TorqueActuatorForce(const TorqueActuator& a, ActuatorControl control, const SimTK::MobilizedBody& A,
+                      const SimTK::MobilizedBody& B)
+      : a_(a), control_(control), A_(A), B_(B) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {
     const SimTK::Vec3 axis = toVec3(a_.axis()).normalize();
-    const SimTK::Vec3 T_G = a_.optimalForce() * a_.control(s) * (a_.torqueIsGlobal() ? axis : A_.getBodyRotation(s) * axis);
+    const SimTK::Vec3 T_G = a_.optimalForce() * control_(s) * (a_.torqueIsGlobal() ? axis : A_.getBodyRotation(s) * axis);
     A_.applyBodyTorque(s, T_G, bodyForces);
     B_.applyBodyTorque(s, -T_G, bodyForces);
   }
@@ -62,6 +65,7 @@ class TorqueActuatorForce : public SimTK::Force::Custom::Implementation {
 
  private:
   const TorqueActuator& a_;
+  const ActuatorControl control_;
   const SimTK::MobilizedBody& A_;
   const SimTK::MobilizedBody& B_;
 };
@@ -70,7 +74,7 @@ class TorqueActuatorForce : public SimTK::Force::Custom::Implementation {
 
 void PointActuator::validate(DiagnosticList& out) const { checkBodyName(*this, body, out); }
 void PointActuator::addToSystem(ModelBuildContext& ctx) const {
-  SimTK::Force::Custom(ctx.forces, new PointActuatorForce(*this, ctx.mobilizedBody(*findBodyFrame(*this, body()))));
+  SimTK::Force::Custom(ctx.forces, new PointActuatorForce(*this, controlReader(ctx), ctx.mobilizedBody(*findBodyFrame(*this, body()))));
 }
 
 void TorqueActuator::validate(DiagnosticList& out) const {
@@ -78,7 +82,7 @@ void TorqueActuator::validate(DiagnosticList& out) const {
   checkBodyName(*this, bodyB, out);
 }
 void TorqueActuator::addToSystem(ModelBuildContext& ctx) const {
-  SimTK::Force::Custom(ctx.forces, new TorqueActuatorForce(*this, ctx.mobilizedBody(*findBodyFrame(*this, bodyA())),
+  SimTK::Force::Custom(ctx.forces, new TorqueActuatorForce(*this, controlReader(ctx), ctx.mobilizedBody(*findBodyFrame(*this, bodyA())),
                                                            ctx.mobilizedBody(*findBodyFrame(*this, bodyB()))));
 }
 

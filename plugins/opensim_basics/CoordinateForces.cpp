@@ -22,8 +22,7 @@ void SpringGeneralizedForce::validate(DiagnosticList& out) const {
 }
 
 void SpringGeneralizedForce::addToSystem(ModelBuildContext& ctx) const {
-  coordinate_ = ctx.model.findCoordinate(coordinate());
-  const CoordinateAddress a = ctx.address(*coordinate_);
+  const CoordinateAddress a = ctx.address(*ctx.model.findCoordinate(coordinate()));
   const SimTK::MobilizedBody& mobod = ctx.matter.getMobilizedBody(a.mobod);
   // Simbody's own elements: the spring also supplies its potential energy.
   if (stiffness() != 0) SimTK::Force::MobilityLinearSpring(ctx.forces, mobod, a.u, stiffness(), restLength());
@@ -31,26 +30,29 @@ void SpringGeneralizedForce::addToSystem(ModelBuildContext& ctx) const {
 }
 
 void SpringGeneralizedForce::computeOutputs(const SimTK::State& s, double* values) const {
+  // Recomputed from the state (Simbody's own elements hold the spring); outputs are per report.
   const Model& model = dynamic_cast<const Model&>(root());
-  values[0] = -stiffness() * (model.coordinateValue(s, *coordinate_) - restLength()) -
-              viscosity() * model.coordinateSpeed(s, *coordinate_);
+  const Coordinate& q = *model.findCoordinate(coordinate());
+  values[0] = -stiffness() * (model.coordinateValue(s, q) - restLength()) - viscosity() * model.coordinateSpeed(s, q);
 }
 
 namespace {
 
 class CoordinateActuatorForce : public SimTK::Force::Custom::Implementation {
  public:
-  CoordinateActuatorForce(const CoordinateActuator& actuator, const SimTK::MobilizedBody& mobod, SimTK::MobilizerUIndex u)
-      : actuator_(actuator), mobod_(mobod), u_(u) {}
+  CoordinateActuatorForce(const CoordinateActuator& actuator, ActuatorControl control, const SimTK::MobilizedBody& mobod,
+                          SimTK::MobilizerUIndex u)
+      : actuator_(actuator), control_(control), mobod_(mobod), u_(u) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
-    mobod_.applyOneMobilityForce(s, u_, actuator_.optimalForce() * actuator_.control(s), mobilityForces);
+    mobod_.applyOneMobilityForce(s, u_, actuator_.optimalForce() * control_(s), mobilityForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   bool dependsOnlyOnPositions() const override { return false; }
 
  private:
   const CoordinateActuator& actuator_;
+  const ActuatorControl control_;
   const SimTK::MobilizedBody& mobod_;
   SimTK::MobilizerUIndex u_;
 };
@@ -61,7 +63,7 @@ void CoordinateActuator::validate(DiagnosticList& out) const { checkCoordinateNa
 
 void CoordinateActuator::addToSystem(ModelBuildContext& ctx) const {
   const CoordinateAddress a = ctx.address(*ctx.model.findCoordinate(coordinate()));
-  SimTK::Force::Custom(ctx.forces, new CoordinateActuatorForce(*this, ctx.matter.getMobilizedBody(a.mobod), a.u));
+  SimTK::Force::Custom(ctx.forces, new CoordinateActuatorForce(*this, controlReader(ctx), ctx.matter.getMobilizedBody(a.mobod), a.u));
 }
 
 void CoordinateActuator::computeOutputs(const SimTK::State& s, double* values) const {

@@ -17,9 +17,6 @@ class SpringGeneralizedForce : public Force {
   void validate(DiagnosticList& out) const override;
   std::vector<std::string> outputNames() const override { return {"force"}; }
   void computeOutputs(const SimTK::State& s, double* values) const override;
-
- private:
-  mutable const Coordinate* coordinate_ = nullptr;
 };
 
 // Generalized force = optimal_force * control.

@@ -7,10 +7,14 @@
 #include "ExternalLoads.h"
 #include "FunctionComponents.h"
 #include "SimpleJoints.h"
-#include "WrapSurfaces.h"
 #include "framework/PluginApi.h"
+#include "paths/WrapSurfaces.h"
 
 using namespace kneesim::osim;
+using kneesim::paths::WrapCylinder;
+using kneesim::paths::WrapEllipsoid;
+using kneesim::paths::WrapSphere;
+using kneesim::paths::WrapTorus;
 
 KNEESIM_PLUGIN("opensim_basics") {
   registry.add<WeldJoint>("No relative motion");

@@ -1,3 +1,3 @@
 kneesim_add_test(NAME ligaments_tests
-  SOURCES blankevoort_law_test.cpp wrap_geometry_test.cpp ligament_bundle_test.cpp real_ligaments_test.cpp
+  SOURCES blankevoort_law_test.cpp ligament_bundle_test.cpp real_ligaments_test.cpp
   LIBS kneesim_test_support kneesim_ligaments)

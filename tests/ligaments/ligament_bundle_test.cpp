@@ -503,3 +503,64 @@ TEST_CASE("ForwardToolRecordsTheBundlesLengthStrainStrainRateAndForce") {
   }
   CHECK(maxForce > 5);
 }
+
+namespace {
+
+// Every force's outputs, the accelerations and the potential energy at s.
+std::vector<double> ligamentSnapshot(const Model& m, const SimTK::State& s) {
+  m.system().realize(s, SimTK::Stage::Acceleration);
+  std::vector<double> v;
+  for (const Force* f : m.forces()) {
+    std::vector<double> out(f->outputNames().size());
+    f->computeOutputs(s, out.data());
+    v.insert(v.end(), out.begin(), out.end());
+  }
+  for (int i = 0; i < s.getNU(); ++i) v.push_back(s.getUDot()[i]);
+  v.push_back(m.system().calcPotentialEnergy(s));
+  return v;
+}
+
+// b moved down by `drop` and moving at `speed` (the bundle stretched at the default pose).
+SimTK::State bundleState(const Model& m, double drop, double speed) {
+  SimTK::State s = m.initialState();
+  const Coordinate& ty = *m.findCoordinate("jb_ty");
+  m.setCoordinateValue(s, ty, m.coordinateValue(s, ty) - drop);
+  m.setCoordinateSpeed(s, ty, speed);
+  return s;
+}
+
+const char* kStretchedDampedBundle =
+    "<linear_stiffness>2000</linear_stiffness><damping_coefficient>20</damping_coefficient><reference_strain>0.03</reference_strain>";
+
+}  // namespace
+
+TEST_CASE("TwoStatesOfOneLigamentModelEachSeeTheirOwnPathAndTension") {
+  const std::string xml = twoBodies(kStretchedDampedBundle);
+  auto alone1 = test::ligamentModelFromXml(xml);
+  auto alone2 = test::ligamentModelFromXml(xml);
+  alone1->build();
+  alone2->build();
+  const std::vector<double> ref1 = ligamentSnapshot(*alone1, bundleState(*alone1, 0.0, -0.2));
+  const std::vector<double> ref2 = ligamentSnapshot(*alone2, bundleState(*alone2, 0.004, -0.5));
+  REQUIRE(ref1[0] != ref2[0]);  // different lengths
+  REQUIRE(ref1[3] > 0);         // stretched: it pulls
+  auto m = test::ligamentModelFromXml(xml);
+  m->build();
+  SimTK::State s1 = bundleState(*m, 0.0, -0.2), s2 = bundleState(*m, 0.004, -0.5);
+  m->system().realize(s1, SimTK::Stage::Acceleration);
+  m->system().realize(s2, SimTK::Stage::Acceleration);
+  CHECK(ligamentSnapshot(*m, s1) == ref1);
+  CHECK(ligamentSnapshot(*m, s2) == ref2);
+  CHECK(ligamentSnapshot(*m, s1) == ref1);
+}
+
+TEST_CASE("ALigamentModelReadAndBuiltTwiceGivesBitwiseTheSameForcesAndSlackLength") {
+  const std::string xml = twoBodies(kStretchedDampedBundle);
+  auto first = test::ligamentModelFromXml(xml);
+  auto second = test::ligamentModelFromXml(xml);
+  first->build();
+  second->build();
+  CHECK(theLigament(*first).restingLength() == theLigament(*second).restingLength());
+  const std::vector<double> a = ligamentSnapshot(*first, bundleState(*first, 0.002, -0.3));
+  CHECK(ligamentSnapshot(*second, bundleState(*second, 0.002, -0.3)) == a);
+}

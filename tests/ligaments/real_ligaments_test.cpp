@@ -16,7 +16,7 @@
 #include <regex>
 
 using namespace kneesim;
-using kneesim::ligaments::GeometryPath;
+using kneesim::paths::GeometryPath;
 using kneesim::ligaments::LigamentBundle;
 
 namespace {

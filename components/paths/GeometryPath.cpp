@@ -1,13 +1,13 @@
-#include "GeometryPath.h"
+#include "paths/GeometryPath.h"
 
-#include "WrapSurfaces.h"
+#include "paths/WrapSurfaces.h"
 #include "framework/Registry.h"
 #include "model/Joint.h"
 #include "model/Model.h"
 
 #include <climits>
 
-namespace kneesim::ligaments {
+namespace kneesim::paths {
 
 using SimTK::Vec3;
 
@@ -78,8 +78,8 @@ void PathWrap::validate(DiagnosticList& out) const {
                             : "did you mean '" + guess + "'?");
     return;
   }
-  if (!dynamic_cast<const osim::WrapCylinder*>(w) && !dynamic_cast<const osim::WrapSphere*>(w) &&
-      !dynamic_cast<const osim::WrapEllipsoid*>(w))
+  if (!dynamic_cast<const WrapCylinder*>(w) && !dynamic_cast<const WrapSphere*>(w) &&
+      !dynamic_cast<const WrapEllipsoid*>(w))
     out.error(at(wrapObject, *this), describe() + ": paths cannot wrap over a " + w->typeName() + " yet ('" + w->name() + "')",
               "KneeSim wraps over WrapCylinder, WrapSphere and WrapEllipsoid; remove this PathWrap or use one of those");
   if (!frameOf(*w))
@@ -88,7 +88,7 @@ void PathWrap::validate(DiagnosticList& out) const {
 
 // ---------------------------------------------------------------------------------------------
 
-struct GeometryPath::Resolved {
+struct BuiltPath::Resolved {
   enum class Kind { Fixed, Conditional, Moving };
   struct Axis {
     std::unique_ptr<functions::ScalarFunction> f;  // absent: this coordinate of the point is 0
@@ -141,6 +141,8 @@ struct GeometryPath::Resolved {
 
 GeometryPath::GeometryPath() = default;
 GeometryPath::~GeometryPath() = default;
+BuiltPath::BuiltPath(std::unique_ptr<Resolved> resolved) : r_(std::move(resolved)) {}
+BuiltPath::~BuiltPath() = default;
 
 void GeometryPath::validate(DiagnosticList& out) const {
   const std::size_t n = pathPoints ? pathPoints.get()->objects.size() : 0;
@@ -149,9 +151,8 @@ void GeometryPath::validate(DiagnosticList& out) const {
                               " path point(s)", "a path needs at least two points in its <PathPointSet>");
 }
 
-bool GeometryPath::isPrepared() const { return resolved_ != nullptr; }
-
-void GeometryPath::prepare(ModelBuildContext& ctx) const {
+std::unique_ptr<BuiltPath> GeometryPath::build(ModelBuildContext& ctx) const {
+  using Resolved = BuiltPath::Resolved;
   auto r = std::make_unique<Resolved>();
   r->matter = &ctx.matter;
   r->cacheOwner = &ctx.forces;
@@ -194,13 +195,13 @@ void GeometryPath::prepare(ModelBuildContext& ctx) const {
         throw InputError(pw->location().str() + ": " + pw->describe() + " of " + owner + ": no usable WrapObject '" +
                          pw->wrapObject() + "'");
       Resolved::Wrap rw;
-      if (auto* c = dynamic_cast<const osim::WrapCylinder*>(w)) {
+      if (auto* c = dynamic_cast<const WrapCylinder*>(w)) {
         rw.shape = Resolved::Shape::Cylinder;
         rw.radius = c->radius();
-      } else if (auto* s = dynamic_cast<const osim::WrapSphere*>(w)) {
+      } else if (auto* s = dynamic_cast<const WrapSphere*>(w)) {
         rw.shape = Resolved::Shape::Sphere;
         rw.radius = s->radius();
-      } else if (auto* e = dynamic_cast<const osim::WrapEllipsoid*>(w)) {
+      } else if (auto* e = dynamic_cast<const WrapEllipsoid*>(w)) {
         rw.shape = Resolved::Shape::Ellipsoid;
         rw.semiAxes = toVec3(e->dimensions());
       } else {
@@ -218,18 +219,20 @@ void GeometryPath::prepare(ModelBuildContext& ctx) const {
       r->wraps.push_back(rw);
     }
   r->capacity = r->points.size() + 2 * r->wraps.size();
-  resolved_ = std::move(r);
+  return std::unique_ptr<BuiltPath>(new BuiltPath(std::move(r)));
 }
 
-void GeometryPath::allocateCache(SimTK::State& state) const {
+const PathState& GeometryPath::pathAt(const SimTK::State& s) const { return elementOf<BuiltPath>(*this).pathAt(s); }
+double GeometryPath::lengtheningSpeed(const SimTK::State& s) const { return elementOf<BuiltPath>(*this).lengtheningSpeed(s); }
+
+void BuiltPath::allocateCache(SimTK::State& state) const {
   PathState empty;
-  empty.points.reserve(resolved_->capacity);
-  resolved_->cache = resolved_->cacheOwner->allocateLazyCacheEntry(state, SimTK::Stage::Position,
-                                                                   new SimTK::Value<PathState>(empty));
+  empty.points.reserve(r_->capacity);
+  r_->cache = r_->cacheOwner->allocateLazyCacheEntry(state, SimTK::Stage::Position, new SimTK::Value<PathState>(empty));
 }
 
-const PathState& GeometryPath::pathAt(const SimTK::State& s) const {
-  const Resolved& r = *resolved_;
+const PathState& BuiltPath::pathAt(const SimTK::State& s) const {
+  const Resolved& r = *r_;
   if (!r.cacheOwner->isCacheValueRealized(s, r.cache)) {
     PathState& path = SimTK::Value<PathState>::updDowncast(r.cacheOwner->updCacheEntry(s, r.cache)).upd();
     computePath(s, path);
@@ -238,8 +241,8 @@ const PathState& GeometryPath::pathAt(const SimTK::State& s) const {
   return SimTK::Value<PathState>::downcast(r.cacheOwner->getCacheEntry(s, r.cache)).get();
 }
 
-void GeometryPath::computePath(const SimTK::State& s, PathState& out) const {
-  const Resolved& r = *resolved_;
+void BuiltPath::computePath(const SimTK::State& s, PathState& out) const {
+  const Resolved& r = *r_;
   out.points.clear();
   out.points.reserve(r.capacity);  // a no-op unless the state was copied
   out.length = 0;
@@ -308,8 +311,8 @@ void GeometryPath::computePath(const SimTK::State& s, PathState& out) const {
   }
 }
 
-Vec3 GeometryPath::pointVelocity(const SimTK::State& s, const PathPointState& p) const {
-  const Resolved& r = *resolved_;
+Vec3 BuiltPath::pointVelocity(const SimTK::State& s, const PathPointState& p) const {
+  const Resolved& r = *r_;
   const SimTK::MobilizedBody& body = r.mobod(p.body);
   Vec3 v_G = body.findStationVelocityInGround(s, p.p_B);
   if (p.point >= 0 && r.points[p.point].kind == Resolved::Kind::Moving) {
@@ -321,7 +324,7 @@ Vec3 GeometryPath::pointVelocity(const SimTK::State& s, const PathPointState& p)
   return v_G;
 }
 
-double GeometryPath::lengtheningSpeed(const SimTK::State& s) const {
+double BuiltPath::lengtheningSpeed(const SimTK::State& s) const {
   const PathState& path = pathAt(s);
   double speed = 0;
   for (std::size_t j = 0; j + 1 < path.points.size(); ++j) {
@@ -336,9 +339,9 @@ double GeometryPath::lengtheningSpeed(const SimTK::State& s) const {
   return speed;
 }
 
-void GeometryPath::applyTension(const SimTK::State& s, double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                                SimTK::Vector& mobilityForces) const {
-  const Resolved& r = *resolved_;
+void BuiltPath::applyTension(const SimTK::State& s, double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                             SimTK::Vector& mobilityForces) const {
+  const Resolved& r = *r_;
   const PathState& path = pathAt(s);
   // A moving point's location also depends on coordinates: F . dp/dq on each of them.
   auto applyMoving = [&](const PathPointState& p, const Vec3& F_G) {
@@ -368,4 +371,4 @@ void GeometryPath::applyTension(const SimTK::State& s, double tension, SimTK::Ve
   }
 }
 
-}  // namespace kneesim::ligaments
+}  // namespace kneesim::paths

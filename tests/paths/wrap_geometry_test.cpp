@@ -1,14 +1,14 @@
 // Shortest paths over wrapping surfaces: analytic lengths over cylinders and spheres, the
 // shortest-path property over ellipsoids, OpenSim's quadrant rules, and no wrap when the straight
 // line clears the surface.
-#include "WrapGeometry.h"
+#include "paths/WrapGeometry.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 
-using namespace kneesim::ligaments;
+using namespace kneesim::paths;
 using SimTK::Vec3;
 
 namespace {

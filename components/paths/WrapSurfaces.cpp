@@ -1,6 +1,6 @@
-#include "WrapSurfaces.h"
+#include "paths/WrapSurfaces.h"
 
-namespace kneesim::osim {
+namespace kneesim::paths {
 
 namespace {
 void requirePositive(const Component& c, const ValuePropertyBase& p, double v, DiagnosticList& out) {
@@ -27,4 +27,4 @@ void WrapTorus::validate(DiagnosticList& out) const {
   requirePositive(*this, outerRadius, outerRadius(), out);
 }
 
-}  // namespace kneesim::osim
+}  // namespace kneesim::paths

@@ -1,9 +1,9 @@
-#include "WrapGeometry.h"
+#include "paths/WrapGeometry.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace kneesim::ligaments {
+namespace kneesim::paths {
 
 using SimTK::Vec3;
 
@@ -535,4 +535,4 @@ WrapResult wrapEllipsoid(const Vec3& P_W, const Vec3& S_W, const Vec3& axes, Qua
   return out;
 }
 
-}  // namespace kneesim::ligaments
+}  // namespace kneesim::paths

@@ -1,9 +1,9 @@
 #pragma once
-// Wrapping surfaces (geometry only here; the path wrapping that uses them lives with the
-// ligament and muscle paths).
+// Wrapping surfaces: the shapes paths wrap over (the wrapping itself is in WrapGeometry.h and
+// GeometryPath.cpp). Registered by the opensim_basics plugin, read in bodies' <WrapObjectSet>.
 #include "model/WrapObject.h"
 
-namespace kneesim::osim {
+namespace kneesim::paths {
 
 class WrapCylinder : public WrapObject {
   KNEESIM_COMPONENT(WrapCylinder)
@@ -35,4 +35,4 @@ class WrapTorus : public WrapObject {
   void validate(DiagnosticList& out) const override;
 };
 
-}  // namespace kneesim::osim
+}  // namespace kneesim::paths

@@ -25,19 +25,21 @@
 //      (on the segment it lengthens most, once per PathWrap) the tangent points T1, T2 are inserted
 //      as points fixed on the wrap surface's body, with the surface arc between them;
 //   3. length L = sum of straight segments + arcs.
-// The path is cached in the state (Position stage). Its lengthening speed and the applied tension
+// The path is cached in the state (Position stage), in the cache entry of the BuiltPath that the
+// owning force's element holds (the component holds declarations only). Its lengthening speed and the applied tension
 // use the straight segments only: a tension T pulls each segment's two end points towards each
 // other (T u at the first, -T u at the second). At a wrap, the forces at T1 and T2 act on the
 // surface's body; for a frictionless surface they are exactly the resultant of the contact
 // pressure, and since the path is a shortest path, dL/dt = sum over straight segments of
 // u . (v_end - v_start), so the applied forces do work -T dL. A MovingPathPoint also gets the
 // generalized forces T u . dp/dq on its coordinates.
-#include "WrapGeometry.h"
+#include "paths/WrapGeometry.h"
 #include "model/ComponentSet.h"
 #include "model/Coordinate.h"
 #include "model/Frame.h"
 #include "model/Function.h"
 #include "model/ModelBuildContext.h"
+#include "model/ModelElement.h"
 
 #include <Simbody.h>
 
@@ -45,7 +47,7 @@
 #include <memory>
 #include <vector>
 
-namespace kneesim::ligaments {
+namespace kneesim::paths {
 
 class AbstractPathPoint : public ModelComponent {
  public:
@@ -114,6 +116,8 @@ struct PathState {
   int wrapsApproximate = 0;  // ellipsoid wraps that fell back to the planar path (see WrapGeometry.h)
 };
 
+class BuiltPath;
+
 class GeometryPath : public ModelComponent {
   KNEESIM_COMPONENT(GeometryPath)
  public:
@@ -128,25 +132,42 @@ class GeometryPath : public ModelComponent {
   void validate(DiagnosticList& out) const override;
 
   // Topology time, from the owning force's addToSystem(): resolves frames, coordinates and wrap
-  // surfaces. Throws InputError naming the path if something cannot be resolved.
-  void prepare(ModelBuildContext& context) const;
-  bool isPrepared() const;
-  // From the owning Simbody force element's realizeTopology(): allocates the path cache.
-  void allocateCache(SimTK::State& state) const;
+  // surfaces into the path as built in this system. The owner keeps it in its Simbody element and
+  // registers it (context.addElement(path, built)). Throws InputError naming the path if
+  // something cannot be resolved.
+  std::unique_ptr<BuiltPath> build(ModelBuildContext& context) const;
 
-  // Per state. pathAt and length need the state realized to Position, lengtheningSpeed to Velocity.
+  // Per state, through the BuiltPath the owner registered (a lookup in the model: for outputs
+  // and tests; the owner's element uses its BuiltPath directly). Throws std::logic_error before
+  // build. pathAt and length need the state realized to Position, lengtheningSpeed to Velocity.
   const PathState& pathAt(const SimTK::State& state) const;
   double length(const SimTK::State& state) const { return pathAt(state).length; }
   double lengtheningSpeed(const SimTK::State& state) const;
+};
+
+// A GeometryPath as built into one Simbody system: the bodies, frames, coordinates and wrap
+// surfaces it resolved, and the index of the cache entry that holds its per-state path.
+class BuiltPath : public ModelElement {
+ public:
+  ~BuiltPath() override;
+  // From the owning Simbody force element's realizeTopology(): allocates the path cache.
+  void allocateCache(SimTK::State& state) const;
+
+  const PathState& pathAt(const SimTK::State& state) const;  // Position
+  double length(const SimTK::State& state) const { return pathAt(state).length; }
+  double lengtheningSpeed(const SimTK::State& state) const;  // Velocity
   // Pulls the path's points together with `tension` [N] (see the top of this file).
   void applyTension(const SimTK::State& state, double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                     SimTK::Vector& mobilityForces) const;
 
  private:
+  friend class GeometryPath;
   struct Resolved;
+  explicit BuiltPath(std::unique_ptr<Resolved> resolved);
   void computePath(const SimTK::State& state, PathState& out) const;
   SimTK::Vec3 pointVelocity(const SimTK::State& state, const PathPointState& p) const;
-  mutable std::unique_ptr<Resolved> resolved_;
+  // Resolved at build; its cache index is set in allocateCache (Simbody's realizeTopology is const).
+  const std::unique_ptr<Resolved> r_;
 };
 
-}  // namespace kneesim::ligaments
+}  // namespace kneesim::paths

@@ -44,7 +44,7 @@
 
 #include <string>
 
-namespace kneesim::ligaments {
+namespace kneesim::paths {
 
 // OpenSim's quadrant: "all" (axis = -1), "+x"/"x"/"-x", "+y"/"y"/"-y", "+z"/"z"/"-z".
 struct Quadrant {
@@ -74,4 +74,4 @@ WrapResult wrapEllipsoid(const SimTK::Vec3& P_W, const SimTK::Vec3& S_W, const S
 WrapResult wrapEllipsoidAffine(const SimTK::Vec3& P_W, const SimTK::Vec3& S_W, const SimTK::Vec3& semiAxes,
                                Quadrant quadrant);
 
-}  // namespace kneesim::ligaments
+}  // namespace kneesim::paths
