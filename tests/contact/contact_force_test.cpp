@@ -218,7 +218,8 @@ TEST_CASE("TwoStatesOfOneContactModelEachSeeTheirOwnContact") {
   alone2->build();
   const std::vector<double> ref1 = contactSnapshot(*alone1, ballAt(*alone1, y1));
   const std::vector<double> ref2 = contactSnapshot(*alone2, ballAt(*alone2, y2));
-  REQUIRE(ref1[0] != ref2[0]);  // the two poses press differently
+  REQUIRE(ref1[9] > 0);            // contact_area: in contact
+  REQUIRE(ref1[1] != ref2[1]);  // force_y: the two poses press differently
   // Both states of one model, evaluated interleaved: forces first, then outputs and energy.
   auto model = test::modelFromXml(xml, dir + "/ball.osim");
   model->build();
@@ -240,7 +241,7 @@ TEST_CASE("AContactModelReadAndBuiltTwiceGivesBitwiseTheSameContact") {
   first->build();
   second->build();
   const std::vector<double> a = contactSnapshot(*first, first->initialState());
-  CHECK(a[0] != 0);  // in contact
+  CHECK(a[9] > 0);  // contact_area: in contact
   CHECK(contactSnapshot(*second, second->initialState()) == a);
   CHECK(contactSnapshot(*first, first->initialState()) == a);
 }
