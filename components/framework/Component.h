@@ -59,8 +59,8 @@ class Component {
 
   // Checks property values after reading (ranges, consistency). Errors name this component.
   virtual void validate(DiagnosticList& out) const {}
-  // Reads the data files the component names (e.g. a contact mesh) into its immutable model
-  // data, once, after the tree is validated (loadTreeData). Errors name the file and the fix.
+  // Reads the data files the component names (e.g. a contact mesh) into its model data (fixed
+  // from then on), once, after the tree is validated (loadTreeData). Errors name the file and the fix.
   virtual void loadData(DiagnosticList& out) {}
 
   // Error helper: "<Type> 'name'" for messages.

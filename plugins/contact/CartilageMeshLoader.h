@@ -7,7 +7,7 @@
 // [min_thickness, max_thickness] (misses are filled from neighbours, see
 // geometry/CartilageThickness.h); or per vertex from `thickness_file`.
 // The mesh is loaded and checked once, after the model is read and validated (loadData), and is
-// immutable model data from then on.
+// model data that does not change from then on.
 #include "geometry/ContactSurface.h"
 #include "model/Frame.h"
 

@@ -1,11 +1,14 @@
 #include "ElasticFoundationContact.h"
 
+#include "geometry/VtpWriter.h"
+#include "geometry/cuda/ContactBackend.h"
 #include "model/Model.h"
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <thread>
 
 namespace kneesim::contact {

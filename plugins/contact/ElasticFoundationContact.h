@@ -22,15 +22,14 @@
 // writeFrame are kept by the element per output stem.
 #include "CartilageMeshLoader.h"
 #include "geometry/ContactEvaluator.h"
-#include "geometry/cuda/ContactBackend.h"
-#include "geometry/VtpWriter.h"
 #include "model/Force.h"
 
 #include <Simbody.h>
 
 #include <Eigen/Geometry>
 
-#include <memory>
+#include <string>
+#include <vector>
 
 namespace kneesim::contact {
 

@@ -183,21 +183,13 @@ TEST_CASE("BroadphaseGpuWithoutAGpuIsAClearErrorAndAutoFallsBackToTheCpu") {
 
 namespace {
 
-// Every force's outputs, the accelerations and the potential energy at s.
-std::vector<double> contactSnapshot(const Model& m, const SimTK::State& s) {
-  m.system().realize(s, SimTK::Stage::Acceleration);
-  std::vector<double> v;
-  for (const Force* f : m.forces()) {
-    std::vector<double> out(f->outputNames().size());
-    f->computeOutputs(s, out.data());
-    v.insert(v.end(), out.begin(), out.end());
-  }
-  for (int i = 0; i < s.getNU(); ++i) v.push_back(s.getUDot()[i]);
-  v.push_back(m.system().calcPotentialEnergy(s));
-  return v;
+// The ball at height y (both heights are in contact with the plate).
+std::unique_ptr<Model> builtBall(const std::string& dir, double y0, const std::string& law) {
+  auto m = test::modelFromXml(ballOnPlate(dir, 0.5, y0, law), dir + "/ball.osim");
+  m->build();
+  return m;
 }
 
-// The ball at height y (both heights are in contact with the plate).
 SimTK::State ballAt(const Model& m, double y) {
   SimTK::State s = m.initialState();
   m.setCoordinateValue(s, *m.findCoordinate("y"), y);
@@ -210,38 +202,28 @@ TEST_CASE("TwoStatesOfOneContactModelEachSeeTheirOwnContact") {
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   const double R = 0.01, y1 = R - 1e-4, y2 = R - 2.5e-4;
   const std::string dir = makeMeshes(R);
-  const std::string xml = ballOnPlate(dir, 0.5, R, "nonlinear");
   // Each state alone, in a model of its own.
-  auto alone1 = test::modelFromXml(xml, dir + "/ball.osim");
-  auto alone2 = test::modelFromXml(xml, dir + "/ball.osim");
-  alone1->build();
-  alone2->build();
-  const std::vector<double> ref1 = contactSnapshot(*alone1, ballAt(*alone1, y1));
-  const std::vector<double> ref2 = contactSnapshot(*alone2, ballAt(*alone2, y2));
-  REQUIRE(ref1[9] > 0);            // contact_area: in contact
+  auto alone1 = builtBall(dir, R, "nonlinear"), alone2 = builtBall(dir, R, "nonlinear");
+  const std::vector<double> ref1 = test::stateSnapshot(*alone1, ballAt(*alone1, y1));
+  const std::vector<double> ref2 = test::stateSnapshot(*alone2, ballAt(*alone2, y2));
+  REQUIRE(ref1[9] > 0);         // contact_area: in contact
   REQUIRE(ref1[1] != ref2[1]);  // force_y: the two poses press differently
   // Both states of one model, evaluated interleaved: forces first, then outputs and energy.
-  auto model = test::modelFromXml(xml, dir + "/ball.osim");
-  model->build();
+  auto model = builtBall(dir, R, "nonlinear");
   SimTK::State s1 = ballAt(*model, y1), s2 = ballAt(*model, y2);
-  model->system().realize(s1, SimTK::Stage::Acceleration);
-  model->system().realize(s2, SimTK::Stage::Acceleration);
-  CHECK(contactSnapshot(*model, s1) == ref1);
-  CHECK(contactSnapshot(*model, s2) == ref2);
-  CHECK(contactSnapshot(*model, s1) == ref1);
+  const auto got = test::interleavedSnapshots(*model, s1, s2);
+  CHECK(got[0] == ref1);
+  CHECK(got[1] == ref2);
+  CHECK(got[2] == ref1);
 }
 
 TEST_CASE("AContactModelReadAndBuiltTwiceGivesBitwiseTheSameContact") {
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   const double R = 0.01;
   const std::string dir = makeMeshes(R);
-  const std::string xml = ballOnPlate(dir, 0.5, R - 1.5e-4, "linear");
-  auto first = test::modelFromXml(xml, dir + "/ball.osim");
-  auto second = test::modelFromXml(xml, dir + "/ball.osim");
-  first->build();
-  second->build();
-  const std::vector<double> a = contactSnapshot(*first, first->initialState());
+  auto first = builtBall(dir, R - 1.5e-4, "linear"), second = builtBall(dir, R - 1.5e-4, "linear");
+  const std::vector<double> a = test::stateSnapshot(*first, first->initialState());
   CHECK(a[9] > 0);  // contact_area: in contact
-  CHECK(contactSnapshot(*second, second->initialState()) == a);
-  CHECK(contactSnapshot(*first, first->initialState()) == a);
+  CHECK(test::stateSnapshot(*second, second->initialState()) == a);
+  CHECK(test::stateSnapshot(*first, first->initialState()) == a);
 }

@@ -506,20 +506,6 @@ TEST_CASE("ForwardToolRecordsTheBundlesLengthStrainStrainRateAndForce") {
 
 namespace {
 
-// Every force's outputs, the accelerations and the potential energy at s.
-std::vector<double> ligamentSnapshot(const Model& m, const SimTK::State& s) {
-  m.system().realize(s, SimTK::Stage::Acceleration);
-  std::vector<double> v;
-  for (const Force* f : m.forces()) {
-    std::vector<double> out(f->outputNames().size());
-    f->computeOutputs(s, out.data());
-    v.insert(v.end(), out.begin(), out.end());
-  }
-  for (int i = 0; i < s.getNU(); ++i) v.push_back(s.getUDot()[i]);
-  v.push_back(m.system().calcPotentialEnergy(s));
-  return v;
-}
-
 // b moved down by `drop` and moving at `speed` (the bundle stretched at the default pose).
 SimTK::State bundleState(const Model& m, double drop, double speed) {
   SimTK::State s = m.initialState();
@@ -529,38 +515,33 @@ SimTK::State bundleState(const Model& m, double drop, double speed) {
   return s;
 }
 
-const char* kStretchedDampedBundle =
-    "<linear_stiffness>2000</linear_stiffness><damping_coefficient>20</damping_coefficient><reference_strain>0.03</reference_strain>";
+// The two-body model with a bundle stretched 3 % at the default pose and damped, read and built.
+std::unique_ptr<Model> builtStretchedBundle() {
+  auto m = test::ligamentModelFromXml(twoBodies(
+      "<linear_stiffness>2000</linear_stiffness><damping_coefficient>20</damping_coefficient><reference_strain>0.03</reference_strain>"));
+  m->build();
+  return m;
+}
 
 }  // namespace
 
 TEST_CASE("TwoStatesOfOneLigamentModelEachSeeTheirOwnPathAndTension") {
-  const std::string xml = twoBodies(kStretchedDampedBundle);
-  auto alone1 = test::ligamentModelFromXml(xml);
-  auto alone2 = test::ligamentModelFromXml(xml);
-  alone1->build();
-  alone2->build();
-  const std::vector<double> ref1 = ligamentSnapshot(*alone1, bundleState(*alone1, 0.0, -0.2));
-  const std::vector<double> ref2 = ligamentSnapshot(*alone2, bundleState(*alone2, 0.004, -0.5));
+  auto alone1 = builtStretchedBundle(), alone2 = builtStretchedBundle();  // each state alone, in a model of its own
+  const std::vector<double> ref1 = test::stateSnapshot(*alone1, bundleState(*alone1, 0.0, -0.2));
+  const std::vector<double> ref2 = test::stateSnapshot(*alone2, bundleState(*alone2, 0.004, -0.5));
   REQUIRE(ref1[0] != ref2[0]);  // different lengths
   REQUIRE(ref1[3] > 0);         // stretched: it pulls
-  auto m = test::ligamentModelFromXml(xml);
-  m->build();
+  auto m = builtStretchedBundle();
   SimTK::State s1 = bundleState(*m, 0.0, -0.2), s2 = bundleState(*m, 0.004, -0.5);
-  m->system().realize(s1, SimTK::Stage::Acceleration);
-  m->system().realize(s2, SimTK::Stage::Acceleration);
-  CHECK(ligamentSnapshot(*m, s1) == ref1);
-  CHECK(ligamentSnapshot(*m, s2) == ref2);
-  CHECK(ligamentSnapshot(*m, s1) == ref1);
+  const auto got = test::interleavedSnapshots(*m, s1, s2);
+  CHECK(got[0] == ref1);
+  CHECK(got[1] == ref2);
+  CHECK(got[2] == ref1);
 }
 
 TEST_CASE("ALigamentModelReadAndBuiltTwiceGivesBitwiseTheSameForcesAndSlackLength") {
-  const std::string xml = twoBodies(kStretchedDampedBundle);
-  auto first = test::ligamentModelFromXml(xml);
-  auto second = test::ligamentModelFromXml(xml);
-  first->build();
-  second->build();
+  auto first = builtStretchedBundle(), second = builtStretchedBundle();
   CHECK(theLigament(*first).restingLength() == theLigament(*second).restingLength());
-  const std::vector<double> a = ligamentSnapshot(*first, bundleState(*first, 0.002, -0.3));
-  CHECK(ligamentSnapshot(*second, bundleState(*second, 0.002, -0.3)) == a);
+  const std::vector<double> a = test::stateSnapshot(*first, bundleState(*first, 0.002, -0.3));
+  CHECK(test::stateSnapshot(*second, bundleState(*second, 0.002, -0.3)) == a);
 }

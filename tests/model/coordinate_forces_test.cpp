@@ -85,14 +85,6 @@ TEST_CASE("ControlsOutsideTheActuatorBoundsAreClamped") {
 
 namespace {
 
-// The actuator's output and the block's acceleration at s.
-std::vector<double> actuatorSnapshot(const Model& m, const SimTK::State& s) {
-  m.system().realize(s, SimTK::Stage::Acceleration);
-  double force = 0;
-  m.forces().front()->computeOutputs(s, &force);
-  return {force, s.getUDot()[0]};
-}
-
 std::unique_ptr<Model> rampedMotor(const std::string& dir) {
   auto model = test::modelFromXml(blockOnRail(2.0, "<CoordinateActuator name=\"motor\"><coordinate>x</coordinate><optimal_force>10</optimal_force></CoordinateActuator>"));
   model->setControlSource(std::make_shared<PrescribedControls>(dir + "/ramp.sto", model->actuators()));
@@ -113,23 +105,23 @@ TEST_CASE("TwoStatesOfOneActuatedModelEachSeeTheirOwnControl") {
   const std::string dir = test::tempDirectory("controls-ramp");
   test::writeFile(dir + "/ramp.sto", "ramp\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tmotor\n0\t0\n10\t1\n");
   auto alone1 = rampedMotor(dir), alone2 = rampedMotor(dir);
-  const std::vector<double> ref1 = actuatorSnapshot(*alone1, railState(*alone1, 2.0, 0.1));
-  const std::vector<double> ref2 = actuatorSnapshot(*alone2, railState(*alone2, 7.0, -0.3));
+  const std::vector<double> ref1 = test::stateSnapshot(*alone1, railState(*alone1, 2.0, 0.1));
+  const std::vector<double> ref2 = test::stateSnapshot(*alone2, railState(*alone2, 7.0, -0.3));
   CHECK(ref1[0] == Approx(10 * 0.2).epsilon(1e-12));
   CHECK(ref2[0] == Approx(10 * 0.7).epsilon(1e-12));
   auto m = rampedMotor(dir);
   SimTK::State s1 = railState(*m, 2.0, 0.1), s2 = railState(*m, 7.0, -0.3);
-  m->system().realize(s1, SimTK::Stage::Acceleration);
-  m->system().realize(s2, SimTK::Stage::Acceleration);
-  CHECK(actuatorSnapshot(*m, s1) == ref1);
-  CHECK(actuatorSnapshot(*m, s2) == ref2);
+  const auto got = test::interleavedSnapshots(*m, s1, s2);
+  CHECK(got[0] == ref1);
+  CHECK(got[1] == ref2);
+  CHECK(got[2] == ref1);
 }
 
 TEST_CASE("AnActuatedModelReadAndBuiltTwiceGivesBitwiseTheSameForce") {
   const std::string dir = test::tempDirectory("controls-ramp-twice");
   test::writeFile(dir + "/ramp.sto", "ramp\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tmotor\n0\t0\n10\t1\n");
   auto first = rampedMotor(dir), second = rampedMotor(dir);
-  const std::vector<double> a = actuatorSnapshot(*first, railState(*first, 3.3, 0.05));
+  const std::vector<double> a = test::stateSnapshot(*first, railState(*first, 3.3, 0.05));
   CHECK(a[0] != 0);
-  CHECK(actuatorSnapshot(*second, railState(*second, 3.3, 0.05)) == a);
+  CHECK(test::stateSnapshot(*second, railState(*second, 3.3, 0.05)) == a);
 }

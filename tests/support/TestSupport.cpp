@@ -34,6 +34,25 @@ Environment& environment() {
 Registry& registry() { return environment().registry; }
 PluginLoader& pluginLoader() { return environment().loader; }
 
+std::vector<double> stateSnapshot(const Model& model, const SimTK::State& s) {
+  model.system().realize(s, SimTK::Stage::Acceleration);
+  std::vector<double> v;
+  for (const Force* f : model.forces()) {
+    std::vector<double> out(f->outputNames().size());
+    f->computeOutputs(s, out.data());
+    v.insert(v.end(), out.begin(), out.end());
+  }
+  for (int i = 0; i < s.getNU(); ++i) v.push_back(s.getUDot()[i]);
+  v.push_back(model.system().calcPotentialEnergy(s));
+  return v;
+}
+
+std::vector<std::vector<double>> interleavedSnapshots(const Model& model, SimTK::State& a, SimTK::State& b) {
+  model.system().realize(a, SimTK::Stage::Acceleration);
+  model.system().realize(b, SimTK::Stage::Acceleration);
+  return {stateSnapshot(model, a), stateSnapshot(model, b), stateSnapshot(model, a)};
+}
+
 std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& file) {
   XmlComponentReader reader(registry());
   ReadResult r = reader.readString(xml, file, "Model");

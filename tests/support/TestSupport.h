@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace kneesim::test {
 
@@ -15,6 +16,13 @@ PluginLoader& pluginLoader();
 
 // Reads a model from XML text; REQUIREs that it has no errors. `file` names it in messages.
 std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& file = "inline.osim");
+
+// Every force's outputs, then the accelerations and the potential energy, at s (realized to
+// Acceleration): what two evaluations of a model must agree on bit for bit.
+std::vector<double> stateSnapshot(const Model& model, const SimTK::State& s);
+// The snapshots of two States of one model evaluated interleaved: both realized to Acceleration
+// (a then b), then a's snapshot, b's, and a's again (all three returned).
+std::vector<std::vector<double>> interleavedSnapshots(const Model& model, SimTK::State& a, SimTK::State& b);
 
 // Absolute path of a file under ../shared/data, or "" (with a WARN) if the data are absent.
 std::string sharedData(const std::string& relative);
