@@ -227,3 +227,23 @@ TEST_CASE("AContactModelReadAndBuiltTwiceGivesBitwiseTheSameContact") {
   CHECK(test::stateSnapshot(*second, second->initialState()) == a);
   CHECK(test::stateSnapshot(*first, first->initialState()) == a);
 }
+
+TEST_CASE("TheBuildOptionsBroadphaseOverridesTheModelsChoice") {
+  // kneesim --broadphase reaches the contact through ToolOptions::build -> Model::build.
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const std::string dir = makeMeshes(0.01);
+  auto model = test::modelFromXml(ballOnPlate(dir, 0.5, 0.0099, "linear", "<broadphase>cpu</broadphase>"), dir + "/ball.osim");
+  ModelBuildOptions options;
+  options.broadphase = geometry::ContactBackend::Gpu;
+  if (!geometry::gpuAvailable()) {
+    CHECK_THROWS_WITH(model->build(options), Catch::Contains("broadphase gpu"));
+    return;
+  }
+  model->build(options);
+  const auto* contact = dynamic_cast<const Force*>(model->forces().front());
+  REQUIRE(contact);
+  CHECK(contact->typeName() == "ElasticFoundationContact");
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Acceleration);
+  CHECK(s.getUDot()[0] > -9.80665);  // the GPU evaluates the contact
+}
