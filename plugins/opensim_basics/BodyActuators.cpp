@@ -1,6 +1,7 @@
 #include "BodyActuators.h"
 
 #include "framework/Registry.h"
+#include "model/ActuatorForceElement.h"
 #include "model/Model.h"
 
 namespace kneesim::osim {
@@ -26,10 +27,10 @@ void checkBodyName(const Component& c, const Property<std::string>& p, Diagnosti
 
 namespace {
 
-class PointActuatorForce : public SimTK::Force::Custom::Implementation {
+class PointActuatorForce : public ActuatorForceElement {
  public:
   PointActuatorForce(const PointActuator& a, ActuatorControl control, const SimTK::MobilizedBody& body)
-      : a_(a), control_(control), body_(body) {}
+      : ActuatorForceElement(control), a_(a), body_(body) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {
     const SimTK::Transform& X_GB = body_.getBodyTransform(s);
@@ -39,20 +40,17 @@ class PointActuatorForce : public SimTK::Force::Custom::Implementation {
     const SimTK::Vec3 p_B = a_.pointIsGlobal() ? ~X_GB * p : p;
     body_.applyForceToBodyPoint(s, p_B, F_G, bodyForces);
   }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-  bool dependsOnlyOnPositions() const override { return false; }
 
  private:
   const PointActuator& a_;
-  const ActuatorControl control_;
   const SimTK::MobilizedBody& body_;
 };
 
-class TorqueActuatorForce : public SimTK::Force::Custom::Implementation {
+class TorqueActuatorForce : public ActuatorForceElement {
  public:
   TorqueActuatorForce(const TorqueActuator& a, ActuatorControl control, const SimTK::MobilizedBody& A,
                       const SimTK::MobilizedBody& B)
-      : a_(a), control_(control), A_(A), B_(B) {}
+      : ActuatorForceElement(control), a_(a), A_(A), B_(B) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector&) const override {
     const SimTK::Vec3 axis = toVec3(a_.axis()).normalize();
@@ -60,12 +58,9 @@ class TorqueActuatorForce : public SimTK::Force::Custom::Implementation {
     A_.applyBodyTorque(s, T_G, bodyForces);
     B_.applyBodyTorque(s, -T_G, bodyForces);
   }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-  bool dependsOnlyOnPositions() const override { return false; }
 
  private:
   const TorqueActuator& a_;
-  const ActuatorControl control_;
   const SimTK::MobilizedBody& A_;
   const SimTK::MobilizedBody& B_;
 };

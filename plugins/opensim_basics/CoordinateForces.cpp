@@ -1,6 +1,7 @@
 #include "CoordinateForces.h"
 
 #include "framework/Registry.h"
+#include "model/ActuatorForceElement.h"
 #include "model/Model.h"
 
 namespace kneesim::osim {
@@ -38,21 +39,18 @@ void SpringGeneralizedForce::computeOutputs(const SimTK::State& s, double* value
 
 namespace {
 
-class CoordinateActuatorForce : public SimTK::Force::Custom::Implementation {
+class CoordinateActuatorForce : public ActuatorForceElement {
  public:
   CoordinateActuatorForce(const CoordinateActuator& actuator, ActuatorControl control, const SimTK::MobilizedBody& mobod,
                           SimTK::MobilizerUIndex u)
-      : actuator_(actuator), control_(control), mobod_(mobod), u_(u) {}
+      : ActuatorForceElement(control), actuator_(actuator), mobod_(mobod), u_(u) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobilityForces) const override {
     mobod_.applyOneMobilityForce(s, u_, actuator_.optimalForce() * control_(s), mobilityForces);
   }
-  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-  bool dependsOnlyOnPositions() const override { return false; }
 
  private:
   const CoordinateActuator& actuator_;
-  const ActuatorControl control_;
   const SimTK::MobilizedBody& mobod_;
   SimTK::MobilizerUIndex u_;
 };
