@@ -200,3 +200,70 @@ TEST_CASE("BroadphaseIsReadInAnyCaseAndAnUnknownOneIsAnErrorAtItsLine") {
   CHECK_THAT(errors, Catch::Contains("ball.osim:") && Catch::Contains("<broadphase>") && Catch::Contains("'cuda' is not known") &&
                          Catch::Contains("one of cpu, gpu, auto"));
 }
+
+namespace {
+
+// The ball at height y (both heights are in contact with the plate).
+std::unique_ptr<Model> builtBall(const std::string& dir, double y0, const std::string& law) {
+  auto m = test::modelFromXml(ballOnPlate(dir, 0.5, y0, law), dir + "/ball.osim");
+  m->build();
+  return m;
+}
+
+SimTK::State ballAt(const Model& m, double y) {
+  SimTK::State s = m.initialState();
+  m.setCoordinateValue(s, *m.findCoordinate("y"), y);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("TwoStatesOfOneContactModelEachSeeTheirOwnContact") {
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const double R = 0.01, y1 = R - 1e-4, y2 = R - 2.5e-4;
+  const std::string dir = makeMeshes(R);
+  // Each state alone, in a model of its own.
+  auto alone1 = builtBall(dir, R, "nonlinear"), alone2 = builtBall(dir, R, "nonlinear");
+  const std::vector<double> ref1 = test::stateSnapshot(*alone1, ballAt(*alone1, y1));
+  const std::vector<double> ref2 = test::stateSnapshot(*alone2, ballAt(*alone2, y2));
+  REQUIRE(ref1[9] > 0);         // contact_area: in contact
+  REQUIRE(ref1[1] != ref2[1]);  // force_y: the two poses press differently
+  // Both states of one model, evaluated interleaved: forces first, then outputs and energy.
+  auto model = builtBall(dir, R, "nonlinear");
+  SimTK::State s1 = ballAt(*model, y1), s2 = ballAt(*model, y2);
+  const auto got = test::interleavedSnapshots(*model, s1, s2);
+  CHECK(got[0] == ref1);
+  CHECK(got[1] == ref2);
+  CHECK(got[2] == ref1);
+}
+
+TEST_CASE("AContactModelReadAndBuiltTwiceGivesBitwiseTheSameContact") {
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const double R = 0.01;
+  const std::string dir = makeMeshes(R);
+  auto first = builtBall(dir, R - 1.5e-4, "linear"), second = builtBall(dir, R - 1.5e-4, "linear");
+  const std::vector<double> a = test::stateSnapshot(*first, first->initialState());
+  CHECK(a[9] > 0);  // contact_area: in contact
+  CHECK(test::stateSnapshot(*second, second->initialState()) == a);
+  CHECK(test::stateSnapshot(*first, first->initialState()) == a);
+}
+
+TEST_CASE("TheBuildOptionsBroadphaseOverridesTheModelsChoice") {
+  // kneesim --broadphase reaches the contact through ToolOptions::build -> Model::build.
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const std::string dir = makeMeshes(0.01);
+  auto model = test::modelFromXml(ballOnPlate(dir, 0.5, 0.0099, "linear", "<broadphase>cpu</broadphase>"), dir + "/ball.osim");
+  ModelBuildOptions options;
+  options.broadphase = geometry::ContactBackend::Gpu;
+  if (!geometry::gpuAvailable()) {
+    CHECK_THROWS_WITH(model->build(options), Catch::Contains("broadphase gpu"));
+    return;
+  }
+  model->build(options);
+  const auto* contact = dynamic_cast<const Force*>(model->forces().front());
+  REQUIRE(contact);
+  CHECK(contact->typeName() == "ElasticFoundationContact");
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Acceleration);
+  CHECK(s.getUDot()[0] > -9.80665);  // the GPU evaluates the contact
+}

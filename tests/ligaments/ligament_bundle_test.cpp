@@ -503,3 +503,45 @@ TEST_CASE("ForwardToolRecordsTheBundlesLengthStrainStrainRateAndForce") {
   }
   CHECK(maxForce > 5);
 }
+
+namespace {
+
+// b moved down by `drop` and moving at `speed` (the bundle stretched at the default pose).
+SimTK::State bundleState(const Model& m, double drop, double speed) {
+  SimTK::State s = m.initialState();
+  const Coordinate& ty = *m.findCoordinate("jb_ty");
+  m.setCoordinateValue(s, ty, m.coordinateValue(s, ty) - drop);
+  m.setCoordinateSpeed(s, ty, speed);
+  return s;
+}
+
+// The two-body model with a bundle stretched 3 % at the default pose and damped, read and built.
+std::unique_ptr<Model> builtStretchedBundle() {
+  auto m = test::ligamentModelFromXml(twoBodies(
+      "<linear_stiffness>2000</linear_stiffness><damping_coefficient>20</damping_coefficient><reference_strain>0.03</reference_strain>"));
+  m->build();
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("TwoStatesOfOneLigamentModelEachSeeTheirOwnPathAndTension") {
+  auto alone1 = builtStretchedBundle(), alone2 = builtStretchedBundle();  // each state alone, in a model of its own
+  const std::vector<double> ref1 = test::stateSnapshot(*alone1, bundleState(*alone1, 0.0, -0.2));
+  const std::vector<double> ref2 = test::stateSnapshot(*alone2, bundleState(*alone2, 0.004, -0.5));
+  REQUIRE(ref1[0] != ref2[0]);  // different lengths
+  REQUIRE(ref1[3] > 0);         // stretched: it pulls
+  auto m = builtStretchedBundle();
+  SimTK::State s1 = bundleState(*m, 0.0, -0.2), s2 = bundleState(*m, 0.004, -0.5);
+  const auto got = test::interleavedSnapshots(*m, s1, s2);
+  CHECK(got[0] == ref1);
+  CHECK(got[1] == ref2);
+  CHECK(got[2] == ref1);
+}
+
+TEST_CASE("ALigamentModelReadAndBuiltTwiceGivesBitwiseTheSameForcesAndSlackLength") {
+  auto first = builtStretchedBundle(), second = builtStretchedBundle();
+  CHECK(theLigament(*first).restingLength() == theLigament(*second).restingLength());
+  const std::vector<double> a = test::stateSnapshot(*first, bundleState(*first, 0.002, -0.3));
+  CHECK(test::stateSnapshot(*second, bundleState(*second, 0.002, -0.3)) == a);
+}
