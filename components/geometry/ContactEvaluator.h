@@ -9,7 +9,7 @@
 //        d = -((C2 - C1)·n2) / (n1·n2) = -t,
 //      with outward normals on both surfaces, so d > 0 means the surfaces overlap (C1 lies inside the target's
 //      cartilage) and d < 0 is a gap (searched only when minProximity < 0; it carries no pressure);
-//   4. p = contactPressure(law, formulation, K1, h1, K2, h2[j], d) (ElasticFoundation.h);
+//   4. p = contactPressure(law, formulation, K1, h1, K2, h2[j], d) (PressureLaw.h);
 //   5. the force on the casting body is f = -p A n1 at C1; the target body gets -f at the same point.
 // A triangle is "in contact" when p > 0. Totals: force and moment about each body's origin (frame G),
 // contact area (sum of A in contact), centre of pressure (the p A weighted mean of C1), mean pressure

@@ -134,8 +134,8 @@ const geometry::ContactResult& ElasticFoundationContact::evaluate(const SimTK::S
 }
 
 double ElasticFoundationContact::potentialEnergy() const {
-  // Sum over casting triangles of A * integral of p over the depth. The foundation is a set of
-  // independent springs along the casting normals, so this is the energy the springs store.
+  // Sum over casting triangles of A * integral of p over the depth (contactEnergy, PressureLaw.h). The foundation
+  // is a set of independent springs along the casting normals, so this is the energy the springs store.
   const auto& cast = castingMesh.get().surface();
   const auto& target = targetMesh.get().surface();
   const auto& d = evaluator_->depth();
@@ -147,22 +147,7 @@ double ElasticFoundationContact::potentialEnergy() const {
     if (d[i] <= 0 || hit[i] < 0) continue;
     const double A = cast.mesh().areas[i];
     const double h1 = cast.thickness()[i], h2 = target.thickness()[static_cast<std::size_t>(hit[i])];
-    double e;
-    if (o.formulation == geometry::ContactFormulation::Lumped) {
-      const double h = h1 + h2, x = std::min(d[i] / h, geometry::kLogLawLinearStrain);
-      e = o.law == geometry::PressureLaw::Linear ? 0.5 * K1 * d[i] * d[i] / h
-                                                 : K1 * h * ((1 - x) * std::log(1 - x) + x);
-    } else {
-      // Simpson's rule on the series pressure (exact for the linear law).
-      const int n = 8;
-      e = 0;
-      for (int k = 0; k <= n; ++k) {
-        const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
-        e += w * geometry::seriesPressure(o.law, K1, h1, K2, h2, d[i] * k / n);
-      }
-      e *= d[i] / (3.0 * n);
-    }
-    energy += A * e;
+    energy += A * geometry::contactEnergy(o.law, o.formulation, K1, h1, K2, h2, d[i]);
   }
   return energy;
 }

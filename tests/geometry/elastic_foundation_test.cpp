@@ -1,4 +1,5 @@
-// Elastic-foundation pressure laws: linear and logarithmic, lumped and two layers in series.
+// Elastic-foundation pressure laws (PressureLaw.h): linear and logarithmic, lumped and two layers in series, and the
+// energy they store.
 #include "geometry/ElasticFoundation.h"
 
 #include <catch2/catch.hpp>
@@ -105,4 +106,66 @@ TEST_CASE("RigidLayerTakesNoDepth", "[foundation]") {
     CHECK(p == layerPressure(law, K, 0.003, 1e-3));
     CHECK(d1 == 1e-3);
   }
+}
+
+namespace {
+// Composite Simpson rule for the integral of f over [0, d], n (even) panels.
+template <class F>
+double simpson(F f, double d, int n) {
+  double sum = f(0.0) + f(d);
+  for (int k = 1; k < n; ++k) sum += (k % 2 ? 4 : 2) * f(d * k / n);
+  return sum * d / (3.0 * n);
+}
+}  // namespace
+
+TEST_CASE("LayerEnergyIsTheIntegralOfThePressure", "[foundation][energy]") {
+  // The closed forms of layerEnergy against Simpson on layerPressure with 20,000 panels (1e-9 rel), from tiny
+  // strains past the log-law cap (where the energy keeps growing along the tangent law).
+  const double h = 0.004;
+  for (PressureLaw law : {PressureLaw::Linear, PressureLaw::Logarithmic}) {
+    CHECK(layerEnergy(law, K, h, 0.0) == 0.0);
+    CHECK(layerEnergy(law, K, h, -1e-4) == 0.0);
+    for (double x : {1e-4, 0.01, 0.1, 0.5, 0.9, 0.985, 0.995, 1.3}) {
+      const double d = x * h;
+      const double quadrature = simpson([&](double s) { return layerPressure(law, K, h, s); }, d, 20000);
+      INFO("law " << int(law) << " strain " << x);
+      CHECK(layerEnergy(law, K, h, d) == Approx(quadrature).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("LayersInSeriesStoreTheIntegralOfTheirCommonPressure", "[foundation][energy]") {
+  // seriesEnergy (the two layers' energies at the solved split) against Simpson on seriesPressure with 20,000
+  // panels (1e-9 rel): different materials and thicknesses, one layer in its capped range, and rigid layers.
+  const double K1 = confinedModulus({5e6, 0.45}), K2 = confinedModulus({15e6, 0.3});
+  struct Pair {
+    double h1, h2;
+  };
+  for (Pair l : {Pair{0.003, 0.0015}, Pair{0.0001, 0.005}, Pair{0.003, 0.0}, Pair{0.0, 0.002}})
+    for (PressureLaw law : {PressureLaw::Linear, PressureLaw::Logarithmic})
+      for (double x : {1e-4, 0.02, 0.2, 0.6, 0.95, 1.1}) {
+        const double d = x * (l.h1 + l.h2);
+        const double quadrature =
+            simpson([&](double s) { return seriesPressure(law, K1, l.h1, K2, l.h2, s); }, d, 20000);
+        INFO("law " << int(law) << " h1 " << l.h1 << " h2 " << l.h2 << " strain " << x);
+        CHECK(seriesEnergy(law, K1, l.h1, K2, l.h2, d) == Approx(quadrature).epsilon(1e-9));
+        CHECK(contactEnergy(law, ContactFormulation::VariableThickness, K1, l.h1, K2, l.h2, d) ==
+              seriesEnergy(law, K1, l.h1, K2, l.h2, d));
+        CHECK(contactEnergy(law, ContactFormulation::Lumped, K1, l.h1, K2, l.h2, d) ==
+              layerEnergy(law, K1, l.h1 + l.h2, d));
+      }
+}
+
+TEST_CASE("ContactPressureIsTheSlopeOfTheContactEnergy", "[foundation][energy]") {
+  // dE/dd = p by central differences (1e-6 rel), both laws and formulations, below and above the cap.
+  const double K1 = confinedModulus({5e6, 0.45}), K2 = confinedModulus({10e6, 0.4});
+  const double h1 = 0.002, h2 = 0.0035;
+  for (PressureLaw law : {PressureLaw::Linear, PressureLaw::Logarithmic})
+    for (ContactFormulation f : {ContactFormulation::Lumped, ContactFormulation::VariableThickness})
+      for (double x : {0.01, 0.3, 0.9, 1.05}) {
+        const double d = x * (h1 + h2), e = 1e-7 * d;
+        const double slope = (contactEnergy(law, f, K1, h1, K2, h2, d + e) - contactEnergy(law, f, K1, h1, K2, h2, d - e)) / (2 * e);
+        INFO("law " << int(law) << " formulation " << int(f) << " strain " << x);
+        CHECK(slope == Approx(contactPressure(law, f, K1, h1, K2, h2, d)).epsilon(1e-6));
+      }
 }

@@ -7,7 +7,6 @@
 #include "geometry/RayQuery.h"
 #include "geometry/cuda/ContactBackend.h"
 #include "geometry/cuda/DeviceMath.h"
-#include "geometry/cuda/DevicePressure.h"
 #include "geometry/cuda/DeviceRayQuery.h"
 #include "geometry/cuda/DeviceTraversal.h"
 #include "geometry/cuda/GpuSurfaceLayout.h"
@@ -111,28 +110,6 @@ TEST_CASE("AutoUsesTheGpuWhenUsableElseTheCpuWithOneLogLine", "[gpu][backend]") 
   CHECK(cpu->backend() == ContactBackend::Cpu);
   CHECK(lines.empty());
   CHECK(cpu->evaluate(k.X_G_tibia, k.X_G_femur).contactTriangles > 0);
-}
-
-TEST_CASE("DevicePressureLawsMatchTheCpuLaws", "[gpu][pressure]") {
-  // Host builds of the device pressure functions against ElasticFoundation.cpp, bit for bit, over strains from
-  // 0 past the log-law cap, for both laws and both formulations (rigid layers included).
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int i = 0; i < 20000; ++i) {
-    const double K1 = 1e5 + 1e8 * u(rng), K2 = 1e5 + 1e8 * u(rng);
-    const double h1 = 1e-4 + 5e-3 * u(rng), h2 = i % 7 == 0 ? 0.0 : 1e-4 + 5e-3 * u(rng);
-    const double d = (u(rng) * 1.2 - 0.1) * (h1 + h2);
-    for (PressureLaw law : {PressureLaw::Linear, PressureLaw::Logarithmic})
-      for (ContactFormulation f : {ContactFormulation::Lumped, ContactFormulation::VariableThickness}) {
-        const double cpu = contactPressure(law, f, K1, h1, K2, h2, d);
-        const double dev = gpu::deviceContactPressure(law == PressureLaw::Linear ? gpu::kGpuLawLinear : gpu::kGpuLawLogarithmic,
-                                                      f == ContactFormulation::Lumped ? gpu::kGpuFormulationLumped
-                                                                                      : gpu::kGpuFormulationVariableThickness,
-                                                      K1, h1, K2, h2, d);
-        INFO("K1 " << K1 << " h1 " << h1 << " K2 " << K2 << " h2 " << h2 << " d " << d);
-        REQUIRE(sameBits(cpu, dev));
-      }
-  }
 }
 
 TEST_CASE("RayTransformMatchesEigenBitwise", "[gpu][precision]") {

@@ -8,13 +8,9 @@
 // contracted), so the GPU computes bitwise the same t for the same triangle and breaks ties the same way. The
 // float box traversal may use FMA freely: it is conservative by the BVH margin (Bvh.h), so rounding there can
 // only cost time, never change the answer.
-#include <cstdint>
+#include "geometry/HostDevice.h"
 
-#if defined(__CUDACC__)
-#define KNEESIM_HD __host__ __device__ __forceinline__
-#else
-#define KNEESIM_HD inline
-#endif
+#include <cstdint>
 
 namespace kneesim::geometry::gpu {
 

@@ -9,13 +9,20 @@
 // to |t| <= |best t| whenever a leaf improves the best hit, and popped boxes farther than that are skipped.
 // The stack holds at most one entry per level, so a tree of depth D needs D entries (kStack > D is checked
 // by the host at construction).
-#include "geometry/cuda/DevicePressure.h"
+#include "geometry/PressureLaw.h"
 #include "geometry/cuda/DeviceRayQuery.h"
 #include "geometry/cuda/GpuContactTypes.h"
 
 #include <cstring>
 
 namespace kneesim::geometry::gpu {
+
+// The parameter block's law codes are PressureLaw.h's enum values.
+static_assert(static_cast<std::int32_t>(PressureLaw::Linear) == kGpuLawLinear &&
+                  static_cast<std::int32_t>(PressureLaw::Logarithmic) == kGpuLawLogarithmic &&
+                  static_cast<std::int32_t>(ContactFormulation::Lumped) == kGpuFormulationLumped &&
+                  static_cast<std::int32_t>(ContactFormulation::VariableThickness) == kGpuFormulationVariableThickness,
+              "GpuContactTypes.h's law codes must be the PressureLaw.h enum values");
 
 // Bvh.h's BvhNode, read from the uploaded bytes.
 struct DeviceNode {
@@ -179,8 +186,8 @@ KNEESIM_HD ContactRayOutcome castContactRay(const GpuContactParams& P, const Gpu
   // 3. Depth (Eq. 1) and 4. pressure.
   if (out.hit.triangle >= 0) {
     out.depth = -out.hit.t;
-    out.pressure = deviceContactPressure(P.law, P.formulation, P.K1, h1, P.K2,
-                                         readOnly(P.leafThickness + out.hit.position), out.depth);
+    out.pressure = contactPressure(static_cast<PressureLaw>(P.law), static_cast<ContactFormulation>(P.formulation), P.K1,
+                                   h1, P.K2, readOnly(P.leafThickness + out.hit.position), out.depth);
   }
   return out;
 }
