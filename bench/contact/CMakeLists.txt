@@ -1,7 +1,7 @@
 # contact_bench: contact evaluation on the thesis' Table 2 resolutions (geometry core only).
 if(TARGET kneesim_geometry)
   add_executable(contact_bench contact_bench.cpp)
-  target_link_libraries(contact_bench PRIVATE kneesim_geometry)
+  target_link_libraries(contact_bench PRIVATE kneesim_bench_support kneesim_geometry)
   kneesim_warnings(contact_bench)
   # Embree 3 (Debian libembree-dev) is an optional peer on the same rays.
   find_package(embree 3 QUIET)

@@ -31,6 +31,8 @@
 // the base pose's segments, best of 3; the other rows the best single call.
 // --kinds compares BVH layouts and leaf sizes on the contact rays (ray throughput and build time).
 // --convergence prints contact area, centre of pressure and mean pressure per resolution.
+#include "BenchSupport.h"
+
 #include "geometry/Bvh.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
@@ -58,13 +60,19 @@
 #include <thread>
 #include <vector>
 
+using namespace kneesim;
 using namespace kneesim::geometry;
 using Eigen::Isometry3d;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using bench::Clock;
+using bench::cpuModel;
+using bench::kCartilage;
+using bench::kThickness;
+using bench::msSince;
+using Row = bench::BenchRow;
+using Case = bench::KneeCase;
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)
@@ -94,40 +102,6 @@ std::vector<std::string> splitList(const std::string& s) {
     from = comma + 1;
   }
   return out;
-}
-
-struct Row {
-  long triangles;
-  std::string method;
-  int threads;
-  double ms;
-  bool extrapolated = false;
-};
-
-const ElasticMaterial kCartilage{5e6, 0.45};  // thesis ch. 6
-constexpr double kThickness = 0.003;          // per surface: 6 mm total (thesis ch. 6)
-
-// One resolution of the knee-like pair.
-struct Case {
-  int perSurface = 0;
-  std::unique_ptr<ContactSurface> tibia, femur;
-  Isometry3d X_G_tibia = Isometry3d::Identity(), X_G_femur = Isometry3d::Identity();
-  double buildSeconds = 0;
-};
-
-Case makeCase(int perSurface, BvhKind kind) {
-  Case c;
-  c.perSurface = perSurface;
-  const auto t0 = Clock::now();
-  BvhBuildOptions bo;
-  bo.kind = kind;
-  c.tibia = std::make_unique<ContactSurface>(makeTibialLikeSurface(perSurface), kThickness, kCartilage, bo);
-  c.femur = std::make_unique<ContactSurface>(makeFemoralLikeSurface(perSurface), kThickness, kCartilage, bo);
-  c.buildSeconds = msSince(t0) / 1000;
-  c.X_G_tibia.linear() = Eigen::AngleAxisd(0.3, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
-  c.X_G_tibia.translation() = Vec3(0.02, -0.4, 0.9);
-  c.X_G_femur = c.X_G_tibia * kneeContactPose();
-  return c;
 }
 
 // Femur poses of a forward walk from the contact pose: consecutive poses differ by 1e-5 m and 1e-4 rad (an
@@ -344,27 +318,6 @@ double timeEmbree(const EmbreeScene& es, const std::vector<Ray>& rays, ContactTh
 }
 #endif
 
-std::string cpuModel() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
-
-void writeJson(const std::string& file, const std::vector<Row>& rows) {
-  std::ofstream f(file);
-  f << "[\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    f << "  {\"triangles\": " << r.triangles << ", \"method\": \"" << r.method << "\", \"threads\": " << r.threads
-      << ", \"ms\": " << r.ms;
-    if (r.extrapolated) f << ", \"extrapolated\": true";
-    f << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-  }
-  f << "]\n";
-}
-
 std::vector<long> gSizes;  // --sizes
 
 std::vector<int> sizesUpTo(long maxTotal) {
@@ -384,7 +337,7 @@ void runKinds(const Args& args, std::vector<Row>& rows) {
   for (int n : sizesUpTo(args.maxTriangles)) {
     if (n < 6500) continue;
     const TriangleMesh femur = makeFemoralLikeSurface(n);
-    Case c = makeCase(n, BvhKind::Binary);
+    Case c = bench::makeKneeCase(n);
     const std::vector<Ray> rays = contactRays(c, ContactOptions{});
     for (int leaf : {1, 2, 4, 8}) {
       BvhBuildOptions bo;
@@ -430,7 +383,7 @@ void runConvergence(const Args& args) {
   };
   std::vector<Out> outs;
   for (int n : sizesUpTo(args.maxTriangles)) {
-    Case c = makeCase(n, BvhBuildOptions{}.kind);
+    Case c = bench::makeKneeCase(n);
     ContactOptions o;
     o.regionCount = 2;
     o.regionLabels = regionLabelsFromPlanes(c.tibia->mesh(), {RegionPlane{Vec3::UnitX(), 0.0}});
@@ -514,7 +467,7 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
   std::map<long, double> coherent2;
   for (int n : sizesUpTo(args.maxTriangles)) {
     const long total = 2L * n;
-    Case c = makeCase(n, BvhBuildOptions{}.kind);
+    Case c = bench::makeKneeCase(n);
     const std::vector<Ray> rays = contactRays(c, ContactOptions{});
     std::vector<std::int32_t> embreeHits, anyHits;
     auto shared2 = std::shared_ptr<ContactThreadPool>(&pool2, [](ContactThreadPool*) {});
@@ -712,7 +665,7 @@ int main(int argc, char** argv) {
   else if (args.convergence) runConvergence(args);
   else runTimings(args, rows);
   if (!args.json.empty()) {
-    writeJson(args.json, rows);
+    bench::writeBenchJson(args.json, rows);
     std::printf("wrote %zu rows to %s\n", rows.size(), args.json.c_str());
   }
   return 0;

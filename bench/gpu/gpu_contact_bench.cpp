@@ -27,6 +27,8 @@
 // The memory floor is the bytes the contact kernel must move through device memory at least (each casting
 // record read and each per-triangle output written once, the target BVH and leaves read once) over the
 // device-to-device copy bandwidth measured here.
+#include "BenchSupport.h"
+
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -48,16 +50,17 @@
 #include <thread>
 #include <vector>
 
+using namespace kneesim;
 using namespace kneesim::geometry;
 using Eigen::Isometry3d;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-const ElasticMaterial kCartilage{5e6, 0.45};  // thesis ch. 6 (as contact_bench)
-constexpr double kThickness = 0.003;          // per surface
+using bench::Clock;
+using bench::cpuModel;
+using bench::msSince;
+using Row = bench::BenchRow;
+using Case = bench::KneeCase;
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)
@@ -66,33 +69,6 @@ struct Args {
   int repeats = 9;
   std::string json;
 };
-
-struct Row {
-  long triangles;
-  std::string method;
-  int threads;
-  double ms;
-};
-
-struct Case {
-  int perSurface = 0;
-  std::unique_ptr<ContactSurface> tibia, femur;
-  Isometry3d X_G_tibia = Isometry3d::Identity(), X_G_femur = Isometry3d::Identity();
-  double buildSeconds = 0;
-};
-
-Case makeCase(int perSurface) {
-  Case c;
-  c.perSurface = perSurface;
-  const auto t0 = Clock::now();
-  c.tibia = std::make_unique<ContactSurface>(makeTibialLikeSurface(perSurface), kThickness, kCartilage);
-  c.femur = std::make_unique<ContactSurface>(makeFemoralLikeSurface(perSurface), kThickness, kCartilage);
-  c.buildSeconds = msSince(t0) / 1000;
-  c.X_G_tibia.linear() = Eigen::AngleAxisd(0.3, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
-  c.X_G_tibia.translation() = Vec3(0.02, -0.4, 0.9);
-  c.X_G_femur = c.X_G_tibia * kneeContactPose();
-  return c;
-}
 
 // A walk around the contact pose, consecutive poses 1e-5 m and 1e-4 rad apart, there and back again.
 std::vector<Isometry3d> femurPoses(const Case& c, int count) {
@@ -163,25 +139,6 @@ double copyBandwidth() {
   return 2.0 * bytes / (best * 1e-3);
 }
 
-std::string cpuModel() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
-
-void writeJson(const std::string& file, const std::vector<Row>& rows) {
-  std::ofstream f(file);
-  f << "[\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    f << "  {\"triangles\": " << r.triangles << ", \"method\": \"" << r.method << "\", \"threads\": " << r.threads
-      << ", \"ms\": " << r.ms << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-  }
-  f << "]\n";
-}
-
 struct Summary {
   long total = 0;
   std::map<int, double> cpuMs;  // by threads
@@ -250,7 +207,7 @@ int main(int argc, char** argv) {
     const long total = 2L * n;
     if (total > args.maxTriangles) break;
     if (total < args.minTriangles) continue;
-    const Case c = makeCase(n);
+    const Case c = bench::makeKneeCase(n);
     Summary s;
     s.total = total;
     s.bvhBuildMs = c.femur->bvh().stats().binaryBuildSeconds * 1e3;
@@ -400,7 +357,7 @@ int main(int argc, char** argv) {
   }
   std::printf("(columns cpu_1T / cpu_16T: --threads %d,%d)\n", tA, tB);
   if (!args.json.empty()) {
-    writeJson(args.json, rows);
+    bench::writeBenchJson(args.json, rows);
     std::printf("wrote %zu rows to %s\n", rows.size(), args.json.c_str());
   }
   return 0;

@@ -8,4 +8,4 @@ kneesim_add_test(NAME functions_tests
     finite_difference_test.cpp
     invalid_input_test.cpp
     allocation_test.cpp
-  LIBS kneesim_functions)
+  LIBS kneesim_functions kneesim_allocation_counter)

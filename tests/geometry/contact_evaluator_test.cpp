@@ -1,4 +1,6 @@
 // Elastic-foundation contact evaluation: analytic references, mechanics, invariance, determinism, coherence.
+#include "AllocationCounter.h"
+
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -8,44 +10,17 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <memory>
-#include <new>
 #include <random>
 #include <vector>
 
 using namespace kneesim::geometry;
+using kneesim::test::AllocationScope;
 using Eigen::Isometry3d;
-
-// ---- allocation counter (for EvaluationDoesNotAllocate) ----
-// Replaces the global operator new of this test executable; it only counts while g_countAllocations is set.
-namespace {
-std::atomic<bool> g_countAllocations{false};
-std::atomic<long> g_allocations{0};
-void* countedAlloc(std::size_t n, std::size_t align) {
-  if (g_countAllocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align)
-                                              : std::malloc(n ? n : 1);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-void* operator new(std::size_t n) { return countedAlloc(n, 0); }
-void* operator new[](std::size_t n) { return countedAlloc(n, 0); }
-void* operator new(std::size_t n, std::align_val_t a) { return countedAlloc(n, static_cast<std::size_t>(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedAlloc(n, static_cast<std::size_t>(a)); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -416,11 +391,10 @@ TEST_CASE("CoherentEvaluationAllocatesNothingOnceItsListsHaveRoom", "[contact][c
     for (int i = 1; i <= 12; ++i) walk.push_back(walk.back() * pose(Vec3(0.3, 1, -0.2), 1e-4, Vec3(1e-5, 0, 0)));
     for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
     const long before = eval.coherenceRefreshes();
-    g_allocations = 0;
-    g_countAllocations = true;
+    AllocationScope scope;
     for (const Isometry3d& X : walk) eval.evaluate(k.X_G_tibia, X);
-    g_countAllocations = false;
-    CHECK(g_allocations.load() == 0);
+    const long allocations = scope.count();
+    CHECK(allocations == 0);
     CHECK(eval.coherenceRefreshes() > before + 1);  // the lists were recollected on the way
   }
 }
@@ -451,11 +425,10 @@ TEST_CASE("EvaluationDoesNotAllocate", "[contact]") {
     o.regionLabels = regionLabelsFromPlanes(k.tibia.mesh(), {RegionPlane{Vec3::UnitX(), 0.0}});
     ContactEvaluator eval(k.tibia, k.femur, o);
     eval.evaluate(k.X_G_tibia, k.X_G_femur);
-    g_allocations = 0;
-    g_countAllocations = true;
+    AllocationScope scope;
     for (int i = 0; i < 3; ++i) eval.evaluate(k.X_G_tibia, k.X_G_femur * pose(Vec3::UnitY(), 1e-4 * i, Vec3::Zero()));
-    g_countAllocations = false;
-    CHECK(g_allocations.load() == 0);
+    const long allocations = scope.count();
+    CHECK(allocations == 0);
   }
 }
 

@@ -1,5 +1,6 @@
 // The CUDA contact evaluator against the CPU evaluator. Every test that needs a device starts with
 // REQUIRE_GPU(): without a usable GPU (CI) it WARNs why and returns, so the suite passes there.
+#include "AllocationCounter.h"
 #include "GpuTestSupport.h"
 
 #include "geometry/ContactEvaluator.h"
@@ -10,44 +11,17 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <new>
 #include <thread>
 #include <vector>
 
 using namespace kneesim::geometry;
 using namespace kneesim::test;
 using Eigen::Isometry3d;
-
-// ---- allocation counter (GpuEvaluationAllocatesNoHostMemory) ----
-namespace {
-std::atomic<bool> g_countAllocations{false};
-std::atomic<long> g_allocations{0};
-void* countedAlloc(std::size_t n, std::size_t align) {
-  if (g_countAllocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align)
-                                              : std::malloc(n ? n : 1);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-void* operator new(std::size_t n) { return countedAlloc(n, 0); }
-void* operator new[](std::size_t n) { return countedAlloc(n, 0); }
-void* operator new(std::size_t n, std::align_val_t a) { return countedAlloc(n, static_cast<std::size_t>(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedAlloc(n, static_cast<std::size_t>(a)); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 #define REQUIRE_GPU()                                   \
   do {                                                  \
@@ -328,14 +302,13 @@ TEST_CASE("GpuEvaluationAllocatesNoHostMemory", "[gpu]") {
   GpuContactEvaluator gpu(k.tibia, k.femur, o);
   gpu.evaluate(k.X_G_tibia, k.X_G_femur);
   gpu.pressure();
-  g_allocations = 0;
-  g_countAllocations = true;
+  AllocationScope scope;
   for (int i = 0; i < 3; ++i) {
     gpu.evaluate(k.X_G_tibia, k.X_G_femur * pose(Vec3::UnitY(), 1e-4 * i, Vec3::Zero()));
     gpu.pressure();
   }
-  g_countAllocations = false;
-  CHECK(g_allocations.load() == 0);
+  const long allocations = scope.count();
+  CHECK(allocations == 0);
 }
 
 TEST_CASE("GpuOutOfMemoryErrorNamesTheSizeAskedFor", "[gpu][errors]") {

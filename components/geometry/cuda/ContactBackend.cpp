@@ -36,26 +36,15 @@ bool cudaBackendBuilt() { return KNEESIM_HAVE_CUDA != 0; }
 
 namespace {
 
-class GpuBackendEvaluator final : public ContactEvaluatorInterface {
+class GpuBackendEvaluator final : public ForwardingContactEvaluator<GpuContactEvaluator> {
  public:
   GpuBackendEvaluator(const ContactSurface& casting, const ContactSurface& target, ContactOptions options,
                       const GpuContactOptions& gpu)
-      : eval_(casting, target, std::move(options), gpu) {}
-  const ContactResult& evaluate(const Eigen::Isometry3d& X_G_cast, const Eigen::Isometry3d& X_G_target) override {
-    return eval_.evaluate(X_G_cast, X_G_target);
-  }
-  const std::vector<double>& pressure() const override { return eval_.pressure(); }
-  const std::vector<double>& depth() const override { return eval_.depth(); }
-  const std::vector<std::int32_t>& targetTriangle() const override { return eval_.targetTriangle(); }
-  void resetCoherence() override { eval_.resetCoherence(); }
-  const ContactOptions& options() const override { return eval_.options(); }
+      : ForwardingContactEvaluator(casting, target, std::move(options), gpu) {}
   ContactBackend backend() const override { return ContactBackend::Gpu; }
   std::string description() const override {
     return "GPU " + std::to_string(eval_.gpuOptions().device) + ": " + eval_.deviceInfo().name;
   }
-
- private:
-  GpuContactEvaluator eval_;
 };
 
 }  // namespace

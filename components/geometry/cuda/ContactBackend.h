@@ -1,6 +1,7 @@
 #pragma once
 // One header for callers that evaluate elastic-foundation contact on the CPU or the GPU (the Simbody force,
-// benchmarks): the backend choice, a backend-neutral evaluator interface and the factory. Needs no CUDA
+// benchmarks): the backend choice, the backend-neutral evaluator interface (ContactEvaluatorInterface.h) and the
+// factory. Needs no CUDA
 // header and works in builds without CUDA (then the GPU is reported unavailable).
 //
 //   ContactBackend backend = parseContactBackend(text);  // "cpu" | "gpu" | "auto", e.g. <broadphase>
@@ -15,18 +16,14 @@
 //         A GPU that is present but fails to set up (e.g. out of memory) also falls back, with the same line.
 // Both backends give the same answers (GpuContactEvaluator.h says how closely) through the same interface.
 #include "geometry/ContactBackendKind.h"
-#include "geometry/ContactEvaluator.h"
+#include "geometry/ContactEvaluatorInterface.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactThreadPool.h"
 #include "geometry/cuda/GpuError.h"
 
-#include <Eigen/Geometry>
-
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace kneesim::geometry {
 
@@ -39,46 +36,6 @@ bool cudaBackendBuilt();
 // Whether the GPU backend can run here (built with CUDA, a device present that runs its kernels). When not,
 // *why says why, e.g. "KneeSim was built without CUDA" or "no CUDA device found".
 bool gpuAvailable(std::string* why = nullptr);
-
-// The evaluation interface both backends implement (the methods of ContactEvaluator).
-class ContactEvaluatorInterface {
- public:
-  virtual ~ContactEvaluatorInterface() = default;
-  // The contact at this pose. The reference stays valid until the next call.
-  virtual const ContactResult& evaluate(const Eigen::Isometry3d& X_G_cast, const Eigen::Isometry3d& X_G_target) = 0;
-  // Per casting triangle, from the last evaluate() (the GPU copies them from the device when asked).
-  virtual const std::vector<double>& pressure() const = 0;             // [Pa]
-  virtual const std::vector<double>& depth() const = 0;                // [m]
-  virtual const std::vector<std::int32_t>& targetTriangle() const = 0;  // -1 without a hit
-  virtual void resetCoherence() = 0;
-  virtual const ContactOptions& options() const = 0;
-  virtual ContactBackend backend() const = 0;  // Cpu or Gpu, never Auto
-  virtual std::string description() const = 0;  // e.g. "CPU, 16 threads" or "GPU 0: NVIDIA H100 80GB HBM3"
-};
-
-// The CPU evaluator behind the interface (header-only).
-class CpuContactEvaluator final : public ContactEvaluatorInterface {
- public:
-  CpuContactEvaluator(const ContactSurface& casting, const ContactSurface& target, ContactOptions options = {},
-                      std::shared_ptr<ContactThreadPool> pool = nullptr)
-      : eval_(casting, target, std::move(options), std::move(pool)) {}
-  const ContactResult& evaluate(const Eigen::Isometry3d& X_G_cast, const Eigen::Isometry3d& X_G_target) override {
-    return eval_.evaluate(X_G_cast, X_G_target);
-  }
-  const std::vector<double>& pressure() const override { return eval_.pressure(); }
-  const std::vector<double>& depth() const override { return eval_.depth(); }
-  const std::vector<std::int32_t>& targetTriangle() const override { return eval_.targetTriangle(); }
-  void resetCoherence() override { eval_.resetCoherence(); }
-  const ContactOptions& options() const override { return eval_.options(); }
-  ContactBackend backend() const override { return ContactBackend::Cpu; }
-  std::string description() const override {
-    return "CPU, " + std::to_string(eval_.threadCount()) + (eval_.threadCount() == 1 ? " thread" : " threads");
-  }
-  ContactEvaluator& evaluator() { return eval_; }
-
- private:
-  ContactEvaluator eval_;
-};
 
 // Where the Auto fallback line goes; empty: std::clog.
 using ContactLogFunction = std::function<void(const std::string&)>;
