@@ -5,6 +5,10 @@ get_filename_component(KNEESIM_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" 
 add_library(kneesim_test_main STATIC catch_main.cpp)
 target_link_libraries(kneesim_test_main PUBLIC Catch2::Catch2)
 
+if(TARGET kneesim_geometry)
+  add_subdirectory(support/geometry)  # kneesim_geometry_testing: mesh generators, test surfaces, comparison BVHs
+endif()
+
 # The allocation counter (replaces the global operator new) of the tests that check a step allocates nothing.
 add_library(kneesim_allocation_counter OBJECT support/AllocationCounter.cpp)
 target_include_directories(kneesim_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)

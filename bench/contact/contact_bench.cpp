@@ -34,6 +34,7 @@
 #include "BenchSupport.h"
 
 #include "geometry/Bvh.h"
+#include "geometry/BvhComparisonLayouts.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -58,6 +59,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 using namespace kneesim;
@@ -177,24 +179,27 @@ std::vector<Ray> contactRays(const Case& c, const ContactOptions& o) {
   return rays;
 }
 
-// Best ms of casting all rays through the BVH (kind), on the pool.
-// batch > 1: Bvh::intersectBatch on groups of `batch` consecutive rays.
-double timeRays(const Bvh& bvh, BvhKind kind, const std::vector<Ray>& rays, FacingFilter facing,
-                ContactThreadPool& pool, int repeats, std::vector<std::int32_t>* hitsOut = nullptr, int batch = 1) {
+// Best ms of casting all rays through a BVH layout (Bvh, or a comparison layout of BvhComparisonLayouts.h), on
+// the pool. batch > 1: the layout's intersectBatch on groups of `batch` consecutive rays (Bvh, WideBvh4).
+template <class Layout>
+double timeRays(const Layout& bvh, const std::vector<Ray>& rays, FacingFilter facing, ContactThreadPool& pool,
+                int repeats, std::vector<std::int32_t>* hitsOut = nullptr, int batch = 1) {
   std::vector<std::int32_t> hits(rays.size(), -1);
   const int n = static_cast<int>(rays.size());
   const int chunks = (n + kContactChunkSize - 1) / kContactChunkSize;
   auto fn = [&](int k) {
     const int end = std::min(n, (k + 1) * kContactChunkSize);
     if (batch <= 1) {
-      for (int i = k * kContactChunkSize; i < end; ++i) hits[i] = bvh.intersect(kind, rays[i], facing).triangle;
+      for (int i = k * kContactChunkSize; i < end; ++i) hits[i] = bvh.intersect(rays[i], facing).triangle;
       return;
     }
-    RayHit h[kBvhMaxBatch];
-    for (int i = k * kContactChunkSize; i < end; i += batch) {
-      const int m = std::min(batch, end - i);
-      bvh.intersectBatch(&rays[i], nullptr, m, facing, h);
-      for (int q = 0; q < m; ++q) hits[i + q] = h[q].triangle;
+    if constexpr (!std::is_same_v<Layout, ObbTree>) {
+      RayHit h[kBvhMaxBatch];
+      for (int i = k * kContactChunkSize; i < end; i += batch) {
+        const int m = std::min(batch, end - i);
+        bvh.intersectBatch(&rays[i], nullptr, m, facing, h);
+        for (int q = 0; q < m; ++q) hits[i + q] = h[q].triangle;
+      }
     }
   };
   pool.forEachChunk(chunks, fn);  // warm-up
@@ -341,31 +346,27 @@ void runKinds(const Args& args, std::vector<Row>& rows) {
     const std::vector<Ray> rays = contactRays(c, ContactOptions{});
     for (int leaf : {1, 2, 4, 8}) {
       BvhBuildOptions bo;
-      bo.kind = BvhKind::Binary;
       bo.maxLeafSize = leaf;
-      Bvh bvh(femur, bo);
-      bvh.buildLayout(BvhKind::Wide4);
-      bvh.buildLayout(BvhKind::Obb);
-      const BvhStats& st = bvh.stats();
-      struct K {
-        BvhKind kind;
-        const char* name;
-        double build;
-        long nodes;
-      } ks[] = {{BvhKind::Binary, "binary", st.binaryBuildSeconds, st.binaryNodes},
-                {BvhKind::Wide4, "wide4", st.binaryBuildSeconds + st.wide4BuildSeconds, st.wide4Nodes},
-                {BvhKind::Obb, "obb", st.obbBuildSeconds, st.obbNodes}};
-      for (const K& k : ks) {
-        const double ms = timeRays(bvh, k.kind, rays, FacingFilter::Opposing, pool, args.repeats);
-        std::printf("%10d %-8s %5d %10.3f %10.3f %12.2f %10ld\n", 2 * n, k.name, leaf, k.build, ms,
-                    rays.size() / ms / 1e3, k.nodes);
-        rows.push_back({2L * n, std::string("rays-") + k.name + "-leaf" + std::to_string(leaf), 1, ms});
-      }
+      const Bvh bvh(femur, bo);
+      const WideBvh4 wide(bvh);
+      const ObbTree obb(femur, bvh);
+      auto report = [&](const char* name, double build, long nodes, double ms) {
+        std::printf("%10d %-8s %5d %10.3f %10.3f %12.2f %10ld\n", 2 * n, name, leaf, build, ms,
+                    rays.size() / ms / 1e3, nodes);
+        rows.push_back({2L * n, std::string("rays-") + name + "-leaf" + std::to_string(leaf), 1, ms});
+      };
+      const double binaryBuild = bvh.stats().binaryBuildSeconds;
+      report("binary", binaryBuild, bvh.stats().binaryNodes,
+             timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats));
+      report("wide4", binaryBuild + wide.buildSeconds(), static_cast<long>(wide.nodes().size()),
+             timeRays(wide, rays, FacingFilter::Opposing, pool, args.repeats));
+      report("obb", obb.buildSeconds(), static_cast<long>(obb.nodes().size()) - 1,
+             timeRays(obb, rays, FacingFilter::Opposing, pool, args.repeats));
       // Batched queries (16 segments per group) with the candidate leaves collected on the binary and the wide tree.
-      Bvh binaryOnly(femur, bo);
-      for (const Bvh* b : {&binaryOnly, &bvh}) {
-        const double ms = timeRays(*b, BvhKind::Binary, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16);
-        const char* name = b == &bvh ? "batch-w4" : "batch-bin";
+      for (bool onWide : {false, true}) {
+        const double ms = onWide ? timeRays(wide, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16)
+                                 : timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16);
+        const char* name = onWide ? "batch-w4" : "batch-bin";
         std::printf("%10d %-8s %5d %10s %10.3f %12.2f\n", 2 * n, name, leaf, "", ms, rays.size() / ms / 1e3);
         rows.push_back({2L * n, std::string("rays-") + name + "-leaf" + std::to_string(leaf), 1, ms});
       }
@@ -554,11 +555,11 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
     for (int threads : {1, 2}) {
       if (!args.wants("bvh-rays")) break;
       ContactThreadPool& pool = threads == 1 ? pool1 : pool2;
-      print(total, "bvh-rays", threads, timeRays(bvh, bvh.kind(), rays, FacingFilter::Opposing, pool, args.repeats), n);
+      print(total, "bvh-rays", threads, timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats), n);
       print(total, "bvh-rays-batch", threads,
-            timeRays(bvh, bvh.kind(), rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16), n);
+            timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16), n);
       print(total, "bvh-rays-any", threads,
-            timeRays(bvh, bvh.kind(), rays, FacingFilter::Any, pool, args.repeats, &anyHits), n);
+            timeRays(bvh, rays, FacingFilter::Any, pool, args.repeats, &anyHits), n);
     }
 #ifdef KNEESIM_HAVE_EMBREE
     if (!withEmbree) continue;

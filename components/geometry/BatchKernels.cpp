@@ -112,7 +112,7 @@ typedef std::int32_t V8i __attribute__((vector_size(32)));
 typedef float V16f __attribute__((vector_size(64)));
 typedef std::int32_t V16i __attribute__((vector_size(64)));
 
-// The slab test of Bvh.cpp (near = min, far = max of the two slab planes: the same floats as its sign-selected
+// The slab test of BvhTraversalKernels.h (near = min, far = max of the two slab planes: the same floats as its sign-selected
 // planes, rounding being monotonic), W lanes at a time; toMask turns a lane comparison into bits.
 template <class V, class I, class ToMask>
 __attribute__((always_inline)) inline std::uint32_t slabMasks(const SegmentBlock& s, const float (*boxLo)[kBvhBatchCandidates],

@@ -3,7 +3,7 @@
 // SSE2, AVX2 or AVX-512, picked at run time by the CPU's features (no -march needed):
 //   * SegmentBlock::crossedMasks: the float slab test of up to 16 segments (one per lane) against each candidate
 //     leaf box: per leaf, the mask of the segments that cross it. Lane by lane the same float operations as the
-//     scalar slab test (Bvh.cpp), so the same leaves are crossed.
+//     scalar slab test (BvhTraversalKernels.h), so the same leaves are crossed.
 //   * WatertightPairs: the watertight ray-triangle test of RayQuery.h on many (segment, triangle) pairs at once,
 //     vectorised over the pairs (2, 4 or 8 doubles).
 //
@@ -12,7 +12,7 @@
 // w and t of a pair are bitwise those of the scalar test. The nearest-hit order being total, reducing the pairs
 // into the best hits in any order (WatertightPairs::reduce) gives exactly the scalar answer
 // (tests: ray_query_test "VectorTriangleTestsMatchTheScalarTestBitwise", contact_evaluator_test
-// "VectorTriangleKernelsGiveTheScalarAnswersBitwise"). Bvh::collectLeaves' SSE box overlaps (Bvh.cpp) follow the
+// "VectorTriangleKernelsGiveTheScalarAnswersBitwise"). Bvh::collectLeaves' SSE box overlaps (BvhTraversal.cpp) follow the
 // same TriangleKernel choice (Scalar: the scalar walk).
 #include "geometry/RayQuery.h"
 
@@ -34,7 +34,7 @@ enum class TriangleKernel : std::uint8_t {
 TriangleKernel resolveTriangleKernel(TriangleKernel requested);
 const char* triangleKernelName(TriangleKernel kernel);
 
-// Up to 16 segments in the float, re-centred BVH frame (Bvh.cpp FloatRay), one per lane: t' is in [lo, hi] and the
+// Up to 16 segments in the float, re-centred BVH frame (BvhFloatRay.h), one per lane: t' is in [lo, hi] and the
 // slab of axis a is crossed at t' = box * inv[a] + oi[a]. An unused lane has lo = 1, hi = 0 (crosses nothing).
 struct SegmentBlock {
   static constexpr int kLanes = 16;

@@ -1,19 +1,14 @@
 #pragma once
 // Bounding volume hierarchies over the triangles of one TriangleMesh, for nearest-hit segment queries.
 //
-// One canonical build, several node layouts (one per consumer):
-//   * BvhNode: binary AABB tree, binned-SAH build, one 32-byte node per box. This is the canonical layout
-//     and the one uploaded to the CUDA kernel. Always built.
-//   * Bvh4Node: 4-wide AABB tree, collapsed from the binary tree; SoA boxes, the four children tested together.
-//   * ObbNode: binary OBB tree in the manner of Gottschalk et al. 1996 ("OBBTree"; the thesis' tree): box axes
-//     from the area-weighted covariance of the node's triangles, split at the mean centroid along the major axis.
-// BvhKind picks which layout intersect() traverses. The default, Binary, is the fastest single-segment traversal
-// measured on the contact rays (bench/README.md: Binary > OBB > Wide4 as implemented here). Batched queries
-// (intersectBatch, and ContactRayTree's dual traversal) are faster again; they use the binary nodes (or Wide4
-// for the candidate collection when it was built). Their inner loops (the slab tests of a batch's segments against
-// its candidate leaves, the triangle tests, the frontier candidate walk) run vectorised by default, with the same
-// answers bit for bit (BatchKernels.h; TriangleKernel::Scalar keeps the scalar loops). Build time is reported in
-// BvhStats.
+// One canonical build and layout: BvhNode, a binary AABB tree, binned-SAH build (BvhBuild.cpp), one 32-byte node
+// per box, traversed by the CPU (BvhTraversal.cpp, BvhSegmentLists.cpp) and uploaded byte for byte to the CUDA
+// kernel. It is the fastest single-segment traversal measured on the contact rays; the 4-wide and OBB layouts it
+// was measured against live with the benchmark (tests/support/geometry/BvhComparisonLayouts.h, contact_bench
+// --kinds). Batched queries (intersectBatch, and ContactRayTree's dual traversal) are faster again. Their inner
+// loops (the slab tests of a batch's segments against its candidate leaves, the triangle tests, the frontier
+// candidate walk) run vectorised by default, with the same answers bit for bit (BatchKernels.h;
+// TriangleKernel::Scalar keeps the scalar loops). Build time is reported in BvhStats.
 //
 // Frames and precision. Node boxes are floats in the BVH frame: the mesh frame B translated so that the root
 // box centre is at zero (Bvh::origin() is that centre in B). Every box is inflated by margin() (a few
@@ -32,21 +27,6 @@
 //     28 int32 count     0: inner node; > 0: number of triangles in the leaf; -1: padding
 //   Node 0 is the root, node 1 is padding, and sibling pairs start at even indices, so the two children of a
 //   node share one 64-byte cache line.
-//
-//   Bvh4Node, 128 bytes, alignas(64):
-//     0  float lo[3][4]  child box minima, [axis][child] [m]
-//     48 float hi[3][4]  child box maxima [m]
-//     96 int32 index[4]  inner child: Bvh4Node index; leaf child: first position in triangleOrder()
-//     112 int32 count[4] 0: inner child; > 0: leaf triangle count; -1: empty slot
-//   Node 0 is the root.
-//
-//   ObbNode, 64 bytes, alignas(64):
-//     0  float axis[3][3]  rows: the box axes divided by the half extents (maps the box onto [-1, 1]^3) [1/m]
-//     36 float centre[3]   axis · (box centre in the BVH frame) [1]
-//     48 int32 index       as BvhNode
-//     52 int32 count       as BvhNode
-//     56 8 bytes padding
-//   Node 0 is the root, node 1 is padding, siblings are adjacent (pairs at even indices).
 //
 //   LeafTriangle, 72 bytes: double p[3][3], the vertices (mesh frame B, not re-centred) of the triangle at
 //   position k of triangleOrder(); triangleOrder()[k] is its index in the mesh, and leafPositions() the inverse
@@ -107,36 +87,12 @@ inline bool overlaps(const BvhNode& n, const float lo[3], const float hi[3]) {
          (n.hi[2] >= lo[2]);
 }
 
-struct alignas(64) Bvh4Node {
-  float lo[3][4];
-  float hi[3][4];
-  std::int32_t index[4];
-  std::int32_t count[4];
-};
-static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node is two cache lines");
-
-struct alignas(64) ObbNode {
-  float axis[3][3];
-  float centre[3];
-  std::int32_t index;
-  std::int32_t count;
-  std::int32_t pad[2];
-};
-static_assert(sizeof(ObbNode) == 64, "ObbNode is one cache line");
-
 struct LeafTriangle {
   double p[3][3];
 };
 static_assert(sizeof(LeafTriangle) == 72, "LeafTriangle is 9 doubles");
 
-enum class BvhKind : std::uint8_t {
-  Binary,  // BvhNode traversal
-  Wide4,   // Bvh4Node traversal
-  Obb,     // ObbNode traversal
-};
-
 struct BvhBuildOptions {
-  BvhKind kind = BvhKind::Binary;  // traversal layout of intersect(); Binary measured fastest (bench/README.md)
   int maxLeafSize = 4;            // triangles per leaf at most [1, 64]
   int binCount = 16;              // SAH bins per axis [2, 64]
   double traversalCost = 1.0;     // SAH cost of one box test, relative
@@ -145,16 +101,14 @@ struct BvhBuildOptions {
 
 struct BvhStats {
   std::int64_t triangles = 0;
-  std::int64_t binaryNodes = 0, wide4Nodes = 0, obbNodes = 0;
-  int binaryDepth = 0, obbDepth = 0;
+  std::int64_t binaryNodes = 0;
+  int binaryDepth = 0;
   double binaryBuildSeconds = 0;  // SAH build and flattening
-  double wide4BuildSeconds = 0;   // collapse of the binary tree (extra)
-  double obbBuildSeconds = 0;     // separate top-down OBB build (extra)
 };
 
 class Bvh {
  public:
-  // Builds the canonical binary tree and the layout options.kind asks for. Copies the vertex data it needs,
+  // Builds the binary tree. Copies the vertex data it needs,
   // so the mesh need not outlive the Bvh. Throws std::invalid_argument on an empty mesh or bad options.
   explicit Bvh(const TriangleMesh& mesh, const BvhBuildOptions& options = {});
 
@@ -162,8 +116,6 @@ class Bvh {
   // already known (e.g. from temporal coherence; it must be a real hit of this mesh for this ray, or empty):
   // it bounds the traversal to |t| <= |seed.t| and does not change the answer.
   RayHit intersect(const Ray& ray, FacingFilter facing, const RayHit& seed = RayHit{}) const;
-  // The same query on a chosen layout (which must have been built: Binary always is).
-  RayHit intersect(BvhKind kind, const Ray& ray, FacingFilter facing, const RayHit& seed = RayHit{}) const;
 
   // Batched queries for a group of nearby segments (consecutive casting triangles in spatial order): one
   // traversal of the binary tree with the group's bounding box collects the leaves that box overlaps (at most
@@ -174,8 +126,12 @@ class Bvh {
   void intersectBatch(const Ray* rays, const RayHit* seeds, int count, FacingFilter facing, RayHit* hits,
                       TriangleKernel kernel = TriangleKernel::Auto) const;
 
-  // The leaves whose boxes overlap the box [lo, hi] (float, BVH frame), appended to `out` (Wide4 tree if built,
-  // else binary). False when `out` filled up (then its content is incomplete).
+  // The box [lo, hi] (float, BVH frame, margin-inflated, rounded outward) around segments 0 .. count-1, each
+  // narrowed to |t| <= |bounds[i].t| when bounds[i] is a hit: the box intersectBatch collects candidate leaves in.
+  // False when no segment has anything left in the root box.
+  bool segmentsBox(const Ray* rays, const RayHit* bounds, int count, float lo[3], float hi[3]) const;
+  // The leaves whose boxes overlap the box [lo, hi] (float, BVH frame), appended to `out`. False when `out`
+  // filled up (then its content is incomplete).
   bool collectLeaves(const float lo[3], const float hi[3], BvhLeafCandidates& out) const;
   // The same for the leaves below the binary nodes roots[0 .. rootCount) only (a frontier: ContactRayTree). The
   // leaves are appended in the order of a depth-first walk of each root in turn. Given all three probe arguments,
@@ -213,54 +169,40 @@ class Bvh {
                        const std::int32_t* first, const std::int32_t* counts, RayHit* hits,
                        TriangleKernel kernel = TriangleKernel::Auto) const;
 
-  // Builds another layout after construction (for comparisons).
-  void buildLayout(BvhKind kind);
-  bool hasLayout(BvhKind kind) const;
-
-  BvhKind kind() const { return kind_; }
+  const BvhBuildOptions& options() const { return options_; }
   const Vec3& origin() const { return origin_B_; }  // BVH frame origin in the mesh frame [m]
   double margin() const { return margin_; }         // box inflation [m]
+  // The inflated root box in the mesh frame (double) and the segment length below which a segment near the mesh
+  // skips the root-box clipping (makeFloatRay, BvhFloatRay.h) [m]: for other traversals in this BVH's frame.
+  const Vec3& rootLo() const { return rootLo_B_; }
+  const Vec3& rootHi() const { return rootHi_B_; }
+  double reach() const { return reach_; }
   const CacheLineVector<BvhNode>& nodes() const { return nodes_; }
-  const CacheLineVector<Bvh4Node>& wide4Nodes() const { return nodes4_; }
-  const CacheLineVector<ObbNode>& obbNodes() const { return obbNodes_; }
   const std::vector<std::int32_t>& triangleOrder() const { return order_; }
   const std::vector<std::int32_t>& leafPositions() const { return leafPosition_; }  // inverse of triangleOrder()
   const std::vector<LeafTriangle>& leafTriangles() const { return leafTriangles_; }
-  const std::vector<std::int32_t>& obbTriangleOrder() const { return obbOrder_; }
   const BvhStats& stats() const { return stats_; }
 
  private:
-  RayHit intersectBinary(const Ray& ray, FacingFilter facing, const RayHit& seed) const;
   bool collectLeavesSse(const std::int32_t* roots, int rootCount, const float lo[3], const float hi[3],
                         BvhLeafCandidates& out, const float* probeLo, const float* probeHi, bool* probeHit) const;
   void intersectCandidatesVector(const Ray* rays, const RayHit* seeds, int count, FacingFilter facing,
                                  const BvhLeafCandidates& candidates, RayHit* hits, TriangleKernel kernel) const;
-  RayHit intersectWide4(const Ray& ray, FacingFilter facing, const RayHit& seed) const;
-  RayHit intersectObb(const Ray& ray, FacingFilter facing, const RayHit& seed) const;
-  void buildWide4();
-  void buildObb();
 
   BvhBuildOptions options_;
-  BvhKind kind_;
   Vec3 origin_B_ = Vec3::Zero();
   double margin_ = 0;
   double reach_ = 0;  // segments shorter than this, near the mesh, skip the root-box clipping [m]
   Vec3 rootLo_B_ = Vec3::Zero(), rootHi_B_ = Vec3::Zero();  // inflated root box, mesh frame (double)
-  std::vector<Vec3> vertices_B_;  // kept for the OBB build
-  std::vector<Tri> triangles_;
   CacheLineVector<BvhNode> nodes_;
-  CacheLineVector<Bvh4Node> nodes4_;
-  CacheLineVector<ObbNode> obbNodes_;
-  std::vector<std::int32_t> order_;     // binary/wide leaf position -> mesh triangle
-  std::vector<std::int32_t> leafPosition_;  // mesh triangle -> binary/wide leaf position (CPU only)
+  std::vector<std::int32_t> order_;         // leaf position -> mesh triangle
+  std::vector<std::int32_t> leafPosition_;  // mesh triangle -> leaf position (CPU only)
   std::vector<LeafTriangle> leafTriangles_;
   struct TriangleBox {
     float lo[3], hi[3];
   };
   std::vector<TriangleBox> triangleBoxes_;  // by leaf position (BVH frame, margin-inflated, rounded outward)
   double largestCoordinate_ = 0;            // of every box, BVH frame [m]
-  std::vector<std::int32_t> obbOrder_;  // OBB leaf position -> mesh triangle
-  std::vector<LeafTriangle> obbLeafTriangles_;
   BvhStats stats_;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// The query segment as the BVH's float slab tests see it (Bvh.cpp traversals, BvhSegmentLists.cpp). Internal to the
-// geometry core: not part of the Bvh interface.
+// The query segment as the BVH's float slab tests see it (BvhTraversal.cpp, BvhSegmentLists.cpp, the comparison
+// layouts of tests/support/geometry). Internal to the geometry core: not part of the Bvh interface.
 #include "geometry/RayQuery.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Outward rounding of doubles to floats, for conservative float boxes (Bvh.cpp, ContactRayTree.cpp).
+// Outward rounding of doubles to floats, for conservative float boxes (BvhBuild.cpp, ContactRayTree.cpp).
 #include <cstdint>
 #include <cstring>
 

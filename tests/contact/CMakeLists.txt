@@ -1,2 +1,2 @@
-kneesim_add_test(NAME contact_tests SOURCES dm_implant_contact_test.cpp contact_force_test.cpp joint_mechanics_test.cpp simbody_ef_comparison_test.cpp LIBS kneesim_test_support kneesim_geometry kneesim_contact_backend)
+kneesim_add_test(NAME contact_tests SOURCES dm_implant_contact_test.cpp contact_force_test.cpp joint_mechanics_test.cpp simbody_ef_comparison_test.cpp LIBS kneesim_test_support kneesim_geometry_testing kneesim_geometry kneesim_contact_backend)
 add_dependencies(contact_tests kneesim_contact)

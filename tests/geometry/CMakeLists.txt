@@ -2,4 +2,4 @@ file(GLOB KNEESIM_GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 if(NOT KNEESIM_GEOMETRY_TEST_SOURCES OR NOT TARGET kneesim_geometry)
   return()
 endif()
-kneesim_add_test(NAME geometry_tests SOURCES ${KNEESIM_GEOMETRY_TEST_SOURCES} LIBS kneesim_geometry kneesim_allocation_counter)
+kneesim_add_test(NAME geometry_tests SOURCES ${KNEESIM_GEOMETRY_TEST_SOURCES} LIBS kneesim_geometry_testing kneesim_geometry kneesim_allocation_counter)

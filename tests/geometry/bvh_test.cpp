@@ -1,5 +1,6 @@
 // BVH structure: node layouts, and boxes that bound what they hold.
 #include "geometry/Bvh.h"
+#include "geometry/BvhComparisonLayouts.h"
 #include "geometry/ContactTestSurfaces.h"
 #include "geometry/MeshGenerators.h"
 
@@ -19,18 +20,19 @@ TEST_CASE("BvhNodeLayoutsHaveTheDocumentedSizes", "[bvh]") {
   CHECK(offsetof(BvhNode, index) == 12);
   CHECK(offsetof(BvhNode, hi) == 16);
   CHECK(offsetof(BvhNode, count) == 28);
+  // The comparison layouts (BvhComparisonLayouts.h).
   CHECK(sizeof(Bvh4Node) == 128);
   CHECK(offsetof(Bvh4Node, index) == 96);
   CHECK(offsetof(Bvh4Node, count) == 112);
   CHECK(sizeof(ObbNode) == 64);
   CHECK(offsetof(ObbNode, index) == 48);
   const TriangleMesh m = makeFemoralLikeSurface(650);
-  Bvh bvh(m, BvhBuildOptions{BvhKind::Binary});
-  bvh.buildLayout(BvhKind::Wide4);
-  bvh.buildLayout(BvhKind::Obb);
+  const Bvh bvh(m);
+  const WideBvh4 wide(bvh);
+  const ObbTree obb(m, bvh);
   CHECK(reinterpret_cast<std::uintptr_t>(bvh.nodes().data()) % 64 == 0);
-  CHECK(reinterpret_cast<std::uintptr_t>(bvh.wide4Nodes().data()) % 64 == 0);
-  CHECK(reinterpret_cast<std::uintptr_t>(bvh.obbNodes().data()) % 64 == 0);
+  CHECK(reinterpret_cast<std::uintptr_t>(wide.nodes().data()) % 64 == 0);
+  CHECK(reinterpret_cast<std::uintptr_t>(obb.nodes().data()) % 64 == 0);
   CHECK(bvh.nodes()[1].count == -1);  // padding node
 }
 
@@ -39,7 +41,7 @@ TEST_CASE("BvhBoxesContainTheirTrianglesAndChildren", "[bvh]") {
   // every triangle sits in exactly one leaf, and leaves respect maxLeafSize. Exact (float comparisons).
   const TriangleMesh m = makeTibialLikeSurface(6500);
   for (int leafSize : {1, 4, 8}) {
-    const Bvh bvh(m, BvhBuildOptions{BvhKind::Binary, leafSize});
+    const Bvh bvh(m, BvhBuildOptions{leafSize});
     const auto& nodes = bvh.nodes();
     std::vector<int> seen(m.triangles.size(), 0);
     std::vector<std::int32_t> stack = {0};
@@ -137,6 +139,6 @@ TEST_CASE("BvhRejectsAnEmptyMeshAndBadOptions", "[bvh]") {
   TriangleMesh empty;
   CHECK_THROWS_AS(Bvh(empty), std::invalid_argument);
   const TriangleMesh m = makeGridPatch(2, 2, 1.0, 1.0);
-  CHECK_THROWS_AS(Bvh(m, BvhBuildOptions{BvhKind::Binary, 0}), std::invalid_argument);
-  CHECK_THROWS_AS(Bvh(m, BvhBuildOptions{BvhKind::Binary, 4, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(Bvh(m, BvhBuildOptions{0}), std::invalid_argument);
+  CHECK_THROWS_AS(Bvh(m, BvhBuildOptions{4, 1}), std::invalid_argument);
 }

@@ -1,5 +1,6 @@
 // Ray queries: the watertight test, its facing rule, and BVH traversal against brute force.
 #include "geometry/Bvh.h"
+#include "geometry/BvhComparisonLayouts.h"
 #include "geometry/ContactTestSurfaces.h"
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshTopology.h"
@@ -18,7 +19,18 @@ using namespace kneesim::geometry;
 
 namespace {
 
-constexpr BvhKind kAllKinds[] = {BvhKind::Binary, BvhKind::Wide4, BvhKind::Obb};
+// Every BVH layout of one mesh: the binary tree and the comparison layouts in its frame (BvhComparisonLayouts.h).
+struct AllLayouts {
+  explicit AllLayouts(const TriangleMesh& m, int maxLeafSize = 4)
+      : binary(m, BvhBuildOptions{maxLeafSize}), wide(binary), obb(m, binary) {}
+  static constexpr int kCount = 3;
+  RayHit intersect(int layout, const Ray& r, FacingFilter facing) const {
+    return layout == 0 ? binary.intersect(r, facing) : layout == 1 ? wide.intersect(r, facing) : obb.intersect(r, facing);
+  }
+  Bvh binary;
+  WideBvh4 wide;
+  ObbTree obb;
+};
 
 Vec3 randomUnit(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
@@ -100,10 +112,8 @@ TEST_CASE("NearestHitIsTheSmallestAbsoluteDistanceEitherWay", "[ray]") {
   REQUIRE(h.found());
   CHECK(h.t == Approx(-0.3).epsilon(1e-15));
   const Bvh bvh(m);
-  for (BvhKind k : kAllKinds) {
-    Bvh built(m, BvhBuildOptions{k});
-    CHECK(built.intersect(r, FacingFilter::Any).triangle == h.triangle);
-  }
+  const AllLayouts layouts(m);
+  for (int k = 0; k < AllLayouts::kCount; ++k) CHECK(layouts.intersect(k, r, FacingFilter::Any).triangle == h.triangle);
 }
 
 TEST_CASE("RaysThroughSharedEdgesNeverMiss", "[ray][watertight]") {
@@ -112,8 +122,7 @@ TEST_CASE("RaysThroughSharedEdgesNeverMiss", "[ray][watertight]") {
   std::mt19937_64 rng(7);
   const int n = 16;
   const TriangleMesh m = jitteredHeightField(n, rng);
-  std::vector<Bvh> bvhs;
-  for (BvhKind k : kAllKinds) bvhs.emplace_back(m, BvhBuildOptions{k});
+  const AllLayouts layouts(m);
   std::uniform_real_distribution<double> u(0, 1);
 
   // Target points: interior vertices, and points along interior edges (midpoints and random positions).
@@ -142,8 +151,8 @@ TEST_CASE("RaysThroughSharedEdgesNeverMiss", "[ray][watertight]") {
       const FacingFilter facing = d.z() < -0.9 ? FacingFilter::Opposing : FacingFilter::Any;
       ++tests;
       if (!castRayBruteForce(m, r, facing).found()) ++misses;
-      for (std::size_t b = 0; b < bvhs.size(); ++b)
-        if (!bvhs[b].intersect(kAllKinds[b], r, facing).found()) ++misses;
+      for (int b = 0; b < AllLayouts::kCount; ++b)
+        if (!layouts.intersect(b, r, facing).found()) ++misses;
     }
   }
   INFO(tests << " segments through shared edges and vertices");
@@ -188,8 +197,7 @@ TEST_CASE("BvhHitsEqualBruteForceOnRandomRays", "[ray][bvh]") {
   int compared = 0, hits = 0;
   for (const TriangleMesh& m : meshes) {
     for (int leaf : {1, 4, 8}) {
-      std::vector<Bvh> bvhs;
-      for (BvhKind k : kAllKinds) bvhs.emplace_back(m, BvhBuildOptions{k, leaf});
+      const AllLayouts layouts(m, leaf);
       for (int i = 0; i < 400; ++i) {
         Ray r;
         r.direction = randomUnit(rng);
@@ -200,8 +208,8 @@ TEST_CASE("BvhHitsEqualBruteForceOnRandomRays", "[ray][bvh]") {
         for (FacingFilter f : {FacingFilter::Any, FacingFilter::Opposing}) {
           const RayHit ref = castRayBruteForce(m, r, f);
           hits += ref.found();
-          for (std::size_t b = 0; b < bvhs.size(); ++b) {
-            const RayHit h = bvhs[b].intersect(kAllKinds[b], r, f);
+          for (int b = 0; b < AllLayouts::kCount; ++b) {
+            const RayHit h = layouts.intersect(b, r, f);
             ++compared;
             REQUIRE(h.triangle == ref.triangle);
             if (ref.found()) {
@@ -256,8 +264,8 @@ TEST_CASE("BatchedQueriesMatchSingleQueries", "[ray][bvh][batch]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   const TriangleMesh m = makeFemoralLikeSurface(26000);
-  Bvh binary(m, BvhBuildOptions{BvhKind::Binary});
-  Bvh wide(m, BvhBuildOptions{BvhKind::Wide4});
+  const Bvh binary(m);
+  const WideBvh4 wide(binary);  // the candidate leaves collected on the 4-wide tree (BvhComparisonLayouts.h)
   int hits = 0;
   for (int group = 0; group < 300; ++group) {
     const int count = 1 + group % 64;
@@ -275,11 +283,13 @@ TEST_CASE("BatchedQueriesMatchSingleQueries", "[ray][bvh][batch]") {
       if (group % 2) seeds[i] = binary.intersect(r, FacingFilter::Any);  // a real hit as the seed
       if (group % 4 == 1 && seeds[i].found()) seeds[i] = castRayBruteForce(m, r, FacingFilter::Any);
     }
-    for (const Bvh* bvh : {&binary, &wide}) {
+    for (bool onWide : {false, true}) {
       std::vector<RayHit> out(count);
-      bvh->intersectBatch(rays.data(), group % 2 ? seeds.data() : nullptr, count, FacingFilter::Any, out.data());
+      const RayHit* seedsOrNone = group % 2 ? seeds.data() : nullptr;
+      if (onWide) wide.intersectBatch(rays.data(), seedsOrNone, count, FacingFilter::Any, out.data());
+      else binary.intersectBatch(rays.data(), seedsOrNone, count, FacingFilter::Any, out.data());
       for (int i = 0; i < count; ++i) {
-        const RayHit ref = bvh->intersect(BvhKind::Binary, rays[i], FacingFilter::Any);
+        const RayHit ref = binary.intersect(rays[i], FacingFilter::Any);
         hits += ref.found();
         REQUIRE(out[i].triangle == ref.triangle);
         if (ref.found()) REQUIRE(out[i].t == ref.t);

@@ -70,6 +70,7 @@ if(KNEESIM_BUILD_TESTS)
     list(APPEND _gpu_tests ${_gpu_test_dir}/gpu_contact_test.cpp)
   endif()
   kneesim_add_test(NAME geometry_gpu_tests SOURCES ${_gpu_tests}
-                   LIBS kneesim_contact_backend kneesim_gpu_layout kneesim_geometry kneesim_allocation_counter)
+                   LIBS kneesim_contact_backend kneesim_gpu_layout kneesim_geometry_testing kneesim_geometry
+                        kneesim_allocation_counter)
   target_compile_definitions(geometry_gpu_tests PRIVATE KNEESIM_HAVE_CUDA=${KNEESIM_HAVE_CUDA})
 endif()

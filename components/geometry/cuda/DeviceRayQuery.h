@@ -1,5 +1,5 @@
 #pragma once
-// The segment query of RayQuery.h and Bvh.cpp, for the device: the watertight ray-triangle test in double
+// The segment query of RayQuery.h and BvhTraversal.cpp, for the device: the watertight ray-triangle test in double
 // precision (Woop, Benthin, Wald 2013) and the float ray of the conservative box traversal. Host-and-device
 // functions, so gpu_backend_test can compare them with the CPU's intersectTriangle() without a GPU.
 //
@@ -104,9 +104,9 @@ KNEESIM_HD bool deviceIntersectTriangle(const DeviceWatertightRay& r, const doub
   return true;
 }
 
-// ---- the float ray of the box traversal (Bvh.cpp's FloatRay) ----
+// ---- the float ray of the box traversal (BvhFloatRay.h) ----
 
-constexpr float kDeviceTinyDirection = 1e-20f;  // |d_i| below this is traversed as ±this (as Bvh.cpp)
+constexpr float kDeviceTinyDirection = 1e-20f;  // |d_i| below this is traversed as ±this (as BvhFloatRay.h)
 
 struct DeviceFloatRay {
   float o[3];     // origin + tm d - bvhOrigin [m]
