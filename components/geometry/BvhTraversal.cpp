@@ -21,62 +21,20 @@ using bvh_rounding::floatUp;
 using bvh_float_ray::applyBound;
 using bvh_float_ray::FloatRay;
 using bvh_float_ray::makeFloatRay;
-using bvh_traversal::keyOf;
 using bvh_traversal::kStackSize;
 using bvh_traversal::r_select;
 using bvh_traversal::slabBox;
-using bvh_traversal::StackEntry;
-using bvh_traversal::testLeaf;
 
 }  // namespace
 
 RayHit Bvh::intersect(const Ray& ray, FacingFilter facing, const RayHit& seed) const {
   RayHit best = seed;
   FloatRay fr;
-  if (!makeFloatRay(ray, rootLo_B_, rootHi_B_, origin_B_, reach_, fr)) return best;
-  applyBound(best, margin_, fr);
-  const WatertightRay wr(ray, facing);
-  const float zero = static_cast<float>(-fr.tm);
-  const BvhNode* nodes = nodes_.data();
-  float tn0, tf0, tn1, tf1;
-  if (!slabBox(nodes[0].lo, nodes[0].hi, fr, tn0, tf0)) return best;
-  StackEntry stack[kStackSize];
-  int sp = 0;
-  std::int32_t current = 0;
-  for (;;) {
-    const BvhNode& node = nodes[current];
-    if (node.count > 0) {
-      testLeaf(leafTriangles_.data(), order_.data(), node.index, node.count, wr, margin_, best, fr);
-    } else {
-      const BvhNode* c = nodes + node.index;
-      const bool h0 = slabBox(c[0].lo, c[0].hi, fr, tn0, tf0);
-      const bool h1 = slabBox(c[1].lo, c[1].hi, fr, tn1, tf1);
-      if (h0 && h1) {
-        const float k0 = keyOf(tn0, tf0, zero), k1 = keyOf(tn1, tf1, zero);
-        if (k0 <= k1) {
-          stack[sp++] = {node.index + 1, 0, k1};
-          current = node.index;
-        } else {
-          stack[sp++] = {node.index, 0, k0};
-          current = node.index + 1;
-        }
-        continue;
-      }
-      if (h0) {
-        current = node.index;
-        continue;
-      }
-      if (h1) {
-        current = node.index + 1;
-        continue;
-      }
-    }
-    do {
-      if (sp == 0) return best;
-      --sp;
-    } while (stack[sp].key > fr.bound);
-    current = stack[sp].index;
-  }
+  if (!bvh_traversal::startSegment(*this, ray, best, fr)) return best;
+  auto slab = [](const BvhNode& n, const FloatRay& r, float& tn, float& tf) { return slabBox(n.lo, n.hi, r, tn, tf); };
+  bvh_traversal::nearestHitBinary(nodes_.data(), slab, leafTriangles_.data(), order_.data(), WatertightRay(ray, facing),
+                                  margin_, best, fr);
+  return best;
 }
 
 bool BvhLeafCandidates::add(const float* lo, const float* hi, std::int32_t firstTriangle, std::int32_t triangleCount) {

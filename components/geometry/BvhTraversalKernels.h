@@ -48,4 +48,61 @@ inline void testLeaf(const LeafTriangle* tris, const std::int32_t* order, std::i
   if (changed) bvh_float_ray::applyBound(best, margin, fr);
 }
 
+// The segment set up for a traversal in the frame of `frame` (clipped, re-centred, bounded by `best`); false when it
+// misses the root box.
+inline bool startSegment(const Bvh& frame, const Ray& ray, const RayHit& best, FloatRay& fr) {
+  if (!bvh_float_ray::makeFloatRay(ray, frame.rootLo(), frame.rootHi(), frame.origin(), frame.reach(), fr)) return false;
+  bvh_float_ray::applyBound(best, frame.margin(), fr);
+  return true;
+}
+
+// The nearest-first loop over a binary tree whose sibling pairs are adjacent (children node.index and
+// node.index + 1; node.count > 0 for a leaf): both children's boxes are tested (slab(node, fr, tn, tf)), the nearer
+// is entered and the farther pushed with its entry distance; popped entries beyond the current bound are skipped.
+// BvhNode boxes (Bvh::intersect) and ObbNode boxes (the comparison ObbTree) share it.
+template <class Node, class Slab>
+inline void nearestHitBinary(const Node* nodes, Slab slab, const LeafTriangle* tris, const std::int32_t* order,
+                             const WatertightRay& wr, double margin, RayHit& best, FloatRay& fr) {
+  const float zero = static_cast<float>(-fr.tm);
+  float tn0, tf0, tn1, tf1;
+  if (!slab(nodes[0], fr, tn0, tf0)) return;
+  StackEntry stack[kStackSize];
+  int sp = 0;
+  std::int32_t current = 0;
+  for (;;) {
+    const Node& node = nodes[current];
+    if (node.count > 0) {
+      testLeaf(tris, order, node.index, node.count, wr, margin, best, fr);
+    } else {
+      const Node* c = nodes + node.index;
+      const bool h0 = slab(c[0], fr, tn0, tf0);
+      const bool h1 = slab(c[1], fr, tn1, tf1);
+      if (h0 && h1) {
+        const float k0 = keyOf(tn0, tf0, zero), k1 = keyOf(tn1, tf1, zero);
+        if (k0 <= k1) {
+          stack[sp++] = {node.index + 1, 0, k1};
+          current = node.index;
+        } else {
+          stack[sp++] = {node.index, 0, k0};
+          current = node.index + 1;
+        }
+        continue;
+      }
+      if (h0) {
+        current = node.index;
+        continue;
+      }
+      if (h1) {
+        current = node.index + 1;
+        continue;
+      }
+    }
+    do {
+      if (sp == 0) return;
+      --sp;
+    } while (stack[sp].key > fr.bound);
+    current = stack[sp].index;
+  }
+}
+
 }  // namespace kneesim::geometry::bvh_traversal

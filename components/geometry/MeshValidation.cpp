@@ -86,7 +86,18 @@ struct DisjointSets {
   }
 };
 
-// What one repairMesh() call carries from stage to stage.
+struct Adjacent {
+  std::int32_t triangle;
+  bool consistent;  // the pair traverses the shared edge in opposite directions
+};
+// Per triangle t, its edge neighbours adjacent[start[t] .. start[t + 1]).
+struct TriangleAdjacency {
+  std::vector<std::int32_t> start;
+  std::vector<Adjacent> adjacent;
+};
+
+// One repairMesh() call: the mesh and what the stages carry from one to the next; one member function per stage
+// (defined below in the order they run).
 struct RepairPass {
   RepairPass(TriangleMesh& m, const MeshValidationOptions& o, MeshReport& report)
       : mesh(m), opts(o), r(report), f(report.file), nv(m.vertices_B.size()),
@@ -108,30 +119,33 @@ struct RepairPass {
   std::vector<char> used;               // vertex -> used by a triangle (after checkIndices)
   std::vector<char> active;             // triangle -> in the topology checks (not a kept duplicate)
   bool trianglesChanged = false;
-};
 
-struct Adjacent {
-  std::int32_t triangle;
-  bool consistent;  // the pair traverses the shared edge in opposite directions
-};
-// Per triangle t, its edge neighbours adjacent[start[t] .. start[t + 1]).
-struct TriangleAdjacency {
-  std::vector<std::int32_t> start;
-  std::vector<Adjacent> adjacent;
+  bool checkIndices();
+  void checkCoordinates();
+  void checkDegenerate();
+  void checkDuplicates();
+  void checkEdges(const EdgeTopology& topo);
+  TriangleAdjacency adjacencyOf(const EdgeTopology& topo);
+  void checkOrientation(const TriangleAdjacency& A);
+  void checkVertices();
+  void checkSize();
+  void reportFacts();
+  // Removes the triangles with keep[t] == 0 and says so in a warning "<file>: <what>".
+  void removeTriangles(const std::vector<char>& keep, const std::string& what) {
+    r.warnings.push_back(f + ": " + what);
+    compact(mesh, fileIndex, keep);
+    trianglesChanged = true;
+  }
 };
 
 // 1. Something to check, with valid indices. False: the later stages cannot run.
-bool checkIndices(RepairPass& P) {
-  const TriangleMesh& mesh = P.mesh;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
+bool RepairPass::checkIndices() {
   if (mesh.triangles.empty()) {
     r.errors.push_back(f + ": the mesh has no triangles; fix: check that the file holds a surface (not only points "
                            "or lines)");
     return false;
   }
-  Lister bad(r.errors, P.maxListed);
+  Lister bad(r.errors, maxListed);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const std::int32_t v = mesh.triangles[t][k];
@@ -148,13 +162,8 @@ bool checkIndices(RepairPass& P) {
 }
 
 // 2. Finite coordinates of the used vertices.
-void checkCoordinates(RepairPass& P) {
-  const TriangleMesh& mesh = P.mesh;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
-  const std::vector<char>& used = P.used;
-  Lister nonFinite(r.errors, P.maxListed);
+void RepairPass::checkCoordinates() {
+  Lister nonFinite(r.errors, maxListed);
   for (std::size_t v = 0; v < nv; ++v) {
     if (!used[v] || mesh.vertices_B[v].allFinite()) continue;
     ++r.nonFiniteVertices;
@@ -168,13 +177,7 @@ void checkCoordinates(RepairPass& P) {
 }
 
 // 3. Degenerate triangles: a repeated vertex, or an area tiny against the median (dropped if dropDegenerate).
-void checkDegenerate(RepairPass& P) {
-  TriangleMesh& mesh = P.mesh;
-  const MeshValidationOptions& opts = P.opts;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  std::vector<std::int32_t>& fileIndex = P.fileIndex;
-  auto finiteTri = [&](const Tri& t) { return P.finiteTri(t); };
+void RepairPass::checkDegenerate() {
   const std::size_t nt = mesh.triangles.size();
   std::vector<double> area(nt, 0.0);
   std::vector<double> sample;
@@ -195,7 +198,7 @@ void checkDegenerate(RepairPass& P) {
   }
   const double threshold = opts.degenerateAreaRatio * median;
   std::vector<char> keep(nt, 1);
-  Lister degenerate(opts.dropDegenerate ? r.info : r.errors, opts.dropDegenerate ? 0 : P.maxListed);
+  Lister degenerate(opts.dropDegenerate ? r.info : r.errors, opts.dropDegenerate ? 0 : maxListed);
   std::string example;
   for (std::size_t t = 0; t < nt; ++t) {
     const Tri& tri = mesh.triangles[t];
@@ -212,26 +215,16 @@ void checkDegenerate(RepairPass& P) {
                                          "Faces'), or set dropDegenerate");
   }
   if (opts.dropDegenerate) {
-    if (r.degenerateTriangles > 0) {
-      std::ostringstream os;
-      os << f << ": dropped " << r.degenerateTriangles << " degenerate triangles (dropDegenerate), e.g. " << example;
-      r.warnings.push_back(os.str());
-      compact(mesh, fileIndex, keep);
-      P.trianglesChanged = true;
-    }
+    if (r.degenerateTriangles > 0)
+      removeTriangles(keep, "dropped " + std::to_string(r.degenerateTriangles) +
+                                " degenerate triangles (dropDegenerate), e.g. " + example);
   } else {
     degenerate.finish(f, "degenerate triangles");
   }
 }
 
 // 4. Duplicate triangles (same vertex set; removed if removeDuplicates): kept out of the topology checks below.
-void checkDuplicates(RepairPass& P) {
-  TriangleMesh& mesh = P.mesh;
-  const MeshValidationOptions& opts = P.opts;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  std::vector<std::int32_t>& fileIndex = P.fileIndex;
-  std::vector<char>& active = P.active;
+void RepairPass::checkDuplicates() {
   const std::size_t nt = mesh.triangles.size();
   std::vector<std::array<std::int32_t, 4>> keys(nt);
   for (std::size_t t = 0; t < nt; ++t) {
@@ -241,7 +234,7 @@ void checkDuplicates(RepairPass& P) {
   }
   std::sort(keys.begin(), keys.end());
   std::vector<char> keep(nt, 1);
-  Lister dup(r.warnings, opts.removeDuplicates ? 0 : P.maxListed);
+  Lister dup(r.warnings, opts.removeDuplicates ? 0 : maxListed);
   std::string example;
   for (std::size_t i = 1; i < nt; ++i) {
     if (keys[i][0] != keys[i - 1][0] || keys[i][1] != keys[i - 1][1] || keys[i][2] != keys[i - 1][2]) continue;
@@ -262,13 +255,9 @@ void checkDuplicates(RepairPass& P) {
                                   "it in a mesh editor (MeshLab 'Remove Duplicate Faces')");
   }
   if (opts.removeDuplicates) {
-    if (r.duplicateTriangles > 0) {
-      std::ostringstream os;
-      os << f << ": removed " << r.duplicateTriangles << " duplicate triangles (removeDuplicates), e.g. " << example;
-      r.warnings.push_back(os.str());
-      compact(mesh, fileIndex, keep);
-      P.trianglesChanged = true;
-    }
+    if (r.duplicateTriangles > 0)
+      removeTriangles(keep, "removed " + std::to_string(r.duplicateTriangles) +
+                                " duplicate triangles (removeDuplicates), e.g. " + example);
     active.assign(mesh.triangles.size(), 1);
   } else {
     dup.finish(f, "duplicate triangles");
@@ -277,13 +266,9 @@ void checkDuplicates(RepairPass& P) {
 }
 
 // 5a. Edges: boundary edges and their loops, non-manifold edges.
-void checkEdges(RepairPass& P, const EdgeTopology& topo) {
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
-  const std::vector<std::int32_t>& fileIndex = P.fileIndex;
+void RepairPass::checkEdges(const EdgeTopology& topo) {
   DisjointSets loops(nv);
-  Lister nonManifold(r.errors, P.maxListed);
+  Lister nonManifold(r.errors, maxListed);
   for (const MeshEdge& e : topo.edges) {
     if (e.useCount == 1) {
       ++r.boundaryEdges;
@@ -317,12 +302,8 @@ void checkEdges(RepairPass& P, const EdgeTopology& topo) {
 
 // 5b. Triangle adjacency across manifold edges, with whether each pair agrees in orientation (inconsistent pairs
 // listed).
-TriangleAdjacency adjacencyOf(RepairPass& P, const EdgeTopology& topo) {
-  const MeshValidationOptions& opts = P.opts;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::vector<std::int32_t>& fileIndex = P.fileIndex;
-  const std::size_t nt = P.mesh.triangles.size();
+TriangleAdjacency RepairPass::adjacencyOf(const EdgeTopology& topo) {
+  const std::size_t nt = mesh.triangles.size();
   TriangleAdjacency A;
   std::vector<std::int32_t>& adjacencyStart = A.start;
   std::vector<Adjacent>& adjacent = A.adjacent;
@@ -335,7 +316,7 @@ TriangleAdjacency adjacencyOf(RepairPass& P, const EdgeTopology& topo) {
   for (std::size_t t = 0; t < nt; ++t) adjacencyStart[t + 1] += adjacencyStart[t];
   adjacent.resize(static_cast<std::size_t>(adjacencyStart[nt]));
   std::vector<std::int32_t> fill(adjacencyStart.begin(), adjacencyStart.end() - 1);
-  Lister inconsistent(opts.fixOrientation ? r.info : r.errors, opts.fixOrientation ? 0 : P.maxListed);
+  Lister inconsistent(opts.fixOrientation ? r.info : r.errors, opts.fixOrientation ? 0 : maxListed);
   for (const MeshEdge& e : topo.edges) {
     if (e.useCount != 2) continue;
     const EdgeUse& a = topo.uses[static_cast<std::size_t>(e.firstUse)];
@@ -359,20 +340,14 @@ TriangleAdjacency adjacencyOf(RepairPass& P, const EdgeTopology& topo) {
 
 // 5c. Orientation: flood fill each edge-connected part; flip[t] says whether t must be flipped to agree with the
 // part's seed, and the side holding the majority of the part is kept (the others flipped if fixOrientation).
-void checkOrientation(RepairPass& P, const TriangleAdjacency& A) {
-  TriangleMesh& mesh = P.mesh;
-  const MeshValidationOptions& opts = P.opts;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::vector<std::int32_t>& fileIndex = P.fileIndex;
-  const std::vector<char>& active = P.active;
+void RepairPass::checkOrientation(const TriangleAdjacency& A) {
   const std::size_t nt = mesh.triangles.size();
   const std::vector<std::int32_t>& adjacencyStart = A.start;
   const std::vector<Adjacent>& adjacent = A.adjacent;
   std::vector<std::int8_t> flip(nt, -1);
   std::vector<std::int32_t> queue, part;
   std::vector<std::int32_t> flipped;
-  Lister nonOrientable(r.errors, P.maxListed);
+  Lister nonOrientable(r.errors, maxListed);
   for (std::size_t seed = 0; seed < nt; ++seed) {
     if (!active[seed] || flip[seed] >= 0) continue;
     ++r.parts;
@@ -415,14 +390,14 @@ void checkOrientation(RepairPass& P, const TriangleAdjacency& A) {
   r.flippedTriangles = flipped.size();
   if (!flipped.empty()) {
     std::ostringstream list;
-    for (std::size_t i = 0; i < std::min(flipped.size(), P.maxListed); ++i) {
+    for (std::size_t i = 0; i < std::min(flipped.size(), maxListed); ++i) {
       list << (i ? ", " : "") << fileIndex[static_cast<std::size_t>(flipped[i])];
     }
-    if (flipped.size() > P.maxListed) list << ", ...";
+    if (flipped.size() > maxListed) list << ", ...";
     std::ostringstream os;
     if (opts.fixOrientation) {
       for (std::int32_t t : flipped) std::swap(mesh.triangles[static_cast<std::size_t>(t)][1], mesh.triangles[static_cast<std::size_t>(t)][2]);
-      P.trianglesChanged = true;
+      trianglesChanged = true;
       os << f << ": reoriented " << flipped.size() << " triangles to agree with the majority of their part "
          << "(fixOrientation): " << list.str();
       r.warnings.push_back(os.str());
@@ -436,12 +411,7 @@ void checkOrientation(RepairPass& P, const TriangleAdjacency& A) {
 }
 
 // 6. Vertices: coincident and unused.
-void checkVertices(RepairPass& P) {
-  const TriangleMesh& mesh = P.mesh;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
-  const std::vector<char>& used = P.used;
+void RepairPass::checkVertices() {
   std::vector<std::int32_t> order;
   order.reserve(nv);
   for (std::size_t v = 0; v < nv; ++v) {
@@ -479,13 +449,7 @@ void checkVertices(RepairPass& P) {
 }
 
 // 7. Size against the expected units.
-void checkSize(RepairPass& P) {
-  const TriangleMesh& mesh = P.mesh;
-  const MeshValidationOptions& opts = P.opts;
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
-  const std::vector<char>& used = P.used;
+void RepairPass::checkSize() {
   Eigen::AlignedBox3d box;
   for (std::size_t v = 0; v < nv; ++v) {
     if (used[v] && mesh.vertices_B[v].allFinite()) box.extend(mesh.vertices_B[v]);
@@ -510,11 +474,8 @@ void checkSize(RepairPass& P) {
 }
 
 // 8. Facts: counts, size, open or closed.
-void reportFacts(RepairPass& P) {
-  MeshReport& r = P.r;
-  const std::string& f = P.f;
-  const std::size_t nv = P.nv;
-  r.triangleCount = P.mesh.triangles.size();
+void RepairPass::reportFacts() {
+  r.triangleCount = mesh.triangles.size();
   r.vertexCount = nv;
   {
     std::ostringstream os;
@@ -554,19 +515,19 @@ MeshReport repairMesh(TriangleMesh& mesh, const MeshValidationOptions& opts) {
   MeshReport r;
   r.file = mesh.sourceFile.empty() ? "<generated mesh>" : mesh.sourceFile;
   RepairPass P(mesh, opts, r);
-  if (!checkIndices(P)) return r;
+  if (!P.checkIndices()) return r;
   P.used.assign(P.nv, 0);
   for (const Tri& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) P.used[static_cast<std::size_t>(t[k])] = 1;
-  checkCoordinates(P);
-  checkDegenerate(P);
-  checkDuplicates(P);
+  P.checkCoordinates();
+  P.checkDegenerate();
+  P.checkDuplicates();
   const EdgeTopology topo = buildEdgeTopology(mesh, P.active);
-  checkEdges(P, topo);
-  checkOrientation(P, adjacencyOf(P, topo));
-  checkVertices(P);
-  checkSize(P);
-  reportFacts(P);
+  P.checkEdges(topo);
+  P.checkOrientation(P.adjacencyOf(topo));
+  P.checkVertices();
+  P.checkSize();
+  P.reportFacts();
   // Per-triangle fields no longer match the triangles: finalizeMesh() recomputes them.
   if (P.trianglesChanged) {
     mesh.centroids_B.clear();

@@ -61,20 +61,13 @@ constexpr double kLogLawLinearStrain = 0.99;  // κ: strain above which the log 
 namespace pressure_law_detail {
 // max/min as each side wrote them before the law was shared (std::max on the host, fmax on the device): the
 // same values for the non-NaN arguments the Newton bracket sees.
-KNEESIM_HD double larger(double a, double b) {
 #if defined(__CUDA_ARCH__)
-  return fmax(a, b);
+KNEESIM_HD double larger(double a, double b) { return fmax(a, b); }
+KNEESIM_HD double smaller(double a, double b) { return fmin(a, b); }
 #else
-  return std::max(a, b);
+KNEESIM_HD double larger(double a, double b) { return std::max(a, b); }
+KNEESIM_HD double smaller(double a, double b) { return std::min(a, b); }
 #endif
-}
-KNEESIM_HD double smaller(double a, double b) {
-#if defined(__CUDA_ARCH__)
-  return fmin(a, b);
-#else
-  return std::min(a, b);
-#endif
-}
 }  // namespace pressure_law_detail
 
 // Pressure [Pa] of one layer (modulus K [Pa], thickness h > 0 [m]) compressed by d [m]; 0 for d <= 0.

@@ -18,10 +18,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-using bvh_float_ray::applyBound;
 using bvh_float_ray::FloatRay;
 using bvh_float_ray::kTinyDirection;
-using bvh_float_ray::makeFloatRay;
 using bvh_traversal::keyOf;
 using bvh_traversal::kMaxBuildDepth;
 using bvh_traversal::kStackSize;
@@ -120,8 +118,7 @@ RayHit WideBvh4::intersect(const Ray& ray, FacingFilter facing, const RayHit& se
   const Bvh& B = binary_;
   RayHit best = seed;
   FloatRay fr;
-  if (!makeFloatRay(ray, B.rootLo(), B.rootHi(), B.origin(), B.reach(), fr)) return best;
-  applyBound(best, B.margin(), fr);
+  if (!bvh_traversal::startSegment(B, ray, best, fr)) return best;
   const WatertightRay wr(ray, facing);
   const float zero = static_cast<float>(-fr.tm);
   const Bvh4Node* nodes = nodes_.data();
@@ -355,53 +352,12 @@ ObbTree::ObbTree(const TriangleMesh& mesh, const Bvh& frame) : frame_(frame) {
 }
 
 RayHit ObbTree::intersect(const Ray& ray, FacingFilter facing, const RayHit& seed) const {
-  const Bvh& B = frame_;
   RayHit best = seed;
   FloatRay fr;
-  if (!makeFloatRay(ray, B.rootLo(), B.rootHi(), B.origin(), B.reach(), fr)) return best;
-  applyBound(best, B.margin(), fr);
-  const WatertightRay wr(ray, facing);
-  const float zero = static_cast<float>(-fr.tm);
-  const ObbNode* nodes = nodes_.data();
-  float tn0, tf0, tn1, tf1;
-  if (!slabObb(nodes[0], fr, tn0, tf0)) return best;
-  StackEntry stack[kStackSize];
-  int sp = 0;
-  std::int32_t current = 0;
-  for (;;) {
-    const ObbNode& node = nodes[current];
-    if (node.count > 0) {
-      testLeaf(leafTriangles_.data(), order_.data(), node.index, node.count, wr, B.margin(), best, fr);
-    } else {
-      const ObbNode* c = nodes + node.index;
-      const bool h0 = slabObb(c[0], fr, tn0, tf0);
-      const bool h1 = slabObb(c[1], fr, tn1, tf1);
-      if (h0 && h1) {
-        const float k0 = keyOf(tn0, tf0, zero), k1 = keyOf(tn1, tf1, zero);
-        if (k0 <= k1) {
-          stack[sp++] = {node.index + 1, 0, k1};
-          current = node.index;
-        } else {
-          stack[sp++] = {node.index, 0, k0};
-          current = node.index + 1;
-        }
-        continue;
-      }
-      if (h0) {
-        current = node.index;
-        continue;
-      }
-      if (h1) {
-        current = node.index + 1;
-        continue;
-      }
-    }
-    do {
-      if (sp == 0) return best;
-      --sp;
-    } while (stack[sp].key > fr.bound);
-    current = stack[sp].index;
-  }
+  if (!bvh_traversal::startSegment(frame_, ray, best, fr)) return best;
+  bvh_traversal::nearestHitBinary(nodes_.data(), slabObb, leafTriangles_.data(), order_.data(), WatertightRay(ray, facing),
+                                  frame_.margin(), best, fr);
+  return best;
 }
 
 }  // namespace kneesim::geometry
