@@ -1,6 +1,8 @@
 // Mesh readers: every format round-trips a generated mesh through a tiny test-only writer; STL format
 // detection; error messages; and the real contact meshes of the DM (TKA) and Lenhart 2015 models and the
 // gait2354 VTP bone meshes load with the expected triangle counts.
+#include "TempDir.h"
+
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/MeshReader.h"
@@ -17,27 +19,14 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 using namespace kneesim::geometry;
 namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory (with a space in its name) removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("kneesim mesh io " + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// A fresh directory for the test's files, removed at the end.
+struct TempDir : kneesim::test::TempDir {
+  TempDir() : kneesim::test::TempDir("mesh io") {}
 };
 
 void writeText(const std::string& path, const std::string& text) {

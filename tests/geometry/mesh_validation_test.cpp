@@ -1,5 +1,7 @@
 // Load-time mesh checks: each broken mesh gets a message naming the file, the element and the fix;
 // repairs do what they say; finalizeMesh's per-triangle quantities match analytic references.
+#include "TempDir.h"
+
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/MeshTopology.h"
@@ -15,8 +17,6 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
-
 using namespace kneesim::geometry;
 namespace fs = std::filesystem;
 
@@ -24,19 +24,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() /
-           ("kneesim mesh validation " + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// A fresh directory for the test's files, removed at the end.
+struct TempDir : kneesim::test::TempDir {
+  TempDir() : kneesim::test::TempDir("mesh validation") {}
 };
 
 void writeObj(const std::string& path, const TriangleMesh& m) {

@@ -1,5 +1,7 @@
 // Cartilage thickness per triangle: uniform, from a per-vertex map, and from rays into the bone, with the
 // fallback for rays that miss, the clamp, and a check for normals that point into the bone.
+#include "TempDir.h"
+
 #include "geometry/CartilageThickness.h"
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
@@ -14,25 +16,14 @@
 #include <limits>
 #include <random>
 
-#include <unistd.h>
-
 using namespace kneesim::geometry;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("kneesim thickness " + std::to_string(::getpid()) + "-" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// A fresh directory for the test's files, removed at the end.
+struct TempDir : kneesim::test::TempDir {
+  TempDir() : kneesim::test::TempDir("thickness") {}
 };
 
 // Cartilage: a 20 x 20 mm patch at z = 0, normal +z, 10 x 10 cells (200 triangles).
