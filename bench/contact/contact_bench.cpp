@@ -68,13 +68,9 @@ using Eigen::Isometry3d;
 
 namespace {
 
-using bench::Clock;
-using bench::cpuModel;
-using bench::kCartilage;
-using bench::kThickness;
-using bench::msSince;
-using Row = bench::BenchRow;
-using Case = bench::KneeCase;
+using namespace kneesim::bench;  // BenchSupport.h: Clock, msSince, cpuModel, kCartilage, kThickness
+using Row = BenchRow;
+using Case = KneeCase;
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)

@@ -56,11 +56,7 @@ using Eigen::Isometry3d;
 
 namespace {
 
-using bench::Clock;
-using bench::cpuModel;
-using bench::msSince;
-using Row = bench::BenchRow;
-using Case = bench::KneeCase;
+using namespace kneesim::bench;  // BenchSupport.h: Clock, msSince, cpuModel, BenchRow, KneeCase
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)
@@ -71,7 +67,7 @@ struct Args {
 };
 
 // A walk around the contact pose, consecutive poses 1e-5 m and 1e-4 rad apart, there and back again.
-std::vector<Isometry3d> femurPoses(const Case& c, int count) {
+std::vector<Isometry3d> femurPoses(const KneeCase& c, int count) {
   Isometry3d step = Isometry3d::Identity();
   step.linear() = Eigen::AngleAxisd(1e-4, Vec3(0.3, 1, -0.2).normalized()).toRotationMatrix();
   step.translation() = 1e-5 * Vec3(0.6, -0.5, 0.3).normalized();
@@ -91,7 +87,7 @@ double median(std::vector<double> v) {
 
 // Median of f(pose) over the walk: at least `repeats` calls and at least `minMs` of them, after two warm-ups.
 template <typename F>
-double timeWalk(const Case& c, int repeats, double minMs, F&& f) {
+double timeWalk(const KneeCase& c, int repeats, double minMs, F&& f) {
   const std::vector<Isometry3d> poses = femurPoses(c, 64);
   f(poses[0]);
   f(poses[1]);
@@ -192,7 +188,7 @@ int main(int argc, char** argv) {
               args.repeats);
   std::printf("%9s %-16s %7s %10s   %s\n", "triangles", "method", "threads", "ms", "note");
 
-  std::vector<Row> rows;
+  std::vector<BenchRow> rows;
   std::vector<Summary> summaries;
   auto print = [&rows](long total, const std::string& method, int threads, double ms, const std::string& note) {
     rows.push_back({total, method, threads, ms});
@@ -207,7 +203,7 @@ int main(int argc, char** argv) {
     const long total = 2L * n;
     if (total > args.maxTriangles) break;
     if (total < args.minTriangles) continue;
-    const Case c = bench::makeKneeCase(n);
+    const KneeCase c = bench::makeKneeCase(n);
     Summary s;
     s.total = total;
     s.bvhBuildMs = c.femur->bvh().stats().binaryBuildSeconds * 1e3;

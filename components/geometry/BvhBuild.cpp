@@ -1,6 +1,7 @@
 // The binned-SAH build of the canonical binary tree (Bvh.h), flattened into one node array, and the leaf data the
 // traversals read (BvhTraversal.cpp, BvhSegmentLists.cpp).
 #include "geometry/Bvh.h"
+#include "geometry/BoundingBox.h"
 #include "geometry/BvhRounding.h"
 #include "geometry/BvhTraversalKernels.h"
 
@@ -27,18 +28,7 @@ double secondsSince(Clock::time_point t0) {
 using bvh_rounding::floatDown;
 using bvh_rounding::floatUp;
 
-struct Box {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  void grow(const Vec3& p) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  void grow(const Box& b) {
-    lo = lo.cwiseMin(b.lo);
-    hi = hi.cwiseMax(b.hi);
-  }
-  bool empty() const { return lo[0] > hi[0]; }
+struct Box : BoundingBox {
   double halfArea() const {
     if (empty()) return 0;
     const Vec3 e = hi - lo;

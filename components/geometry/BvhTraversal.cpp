@@ -22,7 +22,7 @@ using bvh_float_ray::applyBound;
 using bvh_float_ray::FloatRay;
 using bvh_float_ray::makeFloatRay;
 using bvh_traversal::kStackSize;
-using bvh_traversal::r_select;
+using bvh_traversal::slabBoxes;
 using bvh_traversal::slabBox;
 
 }  // namespace
@@ -210,25 +210,17 @@ void Bvh::intersectCandidates(const Ray* rays, const RayHit* seeds, int count, F
   kernel = resolveTriangleKernel(kernel);
   if (kernel != TriangleKernel::Scalar) return intersectCandidatesVector(rays, seeds, count, facing, c, hits, kernel);
   alignas(64) std::uint8_t crossed[kBvhBatchCandidates];
+  alignas(64) float tn[kBvhBatchCandidates], tf[kBvhBatchCandidates];
   for (int i = 0; i < count; ++i) {
     if (seeds != hits) hits[i] = seeds ? seeds[i] : RayHit{};
     FloatRay r;
     if (!makeFloatRay(rays[i], rootLo_B_, rootHi_B_, origin_B_, reach_, r)) continue;
     applyBound(hits[i], margin_, r);
     // The segment against every candidate box (vectorised), then the triangles of the boxes it crosses.
-    const float* nx = r_select(r.neg[0], c.hi[0], c.lo[0]);
-    const float* fx = r_select(r.neg[0], c.lo[0], c.hi[0]);
-    const float* ny = r_select(r.neg[1], c.hi[1], c.lo[1]);
-    const float* fy = r_select(r.neg[1], c.lo[1], c.hi[1]);
-    const float* nz = r_select(r.neg[2], c.hi[2], c.lo[2]);
-    const float* fz = r_select(r.neg[2], c.lo[2], c.hi[2]);
-    const float ix = r.inv[0], iy = r.inv[1], iz = r.inv[2], ox = r.oi[0], oy = r.oi[1], oz = r.oi[2];
-    const float lo = r.lo, hi = r.hi;
+    slabBoxes(c.lo, c.hi, nc, r, tn, tf);
     int any = 0;
     for (int j = 0; j < nc; ++j) {
-      const float tn = std::max(std::max(nx[j] * ix + ox, ny[j] * iy + oy), std::max(nz[j] * iz + oz, lo));
-      const float tf = std::min(std::min(fx[j] * ix + ox, fy[j] * iy + oy), std::min(fz[j] * iz + oz, hi));
-      crossed[j] = tn <= tf;
+      crossed[j] = tn[j] <= tf[j];
       any |= crossed[j];
     }
     if (!any) continue;

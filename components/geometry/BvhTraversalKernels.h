@@ -33,6 +33,23 @@ inline bool slabBox(const float lo[3], const float hi[3], const FloatRay& r, flo
   return tn <= tf;
 }
 
+// The segment against the first n of a set of SoA boxes (lo[axis][i], hi[axis][i]): the piece [tn[i], tf[i]] of
+// each (crossed when tn[i] <= tf[i]), with slabBox's float operations, in a loop the compiler vectorises.
+template <int N>
+inline void slabBoxes(const float (&lo)[3][N], const float (&hi)[3][N], int n, const FloatRay& r, float* tn, float* tf) {
+  const float* nx = r_select(r.neg[0], hi[0], lo[0]);
+  const float* fx = r_select(r.neg[0], lo[0], hi[0]);
+  const float* ny = r_select(r.neg[1], hi[1], lo[1]);
+  const float* fy = r_select(r.neg[1], lo[1], hi[1]);
+  const float* nz = r_select(r.neg[2], hi[2], lo[2]);
+  const float* fz = r_select(r.neg[2], lo[2], hi[2]);
+  const float ix = r.inv[0], iy = r.inv[1], iz = r.inv[2], ox = r.oi[0], oy = r.oi[1], oz = r.oi[2];
+  for (int j = 0; j < n; ++j) {
+    tn[j] = std::max(std::max(nx[j] * ix + ox, ny[j] * iy + oy), std::max(nz[j] * iz + oz, r.lo));
+    tf[j] = std::min(std::min(fx[j] * ix + ox, fy[j] * iy + oy), std::min(fz[j] * iz + oz, r.hi));
+  }
+}
+
 struct StackEntry {
   std::int32_t index;
   std::int32_t count;  // > 0: a leaf (index = first triangle position); 0: an inner node

@@ -56,6 +56,32 @@ double slackForLeafExtent(double leafExtent) { return std::clamp(0.2 * leafExten
 
 double autoCoherenceSlack(const Bvh& target) { return slackForLeafExtent(meanLeafExtent(target)); }
 
+void checkCommonContactOptions(const ContactOptions& options, const ContactSurface& casting, const std::string& who) {
+  if (!std::isfinite(options.minProximity) || !std::isfinite(options.maxProximity) ||
+      !(options.maxProximity > options.minProximity))
+    throw std::invalid_argument(who + "maxProximity must be finite and > minProximity, got minProximity " +
+                                std::to_string(options.minProximity) + " and maxProximity " +
+                                std::to_string(options.maxProximity));
+  if (!(options.topFraction > 0 && options.topFraction <= 1))
+    throw std::invalid_argument(who + "topFraction must be in (0, 1], got " + std::to_string(options.topFraction));
+  const std::size_t n = casting.triangleCount();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(casting.thickness()[i] > 0))
+      throw std::invalid_argument(who + "the casting surface's thickness of triangle " + std::to_string(i) +
+                                  " must be > 0 [m] (only a target may be rigid)");
+  if (options.regionCount < 0) throw std::invalid_argument(who + "regionCount must be >= 0");
+  if (!options.regionLabels.empty() || options.regionCount > 0) {
+    if (options.regionLabels.size() != n)
+      throw std::invalid_argument(who + "regionLabels has " + std::to_string(options.regionLabels.size()) +
+                                  " entries for " + std::to_string(n) + " casting triangles");
+    for (std::size_t i = 0; i < n; ++i)
+      if (options.regionLabels[i] < 0 || options.regionLabels[i] >= options.regionCount)
+        throw std::invalid_argument(who + "regionLabels[" + std::to_string(i) + "] = " +
+                                    std::to_string(options.regionLabels[i]) + " is outside [0, regionCount = " +
+                                    std::to_string(options.regionCount) + ")");
+  }
+}
+
 ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactSurface& target, ContactOptions options,
                                    std::shared_ptr<ContactThreadPool> pool)
     : casting_(casting),
@@ -68,18 +94,8 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
                std::clamp(std::max(options_.batchSize, options_.treeGroupSize), 1, kBvhMaxBatch),
                std::clamp(options_.batchSize, 1, kBvhMaxBatch), kContactChunkSize) {
   const std::string who = "ContactEvaluator(" + casting.mesh().sourceFile + " -> " + target.mesh().sourceFile + "): ";
-  if (!std::isfinite(options_.minProximity) || !std::isfinite(options_.maxProximity) ||
-      !(options_.maxProximity > options_.minProximity))
-    throw std::invalid_argument(who + "maxProximity must be finite and > minProximity, got minProximity " +
-                                std::to_string(options_.minProximity) + " and maxProximity " +
-                                std::to_string(options_.maxProximity));
-  if (!(options_.topFraction > 0 && options_.topFraction <= 1))
-    throw std::invalid_argument(who + "topFraction must be in (0, 1], got " + std::to_string(options_.topFraction));
+  checkCommonContactOptions(options_, casting, who);
   const std::size_t n = casting.triangleCount();
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(casting.thickness()[i] > 0))
-      throw std::invalid_argument(who + "the casting surface's thickness of triangle " + std::to_string(i) +
-                                  " must be > 0 [m] (only a target may be rigid)");
   if (options_.batchSize < 1 || options_.batchSize > kBvhMaxBatch)
     throw std::invalid_argument(who + "batchSize must be in [1, " + std::to_string(kBvhMaxBatch) + "], got " +
                                 std::to_string(options_.batchSize));
@@ -92,17 +108,6 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
     throw std::invalid_argument(who + "coherenceSlack must be finite (>= 0 [m], or < 0 for automatic), got " +
                                 std::to_string(options_.coherenceSlack));
   slack_ = options_.coherenceSlack >= 0 ? options_.coherenceSlack : slackForLeafExtent(leafExtent_);
-  if (options_.regionCount < 0) throw std::invalid_argument(who + "regionCount must be >= 0");
-  if (!options_.regionLabels.empty() || options_.regionCount > 0) {
-    if (options_.regionLabels.size() != n)
-      throw std::invalid_argument(who + "regionLabels has " + std::to_string(options_.regionLabels.size()) +
-                                  " entries for " + std::to_string(n) + " casting triangles");
-    for (std::size_t i = 0; i < n; ++i)
-      if (options_.regionLabels[i] < 0 || options_.regionLabels[i] >= options_.regionCount)
-        throw std::invalid_argument(who + "regionLabels[" + std::to_string(i) + "] = " +
-                                    std::to_string(options_.regionLabels[i]) + " is outside [0, regionCount = " +
-                                    std::to_string(options_.regionCount) + ")");
-  }
   if (!pool_) {
     if (options_.threadCount < 1)
       throw std::invalid_argument(who + "threadCount must be >= 1, got " + std::to_string(options_.threadCount));

@@ -145,6 +145,11 @@ std::vector<std::int32_t> regionLabelsFromPlanes(const TriangleMesh& casting, co
 // triangles for steps of 1e-5 m and 1e-4 rad; the slack changes no answer, only the time).
 double autoCoherenceSlack(const Bvh& target);
 
+// The checks of `options` that every backend makes for this casting surface: the proximity range, topFraction,
+// a casting thickness > 0 everywhere, the region count and labels. Throws std::invalid_argument whose message
+// starts with `who` and names the option.
+void checkCommonContactOptions(const ContactOptions& options, const ContactSurface& casting, const std::string& who);
+
 class ContactEvaluator {
  public:
   // The surfaces must outlive the evaluator. Throws std::invalid_argument on bad options or a casting surface

@@ -1,5 +1,6 @@
 #include "geometry/ContactRayTree.h"
 
+#include "geometry/BoundingBox.h"
 #include "geometry/BvhRounding.h"
 
 #include <algorithm>
@@ -125,16 +126,7 @@ ContactRayTree::ContactRayTree(const TriangleMesh& casting, const Bvh& castingBv
     throw std::invalid_argument("ContactRayTree: the BVH does not belong to this (finalized) mesh");
   const std::size_t nn = nodes.size();
   // Boxes (whole segments, near parts, far parts) and ranges of every casting node, bottom-up.
-  struct Box {
-    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-    void grow(const Vec3& q) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    void grow(const Box& b) {
-      lo = lo.cwiseMin(b.lo);
-      hi = hi.cwiseMax(b.hi);
-    }
+  struct Box : BoundingBox {
     Vec3 centre() const { return 0.5 * (lo + hi); }
     Vec3 half() const {  // padded to cover the rounding of the centre and half extents
       return 0.5 * (hi - lo) + Vec3::Constant(1e-12 * (1 + hi.cwiseAbs().maxCoeff()));

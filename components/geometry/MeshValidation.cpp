@@ -130,9 +130,15 @@ struct RepairPass {
   void checkVertices();
   void checkSize();
   void reportFacts();
-  // Removes the triangles with keep[t] == 0 and says so in a warning "<file>: <what>".
-  void removeTriangles(const std::vector<char>& keep, const std::string& what) {
-    r.warnings.push_back(f + ": " + what);
+  // The end of a stage that found triangles to remove (keep[t] == 0): with its repair on (option `repair`), they
+  // are removed with one warning "<file>: <verb> <count> <what> (<repair>), e.g. <example>"; with it off, the listed
+  // messages get their summary line.
+  void finishRemoval(bool repairOn, const char* repair, const char* verb, std::size_t count, const char* what,
+                     const std::vector<char>& keep, const std::string& example, Lister& listed) {
+    if (!repairOn) return listed.finish(f, what);
+    if (count == 0) return;
+    r.warnings.push_back(f + ": " + verb + " " + std::to_string(count) + " " + what + " (" + repair + "), e.g. " +
+                         example);
     compact(mesh, fileIndex, keep);
     trianglesChanged = true;
   }
@@ -214,13 +220,8 @@ void RepairPass::checkDegenerate() {
     degenerate.add(f + ": " + os.str() + "; fix: remove it in a mesh editor (e.g. MeshLab 'Remove Zero Area "
                                          "Faces'), or set dropDegenerate");
   }
-  if (opts.dropDegenerate) {
-    if (r.degenerateTriangles > 0)
-      removeTriangles(keep, "dropped " + std::to_string(r.degenerateTriangles) +
-                                " degenerate triangles (dropDegenerate), e.g. " + example);
-  } else {
-    degenerate.finish(f, "degenerate triangles");
-  }
+  finishRemoval(opts.dropDegenerate, "dropDegenerate", "dropped", r.degenerateTriangles, "degenerate triangles", keep,
+                example, degenerate);
 }
 
 // 4. Duplicate triangles (same vertex set; removed if removeDuplicates): kept out of the topology checks below.
@@ -254,15 +255,11 @@ void RepairPass::checkDuplicates() {
     dup.add(f + ": " + os.str() + ": its contact force would count twice; fix: set removeDuplicates or delete "
                                   "it in a mesh editor (MeshLab 'Remove Duplicate Faces')");
   }
-  if (opts.removeDuplicates) {
-    if (r.duplicateTriangles > 0)
-      removeTriangles(keep, "removed " + std::to_string(r.duplicateTriangles) +
-                                " duplicate triangles (removeDuplicates), e.g. " + example);
-    active.assign(mesh.triangles.size(), 1);
-  } else {
-    dup.finish(f, "duplicate triangles");
-    active = keep;
-  }
+  finishRemoval(opts.removeDuplicates, "removeDuplicates", "removed", r.duplicateTriangles, "duplicate triangles", keep,
+                example, dup);
+  // Kept duplicates stay out of the topology checks; removed ones are gone.
+  if (opts.removeDuplicates) active.assign(mesh.triangles.size(), 1);
+  else active = keep;
 }
 
 // 5a. Edges: boundary edges and their loops, non-manifold edges.

@@ -136,35 +136,13 @@ struct GpuContactEvaluator::Impl {
 void GpuContactEvaluator::Impl::validate() const {
   const std::string who =
       "GpuContactEvaluator(" + casting.mesh().sourceFile + " -> " + target.mesh().sourceFile + "): ";
-  if (!std::isfinite(options.minProximity) || !std::isfinite(options.maxProximity) ||
-      !(options.maxProximity > options.minProximity))
-    throw std::invalid_argument(who + "maxProximity must be finite and > minProximity, got minProximity " +
-                                std::to_string(options.minProximity) + " and maxProximity " +
-                                std::to_string(options.maxProximity));
-  if (!(options.topFraction > 0 && options.topFraction <= 1))
-    throw std::invalid_argument(who + "topFraction must be in (0, 1], got " + std::to_string(options.topFraction));
-  const std::size_t n = casting.triangleCount();
-  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 2) ||
+  if (casting.triangleCount() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 2) ||
       target.triangleCount() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 2))
     throw std::invalid_argument(who + "meshes of more than 2^30 triangles are not supported");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(casting.thickness()[i] > 0))
-      throw std::invalid_argument(who + "the casting surface's thickness of triangle " + std::to_string(i) +
-                                  " must be > 0 [m] (only a target may be rigid)");
-  if (options.regionCount < 0) throw std::invalid_argument(who + "regionCount must be >= 0");
   if (options.regionCount > kGpuMaxRegions)
     throw std::invalid_argument(who + "regionCount " + std::to_string(options.regionCount) + " exceeds the " +
                                 std::to_string(kGpuMaxRegions) + " regions the GPU reduces; use the CPU evaluator");
-  if (!options.regionLabels.empty() || options.regionCount > 0) {
-    if (options.regionLabels.size() != n)
-      throw std::invalid_argument(who + "regionLabels has " + std::to_string(options.regionLabels.size()) +
-                                  " entries for " + std::to_string(n) + " casting triangles");
-    for (std::size_t i = 0; i < n; ++i)
-      if (options.regionLabels[i] < 0 || options.regionLabels[i] >= options.regionCount)
-        throw std::invalid_argument(who + "regionLabels[" + std::to_string(i) + "] = " +
-                                    std::to_string(options.regionLabels[i]) + " is outside [0, regionCount = " +
-                                    std::to_string(options.regionCount) + ")");
-  }
+  checkCommonContactOptions(options, casting, who);
   if (gpu.blockSize < 32 || gpu.blockSize > kGpuMaxBlockSize || gpu.blockSize % 32 != 0)
     throw std::invalid_argument(who + "GpuContactOptions::blockSize must be a multiple of 32 in [32, " +
                                 std::to_string(kGpuMaxBlockSize) + "], got " + std::to_string(gpu.blockSize));

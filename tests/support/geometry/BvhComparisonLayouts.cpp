@@ -23,7 +23,6 @@ using bvh_float_ray::kTinyDirection;
 using bvh_traversal::keyOf;
 using bvh_traversal::kMaxBuildDepth;
 using bvh_traversal::kStackSize;
-using bvh_traversal::r_select;
 using bvh_traversal::StackEntry;
 using bvh_traversal::testLeaf;
 
@@ -129,22 +128,7 @@ RayHit WideBvh4::intersect(const Ray& ray, FacingFilter facing, const RayHit& se
     const Bvh4Node& node = nodes[current];
     // The four child boxes at once (SoA; the compiler vectorises the lanes).
     float tn[4], tf[4];
-    {
-      const float* nx = r_select(fr.neg[0], node.hi[0], node.lo[0]);
-      const float* fx = r_select(fr.neg[0], node.lo[0], node.hi[0]);
-      const float* ny = r_select(fr.neg[1], node.hi[1], node.lo[1]);
-      const float* fy = r_select(fr.neg[1], node.lo[1], node.hi[1]);
-      const float* nz = r_select(fr.neg[2], node.hi[2], node.lo[2]);
-      const float* fz = r_select(fr.neg[2], node.lo[2], node.hi[2]);
-      for (int k = 0; k < 4; ++k) {
-        const float a = nx[k] * fr.inv[0] + fr.oi[0], b = ny[k] * fr.inv[1] + fr.oi[1];
-        const float c = nz[k] * fr.inv[2] + fr.oi[2];
-        const float e = fx[k] * fr.inv[0] + fr.oi[0], f = fy[k] * fr.inv[1] + fr.oi[1];
-        const float g = fz[k] * fr.inv[2] + fr.oi[2];
-        tn[k] = std::max(std::max(a, b), std::max(c, fr.lo));
-        tf[k] = std::min(std::min(e, f), std::min(g, fr.hi));
-      }
-    }
+    bvh_traversal::slabBoxes(node.lo, node.hi, 4, fr, tn, tf);
     // Push the hit children, farthest first, so that the nearest is popped first.
     StackEntry hits[4];
     int nh = 0;
