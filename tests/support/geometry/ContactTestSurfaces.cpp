@@ -74,32 +74,31 @@ std::array<int, 2> gridForTriangleCount(int triangles, double width, double heig
   return best;
 }
 
-TriangleMesh makeTibialLikeSurface(int triangles) {
-  const double w = 0.070, h = 0.044;
+namespace {
+// Two paraboloid compartments (radii frontal, sagittal [m]) centred at x = -/+kCompartmentX, joined by a smooth
+// minimum, over a w x h [m] grid of `triangles` triangles; `lowest` [m] shifts the surface along z.
+TriangleMesh compartmentSurface(int triangles, double w, double h, double frontal, double sagittal, double lowest,
+                                bool normalUp, const std::string& name) {
   const auto g = gridForTriangleCount(triangles, w, h);
-  auto f = [](double x, double y) {
-    const double ry = y * y / (2 * 0.080);
-    const double medial = (x + kCompartmentX) * (x + kCompartmentX) / (2 * 0.050) + ry;
-    const double lateral = (x - kCompartmentX) * (x - kCompartmentX) / (2 * 0.050) + ry;
-    return smoothMin(medial, lateral, 0.0005);
+  auto f = [&](double x, double y) {
+    const double ry = y * y / (2 * sagittal);
+    const double medial = (x + kCompartmentX) * (x + kCompartmentX) / (2 * frontal) + ry;
+    const double lateral = (x - kCompartmentX) * (x - kCompartmentX) / (2 * frontal) + ry;
+    const double z = smoothMin(medial, lateral, 0.0005);
+    return lowest == 0 ? z : lowest + z;
   };
-  TriangleMesh m = makeHeightField(g[0], g[1], -w / 2, w / 2, -h / 2, h / 2, f, true);
-  m.sourceFile = "<tibial-like surface, " + std::to_string(triangles) + " triangles>";
+  TriangleMesh m = makeHeightField(g[0], g[1], -w / 2, w / 2, -h / 2, h / 2, f, normalUp);
+  m.sourceFile = "<" + name + " surface, " + std::to_string(triangles) + " triangles>";
   return m;
+}
+}  // namespace
+
+TriangleMesh makeTibialLikeSurface(int triangles) {
+  return compartmentSurface(triangles, 0.070, 0.044, 0.050, 0.080, 0.0, true, "tibial-like");
 }
 
 TriangleMesh makeFemoralLikeSurface(int triangles) {
-  const double w = 0.080, h = 0.060;
-  const auto g = gridForTriangleCount(triangles, w, h);
-  auto f = [](double x, double y) {
-    const double ry = y * y / (2 * 0.035);
-    const double medial = (x + kCompartmentX) * (x + kCompartmentX) / (2 * 0.020) + ry;
-    const double lateral = (x - kCompartmentX) * (x - kCompartmentX) / (2 * 0.020) + ry;
-    return -0.020 + smoothMin(medial, lateral, 0.0005);
-  };
-  TriangleMesh m = makeHeightField(g[0], g[1], -w / 2, w / 2, -h / 2, h / 2, f, false);
-  m.sourceFile = "<femoral-like surface, " + std::to_string(triangles) + " triangles>";
-  return m;
+  return compartmentSurface(triangles, 0.080, 0.060, 0.020, 0.035, -0.020, false, "femoral-like");
 }
 
 Eigen::Isometry3d kneeContactPose() {
