@@ -89,19 +89,6 @@ struct Args {
   }
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  while (from <= s.size()) {
-    const std::size_t comma = s.find(',', from);
-    const std::string item = s.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
-  }
-  return out;
-}
-
 // Femur poses of a forward walk from the contact pose: consecutive poses differ by 1e-5 m and 1e-4 rad (an
 // integration step; over 41 steps the femur moves 0.4 mm and 0.004 rad).
 double gStepScale = 1;  // --step-scale: the walk's step relative to (1e-5 m, 1e-4 rad)
@@ -625,15 +612,10 @@ void usage() {
 
 int main(int argc, char** argv) {
   Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  BenchArgs cl(argc, argv);
+  while (cl.next()) {
+    const std::string& a = cl.option();
+    auto value = [&] { return cl.value(); };
     if (a == "--max-triangles") args.maxTriangles = std::stol(value());
     else if (a == "--repeats") args.repeats = std::max(1, std::stoi(value()));
     else if (a == "--brute-max") args.bruteMax = std::stol(value());

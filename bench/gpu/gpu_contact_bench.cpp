@@ -45,7 +45,6 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -148,24 +147,17 @@ struct Summary {
 
 int main(int argc, char** argv) {
   Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "gpu_contact_bench: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  BenchArgs cl(argc, argv);
+  while (cl.next()) {
+    const std::string& a = cl.option();
+    auto value = [&] { return cl.value(); };
     if (a == "--json") args.json = value();
     else if (a == "--max-triangles") args.maxTriangles = std::stol(value());
     else if (a == "--min-triangles") args.minTriangles = std::stol(value());
     else if (a == "--repeats") args.repeats = std::stoi(value());
     else if (a == "--threads") {
       args.threads.clear();
-      std::stringstream ss(value());
-      std::string t;
-      while (std::getline(ss, t, ',')) args.threads.push_back(std::stoi(t));
+      for (const std::string& t : splitList(value())) args.threads.push_back(std::stoi(t));
     } else {
       std::printf("usage: gpu_contact_bench [--json FILE] [--min-triangles N] [--max-triangles N] [--threads A,B] "
                   "[--repeats N]\n");

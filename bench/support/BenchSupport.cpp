@@ -2,10 +2,39 @@
 
 #include "geometry/ContactTestSurfaces.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
 namespace kneesim::bench {
+
+bool BenchArgs::next() {
+  if (++i_ >= argc_) return false;
+  option_ = argv_[i_];
+  return true;
+}
+
+std::string BenchArgs::value() {
+  if (i_ + 1 >= argc_) {
+    std::fprintf(stderr, "%s: %s needs a value\n", argv_[0], option_.c_str());
+    std::exit(2);
+  }
+  return argv_[++i_];
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from <= s.size()) {
+    const std::size_t comma = s.find(',', from);
+    const std::string item = s.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  return out;
+}
 
 std::string cpuModel() {
   std::ifstream f("/proc/cpuinfo");

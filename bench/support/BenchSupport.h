@@ -25,6 +25,25 @@ inline double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The command line, option by option: while (cl.next()) { if (cl.option() == "--json") json = cl.value(); ... }.
+// value() when no value follows prints "<program>: <option> needs a value" and exits with status 2.
+class BenchArgs {
+ public:
+  BenchArgs(int argc, char** argv) : argc_(argc), argv_(argv) {}
+  bool next();                                         // moves to the next option; false after the last
+  const std::string& option() const { return option_; }
+  std::string value();                                 // the argument after the option (consumed)
+
+ private:
+  int argc_;
+  char** argv_;
+  int i_ = 0;
+  std::string option_;
+};
+
+// The items of a comma list "a,b,c" (empty items dropped).
+std::vector<std::string> splitList(const std::string& s);
+
 // /proc/cpuinfo's model name, or "unknown CPU".
 std::string cpuModel();
 
