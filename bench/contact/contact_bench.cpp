@@ -31,7 +31,10 @@
 // the base pose's segments, best of 3; the other rows the best single call.
 // --kinds compares BVH layouts and leaf sizes on the contact rays (ray throughput and build time).
 // --convergence prints contact area, centre of pressure and mean pressure per resolution.
+#include "BenchSupport.h"
+
 #include "geometry/Bvh.h"
+#include "geometry/BvhComparisonLayouts.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -56,15 +59,18 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
+using namespace kneesim;
 using namespace kneesim::geometry;
 using Eigen::Isometry3d;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using namespace kneesim::bench;  // BenchSupport.h: Clock, msSince, cpuModel, kCartilage, kThickness
+using Row = BenchRow;
+using Case = KneeCase;
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)
@@ -82,53 +88,6 @@ struct Args {
     return methods.empty() || std::find(methods.begin(), methods.end(), m) != methods.end();
   }
 };
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  while (from <= s.size()) {
-    const std::size_t comma = s.find(',', from);
-    const std::string item = s.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
-  }
-  return out;
-}
-
-struct Row {
-  long triangles;
-  std::string method;
-  int threads;
-  double ms;
-  bool extrapolated = false;
-};
-
-const ElasticMaterial kCartilage{5e6, 0.45};  // thesis ch. 6
-constexpr double kThickness = 0.003;          // per surface: 6 mm total (thesis ch. 6)
-
-// One resolution of the knee-like pair.
-struct Case {
-  int perSurface = 0;
-  std::unique_ptr<ContactSurface> tibia, femur;
-  Isometry3d X_G_tibia = Isometry3d::Identity(), X_G_femur = Isometry3d::Identity();
-  double buildSeconds = 0;
-};
-
-Case makeCase(int perSurface, BvhKind kind) {
-  Case c;
-  c.perSurface = perSurface;
-  const auto t0 = Clock::now();
-  BvhBuildOptions bo;
-  bo.kind = kind;
-  c.tibia = std::make_unique<ContactSurface>(makeTibialLikeSurface(perSurface), kThickness, kCartilage, bo);
-  c.femur = std::make_unique<ContactSurface>(makeFemoralLikeSurface(perSurface), kThickness, kCartilage, bo);
-  c.buildSeconds = msSince(t0) / 1000;
-  c.X_G_tibia.linear() = Eigen::AngleAxisd(0.3, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
-  c.X_G_tibia.translation() = Vec3(0.02, -0.4, 0.9);
-  c.X_G_femur = c.X_G_tibia * kneeContactPose();
-  return c;
-}
 
 // Femur poses of a forward walk from the contact pose: consecutive poses differ by 1e-5 m and 1e-4 rad (an
 // integration step; over 41 steps the femur moves 0.4 mm and 0.004 rad).
@@ -203,24 +162,27 @@ std::vector<Ray> contactRays(const Case& c, const ContactOptions& o) {
   return rays;
 }
 
-// Best ms of casting all rays through the BVH (kind), on the pool.
-// batch > 1: Bvh::intersectBatch on groups of `batch` consecutive rays.
-double timeRays(const Bvh& bvh, BvhKind kind, const std::vector<Ray>& rays, FacingFilter facing,
-                ContactThreadPool& pool, int repeats, std::vector<std::int32_t>* hitsOut = nullptr, int batch = 1) {
+// Best ms of casting all rays through a BVH layout (Bvh, or a comparison layout of BvhComparisonLayouts.h), on
+// the pool. batch > 1: the layout's intersectBatch on groups of `batch` consecutive rays (Bvh, WideBvh4).
+template <class Layout>
+double timeRays(const Layout& bvh, const std::vector<Ray>& rays, FacingFilter facing, ContactThreadPool& pool,
+                int repeats, std::vector<std::int32_t>* hitsOut = nullptr, int batch = 1) {
   std::vector<std::int32_t> hits(rays.size(), -1);
   const int n = static_cast<int>(rays.size());
   const int chunks = (n + kContactChunkSize - 1) / kContactChunkSize;
   auto fn = [&](int k) {
     const int end = std::min(n, (k + 1) * kContactChunkSize);
     if (batch <= 1) {
-      for (int i = k * kContactChunkSize; i < end; ++i) hits[i] = bvh.intersect(kind, rays[i], facing).triangle;
+      for (int i = k * kContactChunkSize; i < end; ++i) hits[i] = bvh.intersect(rays[i], facing).triangle;
       return;
     }
-    RayHit h[kBvhMaxBatch];
-    for (int i = k * kContactChunkSize; i < end; i += batch) {
-      const int m = std::min(batch, end - i);
-      bvh.intersectBatch(&rays[i], nullptr, m, facing, h);
-      for (int q = 0; q < m; ++q) hits[i + q] = h[q].triangle;
+    if constexpr (!std::is_same_v<Layout, ObbTree>) {
+      RayHit h[kBvhMaxBatch];
+      for (int i = k * kContactChunkSize; i < end; i += batch) {
+        const int m = std::min(batch, end - i);
+        bvh.intersectBatch(&rays[i], nullptr, m, facing, h);
+        for (int q = 0; q < m; ++q) hits[i + q] = h[q].triangle;
+      }
     }
   };
   pool.forEachChunk(chunks, fn);  // warm-up
@@ -344,27 +306,6 @@ double timeEmbree(const EmbreeScene& es, const std::vector<Ray>& rays, ContactTh
 }
 #endif
 
-std::string cpuModel() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
-
-void writeJson(const std::string& file, const std::vector<Row>& rows) {
-  std::ofstream f(file);
-  f << "[\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    f << "  {\"triangles\": " << r.triangles << ", \"method\": \"" << r.method << "\", \"threads\": " << r.threads
-      << ", \"ms\": " << r.ms;
-    if (r.extrapolated) f << ", \"extrapolated\": true";
-    f << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-  }
-  f << "]\n";
-}
-
 std::vector<long> gSizes;  // --sizes
 
 std::vector<int> sizesUpTo(long maxTotal) {
@@ -384,35 +325,31 @@ void runKinds(const Args& args, std::vector<Row>& rows) {
   for (int n : sizesUpTo(args.maxTriangles)) {
     if (n < 6500) continue;
     const TriangleMesh femur = makeFemoralLikeSurface(n);
-    Case c = makeCase(n, BvhKind::Binary);
+    Case c = bench::makeKneeCase(n);
     const std::vector<Ray> rays = contactRays(c, ContactOptions{});
     for (int leaf : {1, 2, 4, 8}) {
       BvhBuildOptions bo;
-      bo.kind = BvhKind::Binary;
       bo.maxLeafSize = leaf;
-      Bvh bvh(femur, bo);
-      bvh.buildLayout(BvhKind::Wide4);
-      bvh.buildLayout(BvhKind::Obb);
-      const BvhStats& st = bvh.stats();
-      struct K {
-        BvhKind kind;
-        const char* name;
-        double build;
-        long nodes;
-      } ks[] = {{BvhKind::Binary, "binary", st.binaryBuildSeconds, st.binaryNodes},
-                {BvhKind::Wide4, "wide4", st.binaryBuildSeconds + st.wide4BuildSeconds, st.wide4Nodes},
-                {BvhKind::Obb, "obb", st.obbBuildSeconds, st.obbNodes}};
-      for (const K& k : ks) {
-        const double ms = timeRays(bvh, k.kind, rays, FacingFilter::Opposing, pool, args.repeats);
-        std::printf("%10d %-8s %5d %10.3f %10.3f %12.2f %10ld\n", 2 * n, k.name, leaf, k.build, ms,
-                    rays.size() / ms / 1e3, k.nodes);
-        rows.push_back({2L * n, std::string("rays-") + k.name + "-leaf" + std::to_string(leaf), 1, ms});
-      }
+      const Bvh bvh(femur, bo);
+      const WideBvh4 wide(bvh);
+      const ObbTree obb(femur, bvh);
+      auto report = [&](const char* name, double build, long nodes, double ms) {
+        std::printf("%10d %-8s %5d %10.3f %10.3f %12.2f %10ld\n", 2 * n, name, leaf, build, ms,
+                    rays.size() / ms / 1e3, nodes);
+        rows.push_back({2L * n, std::string("rays-") + name + "-leaf" + std::to_string(leaf), 1, ms});
+      };
+      const double binaryBuild = bvh.stats().binaryBuildSeconds;
+      report("binary", binaryBuild, bvh.stats().binaryNodes,
+             timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats));
+      report("wide4", binaryBuild + wide.buildSeconds(), static_cast<long>(wide.nodes().size()),
+             timeRays(wide, rays, FacingFilter::Opposing, pool, args.repeats));
+      report("obb", obb.buildSeconds(), static_cast<long>(obb.nodes().size()) - 1,
+             timeRays(obb, rays, FacingFilter::Opposing, pool, args.repeats));
       // Batched queries (16 segments per group) with the candidate leaves collected on the binary and the wide tree.
-      Bvh binaryOnly(femur, bo);
-      for (const Bvh* b : {&binaryOnly, &bvh}) {
-        const double ms = timeRays(*b, BvhKind::Binary, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16);
-        const char* name = b == &bvh ? "batch-w4" : "batch-bin";
+      for (bool onWide : {false, true}) {
+        const double ms = onWide ? timeRays(wide, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16)
+                                 : timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16);
+        const char* name = onWide ? "batch-w4" : "batch-bin";
         std::printf("%10d %-8s %5d %10s %10.3f %12.2f\n", 2 * n, name, leaf, "", ms, rays.size() / ms / 1e3);
         rows.push_back({2L * n, std::string("rays-") + name + "-leaf" + std::to_string(leaf), 1, ms});
       }
@@ -430,7 +367,7 @@ void runConvergence(const Args& args) {
   };
   std::vector<Out> outs;
   for (int n : sizesUpTo(args.maxTriangles)) {
-    Case c = makeCase(n, BvhBuildOptions{}.kind);
+    Case c = bench::makeKneeCase(n);
     ContactOptions o;
     o.regionCount = 2;
     o.regionLabels = regionLabelsFromPlanes(c.tibia->mesh(), {RegionPlane{Vec3::UnitX(), 0.0}});
@@ -514,7 +451,7 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
   std::map<long, double> coherent2;
   for (int n : sizesUpTo(args.maxTriangles)) {
     const long total = 2L * n;
-    Case c = makeCase(n, BvhBuildOptions{}.kind);
+    Case c = bench::makeKneeCase(n);
     const std::vector<Ray> rays = contactRays(c, ContactOptions{});
     std::vector<std::int32_t> embreeHits, anyHits;
     auto shared2 = std::shared_ptr<ContactThreadPool>(&pool2, [](ContactThreadPool*) {});
@@ -601,11 +538,11 @@ void runTimings(const Args& args, std::vector<Row>& rows) {
     for (int threads : {1, 2}) {
       if (!args.wants("bvh-rays")) break;
       ContactThreadPool& pool = threads == 1 ? pool1 : pool2;
-      print(total, "bvh-rays", threads, timeRays(bvh, bvh.kind(), rays, FacingFilter::Opposing, pool, args.repeats), n);
+      print(total, "bvh-rays", threads, timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats), n);
       print(total, "bvh-rays-batch", threads,
-            timeRays(bvh, bvh.kind(), rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16), n);
+            timeRays(bvh, rays, FacingFilter::Opposing, pool, args.repeats, nullptr, 16), n);
       print(total, "bvh-rays-any", threads,
-            timeRays(bvh, bvh.kind(), rays, FacingFilter::Any, pool, args.repeats, &anyHits), n);
+            timeRays(bvh, rays, FacingFilter::Any, pool, args.repeats, &anyHits), n);
     }
 #ifdef KNEESIM_HAVE_EMBREE
     if (!withEmbree) continue;
@@ -675,15 +612,10 @@ void usage() {
 
 int main(int argc, char** argv) {
   Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  BenchArgs cl(argc, argv);
+  while (cl.next()) {
+    const std::string& a = cl.option();
+    auto value = [&] { return cl.value(); };
     if (a == "--max-triangles") args.maxTriangles = std::stol(value());
     else if (a == "--repeats") args.repeats = std::max(1, std::stoi(value()));
     else if (a == "--brute-max") args.bruteMax = std::stol(value());
@@ -712,7 +644,7 @@ int main(int argc, char** argv) {
   else if (args.convergence) runConvergence(args);
   else runTimings(args, rows);
   if (!args.json.empty()) {
-    writeJson(args.json, rows);
+    bench::writeBenchJson(args.json, rows);
     std::printf("wrote %zu rows to %s\n", rows.size(), args.json.c_str());
   }
   return 0;

@@ -27,6 +27,8 @@
 // The memory floor is the bytes the contact kernel must move through device memory at least (each casting
 // record read and each per-triangle output written once, the target BVH and leaves read once) over the
 // device-to-device copy bandwidth measured here.
+#include "BenchSupport.h"
+
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -43,21 +45,17 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+using namespace kneesim;
 using namespace kneesim::geometry;
 using Eigen::Isometry3d;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-const ElasticMaterial kCartilage{5e6, 0.45};  // thesis ch. 6 (as contact_bench)
-constexpr double kThickness = 0.003;          // per surface
+using namespace kneesim::bench;  // BenchSupport.h: Clock, msSince, cpuModel, BenchRow, KneeCase
 
 struct Args {
   long maxTriangles = 1300000;  // total (both surfaces)
@@ -67,35 +65,8 @@ struct Args {
   std::string json;
 };
 
-struct Row {
-  long triangles;
-  std::string method;
-  int threads;
-  double ms;
-};
-
-struct Case {
-  int perSurface = 0;
-  std::unique_ptr<ContactSurface> tibia, femur;
-  Isometry3d X_G_tibia = Isometry3d::Identity(), X_G_femur = Isometry3d::Identity();
-  double buildSeconds = 0;
-};
-
-Case makeCase(int perSurface) {
-  Case c;
-  c.perSurface = perSurface;
-  const auto t0 = Clock::now();
-  c.tibia = std::make_unique<ContactSurface>(makeTibialLikeSurface(perSurface), kThickness, kCartilage);
-  c.femur = std::make_unique<ContactSurface>(makeFemoralLikeSurface(perSurface), kThickness, kCartilage);
-  c.buildSeconds = msSince(t0) / 1000;
-  c.X_G_tibia.linear() = Eigen::AngleAxisd(0.3, Vec3(0.2, 1, 0.1).normalized()).toRotationMatrix();
-  c.X_G_tibia.translation() = Vec3(0.02, -0.4, 0.9);
-  c.X_G_femur = c.X_G_tibia * kneeContactPose();
-  return c;
-}
-
 // A walk around the contact pose, consecutive poses 1e-5 m and 1e-4 rad apart, there and back again.
-std::vector<Isometry3d> femurPoses(const Case& c, int count) {
+std::vector<Isometry3d> femurPoses(const KneeCase& c, int count) {
   Isometry3d step = Isometry3d::Identity();
   step.linear() = Eigen::AngleAxisd(1e-4, Vec3(0.3, 1, -0.2).normalized()).toRotationMatrix();
   step.translation() = 1e-5 * Vec3(0.6, -0.5, 0.3).normalized();
@@ -115,7 +86,7 @@ double median(std::vector<double> v) {
 
 // Median of f(pose) over the walk: at least `repeats` calls and at least `minMs` of them, after two warm-ups.
 template <typename F>
-double timeWalk(const Case& c, int repeats, double minMs, F&& f) {
+double timeWalk(const KneeCase& c, int repeats, double minMs, F&& f) {
   const std::vector<Isometry3d> poses = femurPoses(c, 64);
   f(poses[0]);
   f(poses[1]);
@@ -163,25 +134,6 @@ double copyBandwidth() {
   return 2.0 * bytes / (best * 1e-3);
 }
 
-std::string cpuModel() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown CPU";
-}
-
-void writeJson(const std::string& file, const std::vector<Row>& rows) {
-  std::ofstream f(file);
-  f << "[\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    f << "  {\"triangles\": " << r.triangles << ", \"method\": \"" << r.method << "\", \"threads\": " << r.threads
-      << ", \"ms\": " << r.ms << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-  }
-  f << "]\n";
-}
-
 struct Summary {
   long total = 0;
   std::map<int, double> cpuMs;  // by threads
@@ -195,24 +147,17 @@ struct Summary {
 
 int main(int argc, char** argv) {
   Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "gpu_contact_bench: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+  BenchArgs cl(argc, argv);
+  while (cl.next()) {
+    const std::string& a = cl.option();
+    auto value = [&] { return cl.value(); };
     if (a == "--json") args.json = value();
     else if (a == "--max-triangles") args.maxTriangles = std::stol(value());
     else if (a == "--min-triangles") args.minTriangles = std::stol(value());
     else if (a == "--repeats") args.repeats = std::stoi(value());
     else if (a == "--threads") {
       args.threads.clear();
-      std::stringstream ss(value());
-      std::string t;
-      while (std::getline(ss, t, ',')) args.threads.push_back(std::stoi(t));
+      for (const std::string& t : splitList(value())) args.threads.push_back(std::stoi(t));
     } else {
       std::printf("usage: gpu_contact_bench [--json FILE] [--min-triangles N] [--max-triangles N] [--threads A,B] "
                   "[--repeats N]\n");
@@ -235,7 +180,7 @@ int main(int argc, char** argv) {
               args.repeats);
   std::printf("%9s %-16s %7s %10s   %s\n", "triangles", "method", "threads", "ms", "note");
 
-  std::vector<Row> rows;
+  std::vector<BenchRow> rows;
   std::vector<Summary> summaries;
   auto print = [&rows](long total, const std::string& method, int threads, double ms, const std::string& note) {
     rows.push_back({total, method, threads, ms});
@@ -250,7 +195,7 @@ int main(int argc, char** argv) {
     const long total = 2L * n;
     if (total > args.maxTriangles) break;
     if (total < args.minTriangles) continue;
-    const Case c = makeCase(n);
+    const KneeCase c = bench::makeKneeCase(n);
     Summary s;
     s.total = total;
     s.bvhBuildMs = c.femur->bvh().stats().binaryBuildSeconds * 1e3;
@@ -400,7 +345,7 @@ int main(int argc, char** argv) {
   }
   std::printf("(columns cpu_1T / cpu_16T: --threads %d,%d)\n", tA, tB);
   if (!args.json.empty()) {
-    writeJson(args.json, rows);
+    bench::writeBenchJson(args.json, rows);
     std::printf("wrote %zu rows to %s\n", rows.size(), args.json.c_str());
   }
   return 0;

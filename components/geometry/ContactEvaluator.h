@@ -9,7 +9,7 @@
 //        d = -((C2 - C1)·n2) / (n1·n2) = -t,
 //      with outward normals on both surfaces, so d > 0 means the surfaces overlap (C1 lies inside the target's
 //      cartilage) and d < 0 is a gap (searched only when minProximity < 0; it carries no pressure);
-//   4. p = contactPressure(law, formulation, K1, h1, K2, h2[j], d) (ElasticFoundation.h);
+//   4. p = contactPressure(law, formulation, K1, h1, K2, h2[j], d) (PressureLaw.h);
 //   5. the force on the casting body is f = -p A n1 at C1; the target body gets -f at the same point.
 // A triangle is "in contact" when p > 0. Totals: force and moment about each body's origin (frame G),
 // contact area (sum of A in contact), centre of pressure (the p A weighted mean of C1), mean pressure
@@ -144,6 +144,11 @@ std::vector<std::int32_t> regionLabelsFromPlanes(const TriangleMesh& casting, co
 // [0.075, 0.15] mm (bench/README.md, "Automatic slack": measured best or near it from 13,000 to 1.3 million
 // triangles for steps of 1e-5 m and 1e-4 rad; the slack changes no answer, only the time).
 double autoCoherenceSlack(const Bvh& target);
+
+// The checks of `options` that every backend makes for this casting surface: the proximity range, topFraction,
+// a casting thickness > 0 everywhere, the region count and labels. Throws std::invalid_argument whose message
+// starts with `who` and names the option.
+void checkCommonContactOptions(const ContactOptions& options, const ContactSurface& casting, const std::string& who);
 
 class ContactEvaluator {
  public:
