@@ -1,6 +1,6 @@
 # Benchmarks: each prints a table and can write JSON (--json FILE). See bench/README.md.
 # contact/ (and gpu/, where the CUDA backend is built) need only the Eigen-only geometry core, so this folder
-# builds with -DKNEESIM_GEOMETRY_ONLY=ON; model/ needs Simbody.
+# builds with -DKNEESIM_GEOMETRY_ONLY=ON; model/ and simulation/ need Simbody.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/contact/CMakeLists.txt)
   add_subdirectory(contact)
 endif()
@@ -9,4 +9,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)
 endif()
 if(NOT KNEESIM_GEOMETRY_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/CMakeLists.txt)
   add_subdirectory(model)
+endif()
+if(NOT KNEESIM_GEOMETRY_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simulation/CMakeLists.txt)
+  add_subdirectory(simulation)
 endif()

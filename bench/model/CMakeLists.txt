@@ -1,6 +1,6 @@
 # Model loading and forward-step costs (needs Simbody; not built with KNEESIM_GEOMETRY_ONLY).
 add_executable(model_bench model_bench.cpp)
-target_link_libraries(model_bench PRIVATE kneesim_tools)
+target_link_libraries(model_bench PRIVATE kneesim_tools kneesim_geometry)
 target_compile_definitions(model_bench PRIVATE
   KNEESIM_SHARED_DATA="${KNEESIM_SHARED_DATA_DIR}" KNEESIM_PLUGIN_DIR="${KNEESIM_PLUGIN_OUTPUT_DIR}")
 add_dependencies(model_bench kneesim_opensim_basics)

@@ -1,14 +1,17 @@
 // Measures what a user waits for before and during a forward simulation:
 //   - loading DM.osim (read + validate), cold (first read of the file in this process) and warm,
 //   - building its Simbody system and realizing a state,
-//   - the cost of one reporting step of passive gait2354 under gravity with each integrator.
+//   - the cost of one reporting step of passive gait2354 under gravity with each integrator,
+//   - loading a 25k-triangle contact mesh (read + validate + finalize; was the test Loading25kTriangleStlTakesMilliseconds).
 // Prints a table; --json FILE writes the rows.
 #include "framework/PluginLoader.h"
+#include "geometry/MeshLoader.h"
 #include "model/ModelTypes.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/ForwardTool.h"
 #include "tools/ModelLoading.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -86,6 +89,20 @@ int main(int argc, char** argv) {
     std::snprintf(note, sizeof note, "%ld internal steps, %ld rhs evals for %d reports of 1 ms", integrator->stepsTaken(),
                   integrator->rhsEvaluations(), steps);
     rows.push_back({std::string("gait2354 passive, 1 ms reporting step, ") + kind, ms / steps, note});
+  }
+
+  {
+    const std::string stl = data + "/tka-grand-challenge-DM/Geometry/Femoral Component contact.stl";
+    geometry::loadMesh(stl);  // warm the file cache
+    double best = 1e300;
+    std::size_t triangles = 0;
+    for (int pass = 0; pass < 5; ++pass) {
+      const auto t0 = Clock::now();
+      triangles = geometry::loadMesh(stl).triangleCount();
+      best = std::min(best, msSince(t0));
+    }
+    rows.push_back({"DM femoral component STL read+validate+finalize (warm)", best,
+                    std::to_string(triangles) + " triangles, best of 5"});
   }
 
   std::printf("%-58s %12s  %s\n", "measurement", "ms", "note");

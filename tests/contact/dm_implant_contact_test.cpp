@@ -12,7 +12,7 @@ using namespace kneesim;
 namespace {
 
 std::unique_ptr<Model> loadDMWithContact() {
-  const std::string path = test::sharedData("tka-grand-challenge-DM/DM.osim");
+  const std::string path = test::realData("tka-grand-challenge-DM/DM.osim");
   if (path.empty()) return nullptr;
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   ModelLoadOptions options;

@@ -13,11 +13,11 @@ using namespace kneesim;
 
 TEST_CASE("JointMechanicsToolWritesPerFrameContactOutputsAndAVtpSeries") {
   const std::string setup = std::string(KNEESIM_SOURCE_DIR) + "/examples/dm_fluoroscopy_contact/joint_mechanics_setup.xml";
-  if (test::sharedData("tka-grand-challenge-DM/DM.osim").empty()) return;
+  if (test::realData("tka-grand-challenge-DM/DM.osim").empty()) return;
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   // The example's setup, every 20th frame, into a temporary folder.
   std::string text = test::readFileText(setup);
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), KNEESIM_SHARED_DATA);
+  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), test::realDataRoot());
   text = std::regex_replace(text, std::regex("<write_vtp>true</write_vtp>"), "<write_vtp>true</write_vtp><frame_step>20</frame_step>");
   const std::string dir = test::tempDirectory("jm");
   test::writeFile(dir + "/setup.xml", text);

@@ -35,6 +35,7 @@
 #include "geometry/ContactSurface.h"
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
+#include "RealData.h"
 
 #include <Simbody.h>
 #include <catch2/catch.hpp>
@@ -266,11 +267,8 @@ TEST_CASE("SimbodyRefusesOpenMeshesThatOurEvaluatorHandles") {
   }
 
   SECTION("the DM tibial insert") {
-    const std::string path = std::string(KNEESIM_SHARED_DATA) + "/tka-grand-challenge-DM/Geometry/Tibial Insert contact.stl";
-    if (!std::ifstream(path)) {
-      WARN("skipped: " << path << " not found");
-      return;
-    }
+    const std::string path = kneesim::test::realData("tka-grand-challenge-DM/Geometry/Tibial Insert contact.stl");
+    if (path.empty()) return;
     // Simbody's own STL reader, and our loader's mesh handed over face by face: both refused.
     SimTK::PolygonalMesh simbodyRead;
     simbodyRead.loadStlFile(path);

@@ -117,14 +117,14 @@ TEST_CASE("MissingFileIsReported") {
 }
 
 TEST_CASE("OldOpenSimFormatIsRefusedWithTheFix") {
-  const std::string pendulum = test::sharedData("opensim-core-tests/pendulum.osim");
+  const std::string pendulum = test::realData("opensim-core-tests/pendulum.osim");
   if (pendulum.empty()) return;
   const auto r = XmlComponentReader(test::registry()).readFile(pendulum, "Model");
   CHECK_THAT(errors(r), Contains("Version 20001") && Contains("OpenSim 4"));
 }
 
 TEST_CASE("RenamedJointTypeInGait2354IsReportedAtItsLine") {
-  const std::string original = test::sharedData("gait2354/gait2354_simbody.osim");
+  const std::string original = test::realData("gait2354/gait2354_simbody.osim");
   if (original.empty()) return;
   std::string text = test::readFileText(original);
   const std::string tag = "<CustomJoint name=\"knee_r\">";

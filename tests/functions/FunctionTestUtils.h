@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "RealData.h"
 #include "functions/ScalarFunction.h"
 
 namespace kneesim::functions::test {
@@ -89,8 +90,7 @@ inline Knots simmSplineKnots(const std::string& osim, const std::string& jointNa
   return k;
 }
 
-inline std::string gait2354Path() {
-  return std::string(KNEESIM_SHARED_DATA) + "/gait2354/gait2354_simbody.osim";
-}
+// The real gait2354 model, or "" when KNEESIM_SKIP_REAL_DATA=1 skips it (missing otherwise: the test fails).
+inline std::string gait2354Path() { return kneesim::test::realData("gait2354/gait2354_simbody.osim"); }
 
 }  // namespace kneesim::functions::test

@@ -31,8 +31,11 @@ struct KneeAxis {
   Knots knots;
 };
 
+// Empty when the real data are skipped (KNEESIM_SKIP_REAL_DATA=1); the test then returns.
 std::vector<KneeAxis> kneeAxes() {
-  const std::string osim = readFile(gait2354Path());
+  const std::string path = gait2354Path();
+  if (path.empty()) return {};
+  const std::string osim = readFile(path);
   return {{"translation1", simmSplineKnots(osim, "knee_r", "translation1")},
           {"translation2", simmSplineKnots(osim, "knee_r", "translation2")}};
 }
@@ -41,6 +44,7 @@ std::vector<KneeAxis> kneeAxes() {
 
 TEST_CASE("gait2354 knee_r translation SimmSpline knots are extracted from the model file") {
   const auto axes = kneeAxes();
+  if (axes.empty()) return;
   CHECK(axes[0].knots.x == kT1x);
   CHECK(axes[0].knots.y == kT1y);
   CHECK(axes[1].knots.x == kT2x);
@@ -48,7 +52,9 @@ TEST_CASE("gait2354 knee_r translation SimmSpline knots are extracted from the m
 }
 
 TEST_CASE("gait2354 knee_r translation SimmSplines interpolate their knots") {
-  for (const auto& axis : kneeAxes()) {
+  const auto axes = kneeAxes();
+  if (axes.empty()) return;
+  for (const auto& axis : axes) {
     const SimmSpline s(axis.knots.x, axis.knots.y);
     for (std::size_t i = 0; i < axis.knots.x.size(); ++i) {
       INFO(axis.name << " knot " << i);
@@ -61,7 +67,9 @@ TEST_CASE("gait2354 knee_r translation SimmSplines are C1 and C2 at interior kno
   // Left limit: one ulp below the knot (cubic of the left interval); right:
   // at the knot (cubic of the right interval). Tolerance 1e-9 on value, first
   // and second derivative.
-  for (const auto& axis : kneeAxes()) {
+  const auto axes = kneeAxes();
+  if (axes.empty()) return;
+  for (const auto& axis : axes) {
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const auto& x = axis.knots.x;
     for (std::size_t i = 1; i + 1 < x.size(); ++i) {
@@ -83,7 +91,9 @@ TEST_CASE("gait2354 knee_r translation SimmSplines are C1 and C2 at interior kno
 TEST_CASE("gait2354 knee_r translation SimmSplines satisfy the FMM end conditions") {
   // s''' on the end intervals = 6 * third divided difference of the end four
   // knots (what makes them OpenSim's SimmSpline). Relative tolerance 1e-9.
-  for (const auto& axis : kneeAxes()) {
+  const auto axes = kneeAxes();
+  if (axes.empty()) return;
+  for (const auto& axis : axes) {
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const auto& x = axis.knots.x;
     const auto& y = axis.knots.y;
@@ -100,7 +110,9 @@ TEST_CASE("gait2354 knee_r translation SimmSplines satisfy the FMM end condition
 TEST_CASE("gait2354 knee_r translation SimmSplines extrapolate linearly outside the knot range") {
   // Outside [-2.0944, 2.0944] rad: tangent line at the end knot, continuous in
   // value and slope there, zero second derivative. Tolerance 1e-12.
-  for (const auto& axis : kneeAxes()) {
+  const auto axes = kneeAxes();
+  if (axes.empty()) return;
+  for (const auto& axis : axes) {
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const double x0 = axis.knots.x.front(), xn = axis.knots.x.back();
     const double y0 = axis.knots.y.front(), yn = axis.knots.y.back();
@@ -122,13 +134,17 @@ TEST_CASE("gait2354 knee_r translation SimmSplines extrapolate linearly outside 
 
 TEST_CASE("gait2354 knee_angle_r range lies inside the knee SimmSpline knot range") {
   // So in normal motion the splines are never extrapolated.
-  const std::string osim = readFile(gait2354Path());
+  const std::string path = gait2354Path();
+  if (path.empty()) return;
+  const std::string osim = readFile(path);
   std::size_t pos = osim.find("<Coordinate name=\"knee_angle_r\">");
   REQUIRE(pos != std::string::npos);
   const std::vector<double> range = parseNumbers(between(osim, "<range>", "</range>", pos,
                                                          osim.find("</Coordinate>", pos)));
   REQUIRE(range.size() == 2);
-  for (const auto& axis : kneeAxes()) {
+  const auto axes = kneeAxes();
+  if (axes.empty()) return;
+  for (const auto& axis : axes) {
     CHECK(range[0] >= axis.knots.x.front());
     CHECK(range[1] <= axis.knots.x.back());
   }
@@ -159,6 +175,7 @@ TEST_CASE("gait2354 knee_r translation SimmSplines reproduce OpenSim's SimmSplin
       {2.5, -0.39662927299087386, -0.001551462009057843, 0.0},
   };
   const auto axes = kneeAxes();
+  if (axes.empty()) return;
   auto check = [](const SimmSpline& s, const Ref& r) {
     INFO("q = " << r.q);
     CHECK(std::abs(s.valueAt(r.q) - r.v) <= 1e-14);

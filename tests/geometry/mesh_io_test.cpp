@@ -4,11 +4,11 @@
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/MeshReader.h"
+#include "RealData.h"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -350,7 +350,6 @@ void requireSameGeometry(const TriangleMesh& a, const TriangleMesh& b, double to
   }
 }
 
-std::string data(const std::string& relative) { return std::string(KNEESIM_SHARED_DATA) + "/" + relative; }
 
 }  // namespace
 
@@ -633,8 +632,10 @@ TEST_CASE("DmImplantContactMeshesLoadWithExpectedCountsConsistentOrientationAndO
   };
   for (const auto& [file, triangles] : meshes) {
     INFO(file);
+    const std::string path = kneesim::test::realData(file);
+    if (path.empty()) return;
     MeshReport report;
-    const TriangleMesh m = loadMesh(data(file), {}, &report);
+    const TriangleMesh m = loadMesh(path, {}, &report);
     CHECK(m.triangleCount() == triangles);
     CHECK(report.ok());
     CHECK(report.inconsistentEdges == 0);
@@ -657,8 +658,10 @@ TEST_CASE("Lenhart2015CartilageMeshesLoadWithExpectedCountsConsistentOrientation
   };
   for (const auto& [file, triangles, parts] : meshes) {
     INFO(file);
+    const std::string path = kneesim::test::realData(file);
+    if (path.empty()) return;
     MeshReport report;
-    const TriangleMesh m = loadMesh(data(file), {}, &report);
+    const TriangleMesh m = loadMesh(path, {}, &report);
     CHECK(m.triangleCount() == triangles);
     CHECK(report.ok());
     CHECK(report.inconsistentEdges == 0);
@@ -679,33 +682,23 @@ TEST_CASE("Gait2354VtpBoneMeshesReadAndTheKneeBonesPassValidation") {
       {"fibula.vtp", 240},  {"talus.vtp", 194},   {"sacrum.vtp", 380},
       {"bofoot.vtp", 1860},  // 1070 polygons, many of them quads
   };
+  const std::string folder = kneesim::test::realData("gait2354/Geometry");
+  if (folder.empty()) return;
   for (const auto& [file, triangles] : meshes) {
     INFO(file);
     MeshReport report;
-    const TriangleMesh m = loadMesh(data(std::string("gait2354/Geometry/") + file), {}, &report);
+    const TriangleMesh m = loadMesh(folder + "/" + file, {}, &report);
     CHECK(m.triangleCount() == triangles);
     CHECK(report.info[0].find("VTP (ascii)") != std::string::npos);
     CHECK(report.boundaryEdges == 0);
   }
   std::size_t read = 0;
-  for (const auto& entry : fs::directory_iterator(data("gait2354/Geometry"))) {
+  for (const auto& entry : fs::directory_iterator(folder)) {
     if (entry.path().extension() != ".vtp") continue;
     CHECK_NOTHROW(readMesh(entry.path().string()));
     ++read;
   }
   CHECK(read == 19);
-  CHECK_THROWS_WITH(loadMesh(data("gait2354/Geometry/hat_jaw.vtp")), Catch::Contains("non-manifold"));
+  CHECK_THROWS_WITH(loadMesh(folder + "/hat_jaw.vtp"), Catch::Contains("non-manifold"));
 }
 
-TEST_CASE("Loading25kTriangleStlTakesMilliseconds") {
-  const std::string path = data("tka-grand-challenge-DM/Geometry/Femoral Component contact.stl");
-  loadMesh(path);  // warm the file cache
-  double best = 1e9;
-  for (int i = 0; i < 3; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const TriangleMesh m = loadMesh(path);
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  INFO("read + validate + finalize of 24,960 triangles: " << best * 1e3 << " ms");
-  CHECK(best < 0.25);  // generous: the machine is shared; typically ~20 ms
-}

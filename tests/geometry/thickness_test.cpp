@@ -3,6 +3,7 @@
 #include "geometry/CartilageThickness.h"
 #include "geometry/MeshGenerators.h"
 #include "geometry/MeshLoader.h"
+#include "RealData.h"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -230,7 +231,9 @@ TEST_CASE("Lenhart2015TibialCartilageOverItsSubchondralBoneIsAboutOneAndAHalfMil
   // frame). Measured: median 1.4 mm, 95th percentile 3.4 mm, 81% of the rays hit; the misses are at the
   // cartilage rim, past the bone's edge, and are filled from their neighbours. (The model itself uses a
   // uniform 3 mm.)
-  const std::string dir = std::string(KNEESIM_SHARED_DATA) + "/lenhart2015/Geometry/";
+  const std::string geometry = kneesim::test::realData("lenhart2015/Geometry");
+  if (geometry.empty()) return;
+  const std::string dir = geometry + "/";
   const TriangleMesh cart = loadMesh(dir + "lenhart2015-R-tibia-cartilage.stl");
   const TriangleMesh bone = loadMesh(dir + "lenhart2015-R-tibia-subchondral-bone.stl");
   ThicknessReport r;

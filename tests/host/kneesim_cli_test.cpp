@@ -43,7 +43,7 @@ TEST_CASE("UnknownOptionIsAUsageError") {
 }
 
 TEST_CASE("InspectGait2354PrintsTotalMassAndCoordinateCount") {
-  const std::string path = kneesim::test::sharedData("gait2354/gait2354_simbody.osim");
+  const std::string path = kneesim::test::realData("gait2354/gait2354_simbody.osim");
   if (path.empty()) return;
   const auto r = runKneesim("inspect '" + path + "'");
   CHECK_THAT(r.text, Contains("total mass: 75.16") && Contains("23 coordinates") && Contains("12 bodies"));
@@ -56,7 +56,7 @@ TEST_CASE("InspectGait2354PrintsTotalMassAndCoordinateCount") {
 }
 
 TEST_CASE("InspectDMListsTheTreeWithSkippedTypes") {
-  const std::string path = kneesim::test::sharedData("tka-grand-challenge-DM/DM.osim");
+  const std::string path = kneesim::test::realData("tka-grand-challenge-DM/DM.osim");
   if (path.empty()) return;
   const auto r = runKneesim("inspect '" + path + "' --skip-type Millard2012EquilibriumMuscle --skip-type Blankevoort1991Ligament "
                          "--skip-type Smith2018ArticularContactForce --skip-type Smith2018ContactMesh");
@@ -76,7 +76,7 @@ TEST_CASE("ListTypesShowsAliasesAndTheirPlugin") {
   CHECK_THAT(r.text, Contains("CustomJoint") && Contains("libkneesim_opensim_basics.so") && Contains("NaturalCubicSpline"));
 }
 
-TEST_CASE("RunTheDefaultExample") {
+TEST_CASE("RunningThePendulumExampleExitsZeroAndReports601Rows") {
   const std::string dir = kneesim::test::tempDirectory("cli-run");
   const auto r = runKneesim("run " + std::string(KNEESIM_SOURCE_DIR) + "/examples/pendulum_test/forward_setup.xml --results-dir " + dir);
   CHECK(r.exitCode == 0);

@@ -1,5 +1,7 @@
 #pragma once
-// Helpers shared by the io tests: scratch files and the shared real-data folder.
+// Helpers shared by the io tests: scratch files, and the shared real-data folder (RealData.h).
+#include "RealData.h"
+
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -48,17 +50,6 @@ inline std::string readText(const std::string& path) {
   std::ostringstream content;
   content << in.rdbuf();
   return content.str();
-}
-
-// Absolute path of a file under the shared real-data folder, or "" after a WARN when the data is
-// not on this machine (callers then return: Catch2 v2 has no SKIP).
-inline std::string sharedDataFile(const std::string& relativePath) {
-  const std::filesystem::path file = std::filesystem::path(KNEESIM_SHARED_DATA) / relativePath;
-  if (!std::filesystem::exists(file)) {
-    WARN("real data not found, test skipped: " << file.string());
-    return "";
-  }
-  return file.string();
 }
 
 }  // namespace kneesim::io::test

@@ -9,7 +9,7 @@
 
 using kneesim::io::readStorage;
 using kneesim::io::StorageTable;
-using kneesim::io::test::sharedDataFile;
+using kneesim::test::realData;
 
 namespace {
 
@@ -20,7 +20,7 @@ double valueAt(const StorageTable& table, const std::string& label, std::size_t 
 }  // namespace
 
 TEST_CASE("RealIkMotionFileHasExpectedShape") {
-  const std::string path = sharedDataFile("gait2354/pipeline/subject01_walk1_ik.mot");
+  const std::string path = realData("gait2354/pipeline/subject01_walk1_ik.mot");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.name == "Coordinates");
@@ -39,7 +39,7 @@ TEST_CASE("RealIkMotionFileHasExpectedShape") {
 
 TEST_CASE("RealGrfMotionWithTrailingTabsHasExpectedShape") {
   // Every header line of this file ends in 18 tabs.
-  const std::string path = sharedDataFile("gait2354/pipeline/subject01_walk1_grf.mot");
+  const std::string path = realData("gait2354/pipeline/subject01_walk1_grf.mot");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.name == "subject01_walk1_grf.mot");
@@ -53,7 +53,7 @@ TEST_CASE("RealGrfMotionWithTrailingTabsHasExpectedShape") {
 }
 
 TEST_CASE("RealRraKinematicsHasExpectedShape") {
-  const std::string path = sharedDataFile("gait2354/pipeline/subject01_walk1_RRA_Kinematics_q.sto");
+  const std::string path = realData("gait2354/pipeline/subject01_walk1_RRA_Kinematics_q.sto");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.rowCount() == 500);
@@ -66,7 +66,7 @@ TEST_CASE("RealRraKinematicsHasExpectedShape") {
 }
 
 TEST_CASE("RealLenhartIkHasExpectedShape") {
-  const std::string path = sharedDataFile("lenhart2015/motion_data/overground_17_ik.mot");
+  const std::string path = realData("lenhart2015/motion_data/overground_17_ik.mot");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.rowCount() == 473);
@@ -79,7 +79,7 @@ TEST_CASE("RealLenhartIkHasExpectedShape") {
 
 TEST_CASE("RealLenhartGrfVersion3WithSpaceKeysIsRead") {
   // version=3, but "nRows 5150" and "nColumns  28" written without '='; labels indented.
-  const std::string path = sharedDataFile("lenhart2015/motion_data/overground_17_grf.mot");
+  const std::string path = realData("lenhart2015/motion_data/overground_17_grf.mot");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.name == "overground_17_grf.mot");
@@ -94,7 +94,7 @@ TEST_CASE("RealLenhartGrfVersion3WithSpaceKeysIsRead") {
 }
 
 TEST_CASE("RealPrescribedCoordinatesVersion3IsRead") {
-  const std::string path = sharedDataFile("lenhart2015/examples/passive_flexion/inputs/prescribed_coordinates.sto");
+  const std::string path = realData("lenhart2015/examples/passive_flexion/inputs/prescribed_coordinates.sto");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.labels == std::vector<std::string>{"time", "knee_flex_r", "pelvis_tilt"});
@@ -109,7 +109,7 @@ TEST_CASE("RealPrescribedCoordinatesVersion3IsRead") {
 
 TEST_CASE("RealOldSimmControlsFileIsRead") {
   // "name ...", "datacolumns 2", "datarows 1002", "range 0.000000 1.030000"; rows end in a tab.
-  const std::string path = sharedDataFile("opensim-core-tests/block_hanging_from_muscle_controls.sto");
+  const std::string path = realData("opensim-core-tests/block_hanging_from_muscle_controls.sto");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.name == "block_hanging_from_muscle_controls.sto");
@@ -121,7 +121,7 @@ TEST_CASE("RealOldSimmControlsFileIsRead") {
 }
 
 TEST_CASE("RealGrandChallengeGrfVersion3IsRead") {
-  const std::string path = sharedDataFile("tka-grand-challenge-DM/experimental_data/motion_analysis/DM_ngait_og1_grf.sto");
+  const std::string path = realData("tka-grand-challenge-DM/experimental_data/motion_analysis/DM_ngait_og1_grf.sto");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.rowCount() == 3809);
@@ -133,7 +133,7 @@ TEST_CASE("RealGrandChallengeGrfVersion3IsRead") {
 }
 
 TEST_CASE("RealFluoroscopyFileWithSpacesInNameIsRead") {
-  const std::string path = sharedDataFile("tka-grand-challenge-DM/experimental_data/fluoroscopy/Fluoroscopic Gait Data.sto");
+  const std::string path = realData("tka-grand-challenge-DM/experimental_data/fluoroscopy/Fluoroscopic Gait Data.sto");
   if (path.empty()) return;
   const StorageTable table = readStorage(path);
   CHECK(table.rowCount() == 101);

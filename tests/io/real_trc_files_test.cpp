@@ -9,10 +9,10 @@
 using kneesim::io::readTrc;
 using kneesim::io::TrcTable;
 using kneesim::io::Vec3;
-using kneesim::io::test::sharedDataFile;
+using kneesim::test::realData;
 
 TEST_CASE("RealGaitTrcHasExpectedMarkers") {
-  const std::string path = sharedDataFile("gait2354/pipeline/subject01_walk1.trc");
+  const std::string path = realData("gait2354/pipeline/subject01_walk1.trc");
   if (path.empty()) return;
   const TrcTable table = readTrc(path);
   CHECK(table.units == "mm");
@@ -31,7 +31,7 @@ TEST_CASE("RealGaitTrcHasExpectedMarkers") {
 
 TEST_CASE("RealLenhartTrcHasExpectedMarkers") {
   // "PathFileType  4" with spaces; header values padded with spaces ("  200.0 ").
-  const std::string path = sharedDataFile("lenhart2015/motion_data/overground_17.trc");
+  const std::string path = realData("lenhart2015/motion_data/overground_17.trc");
   if (path.empty()) return;
   const TrcTable table = readTrc(path);
   CHECK(table.units == "mm");
@@ -45,7 +45,7 @@ TEST_CASE("RealLenhartTrcHasExpectedMarkers") {
 }
 
 TEST_CASE("RealGrandChallengeTrcHasExpectedMarkers") {
-  const std::string path = sharedDataFile("tka-grand-challenge-DM/experimental_data/motion_analysis/DM_ngait_og1_new.trc");
+  const std::string path = realData("tka-grand-challenge-DM/experimental_data/motion_analysis/DM_ngait_og1_new.trc");
   if (path.empty()) return;
   const TrcTable table = readTrc(path);
   CHECK(table.units == "mm");

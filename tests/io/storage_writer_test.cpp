@@ -17,7 +17,7 @@ using kneesim::io::writeCsv;
 using kneesim::io::writeStorage;
 using kneesim::io::test::readText;
 using kneesim::io::test::ScratchFolder;
-using kneesim::io::test::sharedDataFile;
+using kneesim::test::realData;
 
 namespace {
 
@@ -148,7 +148,7 @@ TEST_CASE("Version3RoundTripPreservesHeaderAndValues") {
 TEST_CASE("WriterReproducesOpenSimIkFilesByteForByte") {
   // OpenSim 4 wrote these with its default precision (8); rewriting must give the same bytes.
   for (const char* relative : {"gait2354/pipeline/subject01_walk1_ik.mot", "lenhart2015/motion_data/overground_17_ik.mot"}) {
-    const std::string original = sharedDataFile(relative);
+    const std::string original = realData(relative);
     if (original.empty()) return;
     ScratchFolder folder("byteforbyte");
     const std::string copy = folder.path("copy.mot");

@@ -35,7 +35,7 @@ Knee* knee(const std::string& relative) {
   static std::map<std::string, std::unique_ptr<Knee>> cache;
   auto it = cache.find(relative);
   if (it != cache.end()) return it->second.get();
-  const std::string path = test::sharedData(relative);
+  const std::string path = test::realData(relative);
   if (path.empty()) return nullptr;
   auto k = std::make_unique<Knee>();
   ModelLoadOptions options;
@@ -112,7 +112,7 @@ TEST_CASE("GrandChallengeDMs149LigamentsLoadAsLigamentBundlesWithTheirWrapsAndHa
 // patellar tendon (PT) and patellofemoral (mPFL, lPFL) bundles are not meaningful once the knee flexes.
 TEST_CASE("GrandChallengeDMLigamentLengthsAndForcesAtFluoroscopicGaitPoses") {
   Knee* k = knee("tka-grand-challenge-DM/DM.osim");
-  const std::string file = test::sharedData("tka-grand-challenge-DM/experimental_data/fluoroscopy/Fluoroscopic Gait Data.sto");
+  const std::string file = test::realData("tka-grand-challenge-DM/experimental_data/fluoroscopy/Fluoroscopic Gait Data.sto");
   if (!k || file.empty()) return;
   const io::StorageTable table = io::readStorage(file);
   REQUIRE_FALSE(table.inDegrees);

@@ -12,7 +12,7 @@ using namespace kneesim;
 namespace {
 
 std::unique_ptr<Model> loadGait2354() {
-  const std::string path = test::sharedData("gait2354/gait2354_simbody.osim");
+  const std::string path = test::realData("gait2354/gait2354_simbody.osim");
   if (path.empty()) return nullptr;
   ModelLoadOptions options;
   options.skipTypes = {"Thelen2003Muscle"};

@@ -23,7 +23,7 @@ const std::set<std::string> kNotYetCovered = {"Millard2012EquilibriumMuscle", "B
 }  // namespace
 
 TEST_CASE("GrandChallengeDMLoadsAndBuildsWithTheSkippedTypesListed") {
-  const std::string path = test::sharedData("tka-grand-challenge-DM/DM.osim");
+  const std::string path = test::realData("tka-grand-challenge-DM/DM.osim");
   if (path.empty()) return;
   ModelLoadOptions options;
   options.skipTypes = kNotYetCovered;
@@ -48,7 +48,7 @@ TEST_CASE("GrandChallengeDMLoadsAndBuildsWithTheSkippedTypesListed") {
 }
 
 TEST_CASE("Lenhart2015LoadsAndBuildsWithTheSkippedTypesListed") {
-  const std::string path = test::sharedData("lenhart2015/lenhart2015.osim");
+  const std::string path = test::realData("lenhart2015/lenhart2015.osim");
   if (path.empty()) return;
   ModelLoadOptions options;
   options.skipTypes = kNotYetCovered;
@@ -62,7 +62,7 @@ TEST_CASE("Lenhart2015LoadsAndBuildsWithTheSkippedTypesListed") {
 }
 
 TEST_CASE("WithoutSkippingTheUncoveredTypesAreErrorsAtTheirLines") {
-  const std::string path = test::sharedData("lenhart2015/lenhart2015.osim");
+  const std::string path = test::realData("lenhart2015/lenhart2015.osim");
   if (path.empty()) return;
   try {
     loadModel(path, test::registry());

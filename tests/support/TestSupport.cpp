@@ -43,15 +43,6 @@ std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& f
   return std::unique_ptr<Model>(static_cast<Model*>(r.root.release()));
 }
 
-std::string sharedData(const std::string& relative) {
-  const fs::path p = fs::path(KNEESIM_SHARED_DATA) / relative;
-  if (!fs::exists(p)) {
-    WARN("shared data not found, test skipped: " << p.string());
-    return "";
-  }
-  return p.string();
-}
-
 std::string tempDirectory(const std::string& tag) {
   static std::mt19937_64 rng(std::random_device{}());
   const fs::path dir = fs::temp_directory_path() / ("kneesim-" + tag + "-" + std::to_string(rng() % 1000000000));

@@ -1,8 +1,9 @@
 #pragma once
-// Shared helpers for tests: a registry with the shipped plugins, inline models, real data.
+// Shared helpers for tests: a registry with the shipped plugins, inline models, real data (RealData.h).
 #include "framework/PluginLoader.h"
 #include "framework/Registry.h"
 #include "model/Model.h"
+#include "RealData.h"  // realData(): a file of ../shared/data, or the test fails (or is skipped)
 
 #include <memory>
 #include <string>
@@ -15,9 +16,6 @@ PluginLoader& pluginLoader();
 
 // Reads a model from XML text; REQUIREs that it has no errors. `file` names it in messages.
 std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& file = "inline.osim");
-
-// Absolute path of a file under ../shared/data, or "" (with a WARN) if the data are absent.
-std::string sharedData(const std::string& relative);
 
 // A fresh empty directory under the system temp folder.
 std::string tempDirectory(const std::string& tag);

@@ -106,7 +106,7 @@ TEST_CASE("ExternalLoadsFromAMotFileApplyTheMeasuredForce") {
 }
 
 TEST_CASE("ExternalLoadsWithMissingColumnsNameTheFileAndColumns") {
-  const std::string gaitDir = test::sharedData("gait2354/pipeline");
+  const std::string gaitDir = test::realData("gait2354/pipeline");
   if (gaitDir.empty()) return;
   const std::string dir = test::tempDirectory("badloads");
   test::writeFile(dir + "/push.mot", "push\nversion=1\nnRows=1\nnColumns=2\nendheader\ntime\tother\n0\t1\n");
@@ -140,10 +140,10 @@ TEST_CASE("SetupErrorsAreReportedTogetherWithLines") {
   }
 }
 
-TEST_CASE("Gait2354ForwardSetupWithGroundReactionsRuns") {
+TEST_CASE("Gait2354GroundReactionsFromItsSetupFileCarryAboutBodyWeightAtMidStance") {
   // The real subject01 ground reactions on the passive gait2354 model (muscles skipped):
   // it shows real setup and load files are taken as they are. Not a validation of motion.
-  const std::string pipeline = test::sharedData("gait2354/pipeline");
+  const std::string pipeline = test::realData("gait2354/pipeline");
   if (pipeline.empty()) return;
   const std::string dir = test::tempDirectory("gait-forward");
   test::writeFile(dir + "/setup.xml", "<OpenSimDocument Version=\"40000\"><ForwardTool name=\"gait\"><model_file>" + pipeline +

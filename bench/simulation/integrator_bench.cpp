@@ -1,12 +1,10 @@
-// Hidden ([.]) measurements, not checks: run with
-//   simulation_tests "[.timing]"
-// Prints the cost per reporting step of each integrator on the pendulum, and the
-// failure messages each integrator produces, for the documentation.
+// integrator_bench: the cost per reporting step of each integrator on the pendulum models of the simulation
+// tests, what a report costs beyond the integration, and the failure messages each integrator produces, for the
+// documentation. Measurements, not checks (was the hidden test IntegratorCostPerReportingStep). Figures:
+// bench/README.md.
 #include "PendulumModels.h"
 #include "simulation/CvodeStepIntegrator.h"
 #include "simulation/StepIntegrator.h"
-
-#include <catch2/catch.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -41,7 +39,7 @@ void timeOne(const Model& model, const SimTK::State& s0, IntegratorKind kind, do
 
 }  // namespace
 
-TEST_CASE("IntegratorCostPerReportingStep", "[.timing]") {
+int main() {
   const auto kinds = {IntegratorKind::RungeKuttaMerson, IntegratorKind::CPodes, IntegratorKind::CVODE};
   Pendulum p;
   std::printf("pendulum, 1 rad, 10 s reported every 10 ms (best of 5):\n");
@@ -103,4 +101,5 @@ TEST_CASE("IntegratorCostPerReportingStep", "[.timing]") {
       std::printf("  maxSteps: %s\n", e.what());
     }
   }
+  return 0;
 }
