@@ -5,7 +5,8 @@ set_target_properties(kneesim_test_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${
 kneesim_warnings(kneesim_test_plugin)
 
 kneesim_add_test(NAME framework_tests
-  SOURCES reader_diagnostics_test.cpp registry_test.cpp plugin_loading_test.cpp
+  SOURCES reader_diagnostics_test.cpp registry_test.cpp plugin_loading_test.cpp xml_component_writer_test.cpp
   LIBS kneesim_test_support)
-add_dependencies(framework_tests kneesim_test_plugin)
+# The writer's round trips read the real models with the ligament and contact plugins.
+add_dependencies(framework_tests kneesim_test_plugin kneesim_ligaments kneesim_contact)
 target_compile_definitions(framework_tests PRIVATE KNEESIM_TEST_PLUGIN="$<TARGET_FILE:kneesim_test_plugin>")

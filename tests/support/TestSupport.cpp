@@ -43,6 +43,20 @@ std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& f
   return std::unique_ptr<Model>(static_cast<Model*>(r.root.release()));
 }
 
+std::vector<std::string> treeListing(const Component& root) {
+  std::vector<std::string> lines;
+  root.forEach([&lines](const Component& c) {
+    const std::string at = c.path();
+    lines.push_back(at + " <" + c.sourceTag() + " name=\"" + c.name() + "\">");
+    for (const SocketBase* s : c.sockets())
+      if (!s->path().empty()) lines.push_back(at + "." + s->xmlTag() + " -> " + s->path());
+    for (const PropertyBase* p : c.properties())
+      if (p->kind() == PropertyKind::Value && p->isSet())
+        lines.push_back(at + "." + p->name() + " = " + static_cast<const ValuePropertyBase*>(p)->text());
+  });
+  return lines;
+}
+
 std::string tempDirectory(const std::string& tag) {
   static std::mt19937_64 rng(std::random_device{}());
   const fs::path dir = fs::temp_directory_path() / ("kneesim-" + tag + "-" + std::to_string(rng() % 1000000000));

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace kneesim::test {
 
@@ -16,6 +17,11 @@ PluginLoader& pluginLoader();
 
 // Reads a model from XML text; REQUIREs that it has no errors. `file` names it in messages.
 std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& file = "inline.osim");
+
+// One line per component, value property and socket of the tree, depth first: "path <Tag>", "path.prop = text"
+// (value properties that were read or set), "path.socket_x -> path". Two trees are the same model file content
+// when their listings are equal.
+std::vector<std::string> treeListing(const Component& root);
 
 // A fresh empty directory under the system temp folder.
 std::string tempDirectory(const std::string& tag);
