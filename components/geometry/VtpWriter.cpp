@@ -15,7 +15,7 @@ struct File {
 };
 }  // namespace
 
-void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_G_B,
+void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_GB,
               const std::vector<CellArray>& cells) {
   File out(path);
   std::FILE* f = out.f;
@@ -23,7 +23,7 @@ void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Is
   std::fprintf(f, "<Piece NumberOfPoints=\"%zu\" NumberOfPolys=\"%zu\">\n", mesh.vertices_B.size(), mesh.triangles.size());
   std::fprintf(f, "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const Vec3& v : mesh.vertices_B) {
-    const Vec3 p = X_G_B * v;
+    const Vec3 p = X_GB * v;
     std::fprintf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
   }
   std::fprintf(f, "</DataArray></Points>\n<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");

@@ -16,9 +16,9 @@ struct CellArray {
   const std::vector<double>* values;  // one per triangle
 };
 
-// The mesh posed by X_G_B (points written in G) with the given cell arrays.
+// The mesh posed by X_GB (points written in G) with the given cell arrays.
 // Throws std::runtime_error naming the path if it cannot be written.
-void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_G_B,
+void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_GB,
               const std::vector<CellArray>& cells = {});
 
 // A .pvd collection: one entry per written .vtp, with its time. Rewritten on every add() so the

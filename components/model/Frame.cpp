@@ -37,11 +37,11 @@ void Body::validate(DiagnosticList& out) const {
 
 const PhysicalFrame& PhysicalOffsetFrame::baseFrame() const { return parentFrame.get().baseFrame(); }
 
-SimTK::Transform PhysicalOffsetFrame::X_parent() const {
+SimTK::Transform PhysicalOffsetFrame::X_PF() const {
   return SimTK::Transform(bodyFixedXYZ(orientation()), toVec3(translation()));
 }
 
-SimTK::Transform PhysicalOffsetFrame::X_base() const { return parentFrame.get().X_base() * X_parent(); }
+SimTK::Transform PhysicalOffsetFrame::X_BF() const { return parentFrame.get().X_BF() * X_PF(); }
 
 void PhysicalOffsetFrame::validate(DiagnosticList& out) const {
   // An offset frame must not (through its parents) be offset from itself.

@@ -1,6 +1,6 @@
 #pragma once
 // Frames. A PhysicalFrame is rigidly fixed to a base frame, which is a Body or Ground;
-// X_base() is its pose there. Notation: X_AB is frame B's pose in frame A.
+// X_BF() is its pose there. Notation: X_AB is frame B's pose in frame A.
 #include "model/ComponentSet.h"
 #include "model/Geometry.h"
 #include "model/WrapObject.h"
@@ -22,16 +22,16 @@ class PhysicalFrame : public Frame {
  public:
   static constexpr const char* ClassTypeName = "PhysicalFrame";
   ObjectProperty<WrapObjectSet> wrapObjects{this, "wrap_object_set", "Wrapping surfaces fixed on this frame"};
-  // The Body or Ground this frame is fixed to, and this frame's pose in it.
+  // The Body or Ground B this frame F is fixed to, and F's pose in B.
   virtual const PhysicalFrame& baseFrame() const = 0;
-  virtual SimTK::Transform X_base() const = 0;
+  virtual SimTK::Transform X_BF() const = 0;
 };
 
 class Ground : public PhysicalFrame {
   KNEESIM_COMPONENT(Ground)
  public:
   const PhysicalFrame& baseFrame() const override { return *this; }
-  SimTK::Transform X_base() const override { return SimTK::Transform(); }
+  SimTK::Transform X_BF() const override { return SimTK::Transform(); }
 };
 
 class Body : public PhysicalFrame {
@@ -42,7 +42,7 @@ class Body : public PhysicalFrame {
   Property<std::vector<double>> inertia{this, "inertia", {0, 0, 0, 0, 0, 0}, "kg m^2",
                                         "Inertia about the centre of mass in body axes: Ixx Iyy Izz Ixy Ixz Iyz"};
   const PhysicalFrame& baseFrame() const override { return *this; }
-  SimTK::Transform X_base() const override { return SimTK::Transform(); }
+  SimTK::Transform X_BF() const override { return SimTK::Transform(); }
   SimTK::MassProperties massProperties() const;
   void validate(DiagnosticList& out) const override;
 };
@@ -55,8 +55,8 @@ class PhysicalOffsetFrame : public PhysicalFrame {
   Property<Vec3d> translation{this, "translation", {0, 0, 0}, "m", "Origin in the parent frame"};
   Property<Vec3d> orientation{this, "orientation", {0, 0, 0}, "rad", "Body-fixed X-Y-Z rotation from the parent frame"};
   const PhysicalFrame& baseFrame() const override;
-  SimTK::Transform X_base() const override;
-  SimTK::Transform X_parent() const;
+  SimTK::Transform X_BF() const override;
+  SimTK::Transform X_PF() const;  // this frame F in its parent frame P (translation, orientation)
   void validate(DiagnosticList& out) const override;
 };
 

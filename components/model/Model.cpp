@@ -166,8 +166,8 @@ void Model::build(const ModelBuildOptions& options) {
       }
       SimTK::MobilizedBody& inboard = matter.updMobilizedBody(ctx.bodyIndex.at(&inboardFrame.baseFrame()));
       joint.assignMotionTypes();
-      MobilizerRequest request{inboard, inboardFrame.X_base(), SimTK::Body::Rigid(outboardBody->massProperties()),
-                               outboardFrame.X_base(),
+      MobilizerRequest request{inboard, inboardFrame.X_BF(), SimTK::Body::Rigid(outboardBody->massProperties()),
+                               outboardFrame.X_BF(),
                                reverse ? SimTK::MobilizedBody::Reverse : SimTK::MobilizedBody::Forward};
       try {
         SimTK::MobilizedBody mobod = joint.createMobilizedBody(request);

@@ -1,13 +1,26 @@
 #include "KneeGenerator.h"
 
+#include "CartilageMeshLoader.h"
+#include "CustomJoint.h"
+#include "ElasticFoundationContact.h"
+#include "FunctionComponents.h"
+#include "GeometryPath.h"
+#include "LigamentBundle.h"
+#include "SimpleJoints.h"
+#include "WrapSurfaces.h"
+#include "framework/XmlComponentWriter.h"
+#include "geometry/StlWriter.h"
+#include "geometry/TriangleMesh.h"
+#include "model/Model.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <iomanip>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,18 +49,17 @@ constexpr double kGrooveCurvatureRadius = 0.030;  // frontal-plane curvature of 
 // Patella centre sits this far outside the groove surface along the radius (patella ~22 mm thick).
 constexpr double kPatellaOffset = 0.012;
 
+using Mesh = geometry::TriangleMesh;  // in the frame of the body it is fixed to [m]
+
 // A parametric patch: u in [u0,u1] (nu cells), v in [v0,v1] (nv cells); `outward` gives a vector
 // on the side the normal must face (winding is chosen per triangle from it).
-struct Mesh {
-  std::vector<V3> v;
-  std::vector<std::array<int, 3>> t;
-};
-
 Mesh parametricPatch(double u0, double u1, int nu, double v0, double v1, int nv, const std::function<V3(double, double)>& point,
                      const std::function<V3(double, double)>& outward) {
-  Mesh m;
+  std::vector<V3> p;
   for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i <= nu; ++i) m.v.push_back(point(u0 + (u1 - u0) * i / nu, v0 + (v1 - v0) * j / nv));
+    for (int i = 0; i <= nu; ++i) p.push_back(point(u0 + (u1 - u0) * i / nu, v0 + (v1 - v0) * j / nv));
+  Mesh m;
+  for (const V3& q : p) m.vertices_B.emplace_back(q[0], q[1], q[2]);
   auto id = [nu](int i, int j) { return j * (nu + 1) + i; };
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
@@ -55,41 +67,20 @@ Mesh parametricPatch(double u0, double u1, int nu, double v0, double v1, int nv,
       const V3 out = outward(uc, vc);
       for (const std::array<int, 3>& tri : {std::array<int, 3>{id(i, j), id(i + 1, j), id(i + 1, j + 1)},
                                             std::array<int, 3>{id(i, j), id(i + 1, j + 1), id(i, j + 1)}}) {
-        const V3 n = cross(sub(m.v[tri[1]], m.v[tri[0]]), sub(m.v[tri[2]], m.v[tri[0]]));
-        m.t.push_back(dot(n, out) >= 0 ? tri : std::array<int, 3>{tri[0], tri[2], tri[1]});
+        const V3 n = cross(sub(p[tri[1]], p[tri[0]]), sub(p[tri[2]], p[tri[0]]));
+        m.triangles.push_back(dot(n, out) >= 0 ? geometry::Tri(tri[0], tri[1], tri[2]) : geometry::Tri(tri[0], tri[2], tri[1]));
       }
     }
   return m;
 }
 
 void append(Mesh& a, const Mesh& b) {
-  const int base = static_cast<int>(a.v.size());
-  a.v.insert(a.v.end(), b.v.begin(), b.v.end());
-  for (auto tri : b.t) a.t.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+  const auto base = static_cast<std::int32_t>(a.vertices_B.size());
+  a.vertices_B.insert(a.vertices_B.end(), b.vertices_B.begin(), b.vertices_B.end());
+  for (const geometry::Tri& tri : b.triangles) a.triangles.push_back(tri + geometry::Tri::Constant(base));
 }
 
 int cells(double length, double elementSize) { return std::max(2, static_cast<int>(std::ceil(length / elementSize))); }
-
-void writeBinaryStl(const std::string& path, const Mesh& m) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  char header[80] = "KneeSim generated knee cartilage surface (metres)";
-  out.write(header, 80);
-  const std::uint32_t n = static_cast<std::uint32_t>(m.t.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
-  for (const auto& tri : m.t) {
-    V3 nrm = cross(sub(m.v[tri[1]], m.v[tri[0]]), sub(m.v[tri[2]], m.v[tri[0]]));
-    const double len = std::sqrt(dot(nrm, nrm));
-    float f[12];
-    for (int k = 0; k < 3; ++k) f[k] = static_cast<float>(len > 0 ? nrm[k] / len : 0);
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 3; ++k) f[3 + 3 * c + k] = static_cast<float>(m.v[tri[c]][k]);
-    out.write(reinterpret_cast<const char*>(f), sizeof f);
-    const std::uint16_t attr = 0;
-    out.write(reinterpret_cast<const char*>(&attr), 2);
-  }
-  if (!out) throw std::runtime_error("failed writing " + path);
-}
 
 // Sagittal profile of a femoral condyle: the flexion facet is a circle of radius rFlexion about the flexion
 // axis for contact angles t >= tJunction (t = 0 distal, t = 90 deg posterior); anterior to it (t < tJunction) the
@@ -195,16 +186,16 @@ Mesh patellaFacets(double h) {
       [](double b, double) { return V3{-std::cos(b), -std::sin(b), 0}; });
 }
 
-std::string vec(const double* p) {
-  std::ostringstream s;
-  s << std::setprecision(10) << p[0] << " " << p[1] << " " << p[2];
-  return s.str();
+// The generator has always written its numbers with 12 significant digits (points with 10), and the model is
+// the same model when it reads back bit for bit the same: values go through that text once.
+double rounded(double x, int digits = 12) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", digits, x);
+  return std::strtod(text, nullptr);
 }
-std::string num(double x) {
-  std::ostringstream s;
-  s << std::setprecision(12) << x;
-  return s.str();
-}
+Vec3d point(const double* p) { return {rounded(p[0], 10), rounded(p[1], 10), rounded(p[2], 10)}; }
+
+const SourceLocation kGenerated{};  // generated components have no file line
 
 // Positions of a point of body `body` in the femur frame at the reference pose.
 V3 atReference(const std::string& body, const double* p) {
@@ -215,28 +206,83 @@ V3 atReference(const std::string& body, const double* p) {
   return {p[0], p[1], p[2]};  // femur and tibia frames coincide at the reference pose
 }
 
-std::string transformAxis(const std::string& name, const std::string& coordinate, const char* axis, double slope = 1) {
-  std::ostringstream s;
-  s << "            <TransformAxis name=\"" << name << "\">\n";
-  if (!coordinate.empty()) s << "              <coordinates>" << coordinate << "</coordinates>\n";
-  s << "              <axis>" << axis << "</axis>\n";
-  if (coordinate.empty())
-    s << "              <Constant name=\"function\"><value>0</value></Constant>\n";
-  else
-    s << "              <LinearFunction name=\"function\"><coefficients>" << num(slope) << " 0</coefficients></LinearFunction>\n";
-  s << "            </TransformAxis>\n";
-  return s.str();
+template <class T>
+std::unique_ptr<T> named(const std::string& name, const char* tag = nullptr) {
+  auto c = std::make_unique<T>();
+  c->setName(name);
+  if (tag) c->setSourceTag(tag);
+  return c;
 }
 
-std::string coordinate(const std::string& name, double lo, double hi, double value = 0) {
-  return "            <Coordinate name=\"" + name + "\"><default_value>" + num(value) + "</default_value><range>" + num(lo) + " " + num(hi) +
-         "</range><clamped>false</clamped></Coordinate>\n";
+std::unique_ptr<osim::TransformAxis> transformAxis(const std::string& name, const std::string& coordinate, Vec3d axis, double slope = 1) {
+  auto a = named<osim::TransformAxis>(name);
+  if (!coordinate.empty()) a->coordinateNames.set({coordinate});
+  a->axis.set(axis);
+  if (coordinate.empty()) {
+    auto f = named<osim::Constant>("function");
+    f->value.set(0);
+    a->function.set(std::move(f));
+  } else {
+    auto f = named<osim::LinearFunction>("function");
+    f->coefficients.set({rounded(slope), 0});
+    a->function.set(std::move(f));
+  }
+  return a;
 }
 
-std::string contactMesh(const std::string& name, const std::string& body, const std::string& file, const KneeGeneratorOptions& o, double thickness) {
-  return "        <Smith2018ContactMesh name=\"" + name + "\">\n          <socket_frame>/bodyset/" + body + "</socket_frame>\n          <mesh_file>" +
-         file + "</mesh_file>\n          <elastic_modulus>" + num(o.cartilageModulus) + "</elastic_modulus>\n          <poissons_ratio>" +
-         num(o.cartilagePoisson) + "</poissons_ratio>\n          <thickness>" + num(thickness) + "</thickness>\n        </Smith2018ContactMesh>\n";
+std::unique_ptr<Coordinate> coordinate(const std::string& name, double lo, double hi, double value = 0) {
+  auto c = named<Coordinate>(name);
+  c->defaultValue.set(rounded(value));
+  c->range.set({rounded(lo), rounded(hi)});
+  c->clamped.set(false);
+  return c;
+}
+
+std::unique_ptr<Body> body(const std::string& name, double mass, Vec3d massCenter, std::vector<double> inertia) {
+  auto b = named<Body>(name);
+  b->mass.set(mass);
+  b->massCenter.set(massCenter);
+  b->inertia.set(std::move(inertia));
+  return b;
+}
+
+std::unique_ptr<PhysicalOffsetFrame> offsetFrame(const std::string& name, const std::string& parent, Vec3d translation) {
+  auto f = named<PhysicalOffsetFrame>(name);
+  f->parentFrame.setPath(parent, kGenerated);
+  f->translation.set(translation);
+  f->orientation.set({0, 0, 0});
+  return f;
+}
+
+template <class JointType>
+std::unique_ptr<JointType> joint(const std::string& name, const std::string& parent, const std::string& child) {
+  auto j = named<JointType>(name);
+  j->parentFrame.setPath(parent, kGenerated);
+  j->childFrame.setPath(child, kGenerated);
+  return j;
+}
+
+std::unique_ptr<contact::CartilageMeshLoader> contactMesh(const std::string& name, const std::string& body, const std::string& file,
+                                                           const KneeGeneratorOptions& o, double thickness) {
+  auto m = named<contact::CartilageMeshLoader>(name, "Smith2018ContactMesh");
+  m->frame.setPath("/bodyset/" + body, kGenerated);
+  m->meshFile.set(file);
+  m->elasticModulus.set(rounded(o.cartilageModulus));
+  m->poissonsRatio.set(rounded(o.cartilagePoisson));
+  m->thickness.set(rounded(thickness));
+  return m;
+}
+
+std::unique_ptr<contact::ElasticFoundationContact> contactForce(const std::string& name, const std::string& target,
+                                                                const std::string& casting) {
+  auto f = named<contact::ElasticFoundationContact>(name, "Smith2018ArticularContactForce");
+  f->targetMesh.setPath("/contactgeometryset/" + target, kGenerated);
+  f->castingMesh.setPath("/contactgeometryset/" + casting, kGenerated);
+  f->minProximity.set(0);
+  f->maxProximity.set(0.01);
+  f->formulation.set("linear");
+  f->useLumpedModel.set(true);
+  return f;
 }
 
 }  // namespace
@@ -342,67 +388,82 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
                                                             {"patella_cartilage.stl", patellaFacets(o.elementSize)}};
   for (const auto& [file, mesh] : meshes) {
     const std::string path = (fs::path(directory) / "Geometry" / file).string();
-    writeBinaryStl(path, mesh);
+    geometry::writeBinaryStl(path, mesh, "KneeSim generated knee cartilage surface (metres)");
     out.meshFiles.push_back(path);
-    out.triangleCounts.push_back(static_cast<int>(mesh.t.size()));
+    out.triangleCounts.push_back(static_cast<int>(mesh.triangleCount()));
   }
 
-  std::string femurWraps;
+  Model model;
+  model.setName(o.modelName);
+  model.credits.set("KneeSim generated knee");
+  model.gravity.set({0, 0, 0});
+  model.lengthUnits.set("meters");
+  model.forceUnits.set("N");
+  model.ground.set(named<Ground>("ground"));
+
+  // Bodies; the femoral wrap surfaces on the femur.
+  auto bodies = named<BodySet>("bodyset");
+  auto femur = body("femur", 9.3, {0, 0.17, 0}, {0.13, 0.03, 0.13, 0, 0, 0});
+  auto femurWraps = named<WrapObjectSet>("wrapobjectset");
   for (const auto& w : wrapSpheres()) {
     if (w.body != "femur") throw std::runtime_error("wrap sphere " + w.name + ": only femoral wrap surfaces are written");
-    femurWraps += "          <WrapSphere name=\"" + w.name + "\"><active>true</active><xyz_body_rotation>0 0 0</xyz_body_rotation>" +
-                  "<translation>" + vec(w.centre) + "</translation><quadrant>all</quadrant><radius>" + num(w.radius) +
-                  "</radius></WrapSphere>\n";
+    auto sphere = named<osim::WrapSphere>(w.name);
+    sphere->active.set(true);
+    sphere->xyzBodyRotation.set({0, 0, 0});
+    sphere->translation.set(point(w.centre));
+    sphere->quadrant.set("all");
+    sphere->radius.set(rounded(w.radius));
+    femurWraps->objects.add(std::move(sphere));
   }
-  if (!femurWraps.empty())
-    femurWraps = "          <WrapObjectSet name=\"wrapobjectset\"><objects>\n" + femurWraps + "          </objects></WrapObjectSet>\n";
+  if (femurWraps->objects.size() > 0) femur->wrapObjects.set(std::move(femurWraps));
+  bodies->objects.add(std::move(femur));
+  bodies->objects.add(body("tibia", 3.7, {0, -0.18, 0}, {0.05, 0.005, 0.05, 0, 0, 0}));
+  bodies->objects.add(body("patella_track", 0.001, {0, 0, 0}, {1e-7, 1e-7, 1e-7, 0, 0, 0}));
+  bodies->objects.add(body("patella", 0.1, {0, 0, 0}, {2e-5, 2e-5, 2e-5, 0, 0, 0}));
+  model.bodySet.set(std::move(bodies));
 
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<!-- Generated by kneesim_make_knee (models/generated_knee); element size " << o.elementSize * 1000 << " mm. Do not edit: regenerate.\n"
-    << "     Right knee, OpenSim axes (x anterior, y superior, z lateral). Femur fixed to ground.\n"
-    << "     knee_r: 6-dof tibiofemoral CustomJoint, flexion (about femur z), adduction (x), internal rotation (y),\n"
-    << "     then translations, a Grood-Suntay-style sequence. Patellofemoral: the patella rides a circular\n"
-    << "     path about the trochlear centre (pf_flex, the independent coordinate) with a radial lift (pf_lift)\n"
-    << "     held by contact. Ligaments: thesis Table 3 (ch. 5), slack lengths from Eq. 4 at this reference pose. -->\n"
-    << "<OpenSimDocument Version=\"40000\">\n  <Model name=\"" << o.modelName << "\">\n"
-    << "    <credits>KneeSim generated knee</credits>\n    <gravity>0 0 0</gravity>\n"
-    << "    <length_units>meters</length_units>\n    <force_units>N</force_units>\n    <Ground name=\"ground\"/>\n"
-    << "    <BodySet name=\"bodyset\">\n      <objects>\n"
-    << "        <Body name=\"femur\"><mass>9.3</mass><mass_center>0 0.17 0</mass_center><inertia>0.13 0.03 0.13 0 0 0</inertia>\n"
-    << femurWraps << "        </Body>\n"
-    << "        <Body name=\"tibia\"><mass>3.7</mass><mass_center>0 -0.18 0</mass_center><inertia>0.05 0.005 0.05 0 0 0</inertia></Body>\n"
-    << "        <Body name=\"patella_track\"><mass>0.001</mass><mass_center>0 0 0</mass_center><inertia>1e-7 1e-7 1e-7 0 0 0</inertia></Body>\n"
-    << "        <Body name=\"patella\"><mass>0.1</mass><mass_center>0 0 0</mass_center><inertia>2e-5 2e-5 2e-5 0 0 0</inertia></Body>\n"
-    << "      </objects>\n    </BodySet>\n    <JointSet name=\"jointset\">\n      <objects>\n"
-    << "        <WeldJoint name=\"ground_femur\">\n          <socket_parent_frame>/ground</socket_parent_frame>\n"
-    << "          <socket_child_frame>/bodyset/femur</socket_child_frame>\n        </WeldJoint>\n"
-    << "        <CustomJoint name=\"knee_r\">\n          <socket_parent_frame>/bodyset/femur</socket_parent_frame>\n"
-    << "          <socket_child_frame>/bodyset/tibia</socket_child_frame>\n          <coordinates>\n"
-    << coordinate("knee_flex_r", deg(-20), deg(140)) << coordinate("knee_add_r", deg(-30), deg(30)) << coordinate("knee_rot_r", deg(-45), deg(45))
-    << coordinate("knee_tx_r", -0.03, 0.03) << coordinate("knee_ty_r", -0.03, 0.03) << coordinate("knee_tz_r", -0.03, 0.03)
-    << "          </coordinates>\n          <SpatialTransform>\n"
-    << transformAxis("rotation1", "knee_flex_r", "0 0 1", -1) << transformAxis("rotation2", "knee_add_r", "1 0 0")
-    << transformAxis("rotation3", "knee_rot_r", "0 1 0") << transformAxis("translation1", "knee_tx_r", "1 0 0")
-    << transformAxis("translation2", "knee_ty_r", "0 1 0") << transformAxis("translation3", "knee_tz_r", "0 0 1")
-    << "          </SpatialTransform>\n        </CustomJoint>\n"
-    << "        <CustomJoint name=\"pf_track_r\">\n          <socket_parent_frame>trochlear_centre</socket_parent_frame>\n"
-    << "          <socket_child_frame>/bodyset/patella_track</socket_child_frame>\n          <coordinates>\n"
-    << coordinate("pf_flex_r", deg(-40), deg(175)) << "          </coordinates>\n          <frames>\n"
-    << "            <PhysicalOffsetFrame name=\"trochlear_centre\"><socket_parent>/bodyset/femur</socket_parent><translation>" << num(kTrochleaCx)
-    << " " << num(kTrochleaCy) << " 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>\n          </frames>\n"
-    << "          <SpatialTransform>\n"
-    << transformAxis("rotation1", "pf_flex_r", "0 0 1", -1) << transformAxis("rotation2", "", "1 0 0") << transformAxis("rotation3", "", "0 1 0")
-    << transformAxis("translation1", "", "1 0 0") << transformAxis("translation2", "", "0 1 0") << transformAxis("translation3", "", "0 0 1")
-    << "          </SpatialTransform>\n        </CustomJoint>\n"
-    << "        <SliderJoint name=\"pf_lift_r\">\n          <socket_parent_frame>on_track</socket_parent_frame>\n"
-    << "          <socket_child_frame>/bodyset/patella</socket_child_frame>\n          <coordinates>\n"
-    << coordinate("pf_lift_r", -0.01, 0.02) << "          </coordinates>\n          <frames>\n"
-    << "            <PhysicalOffsetFrame name=\"on_track\"><socket_parent>/bodyset/patella_track</socket_parent><translation>"
-    << num(kTrochleaR + kPatellaOffset) << " 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>\n          </frames>\n"
-    << "        </SliderJoint>\n      </objects>\n    </JointSet>\n";
+  // Joints: femur welded to ground; the 6-dof tibiofemoral joint; the patella on its track, lifted by a slider.
+  auto joints = named<JointSet>("jointset");
+  joints->objects.add(joint<osim::WeldJoint>("ground_femur", "/ground", "/bodyset/femur"));
+  auto knee = joint<osim::CustomJoint>("knee_r", "/bodyset/femur", "/bodyset/tibia");
+  knee->coordinates.add(coordinate("knee_flex_r", deg(-20), deg(140)));
+  knee->coordinates.add(coordinate("knee_add_r", deg(-30), deg(30)));
+  knee->coordinates.add(coordinate("knee_rot_r", deg(-45), deg(45)));
+  knee->coordinates.add(coordinate("knee_tx_r", -0.03, 0.03));
+  knee->coordinates.add(coordinate("knee_ty_r", -0.03, 0.03));
+  knee->coordinates.add(coordinate("knee_tz_r", -0.03, 0.03));
+  auto kneeAxes = std::make_unique<osim::SpatialTransform>();
+  kneeAxes->rotation1.set(transformAxis("rotation1", "knee_flex_r", {0, 0, 1}, -1));
+  kneeAxes->rotation2.set(transformAxis("rotation2", "knee_add_r", {1, 0, 0}));
+  kneeAxes->rotation3.set(transformAxis("rotation3", "knee_rot_r", {0, 1, 0}));
+  kneeAxes->translation1.set(transformAxis("translation1", "knee_tx_r", {1, 0, 0}));
+  kneeAxes->translation2.set(transformAxis("translation2", "knee_ty_r", {0, 1, 0}));
+  kneeAxes->translation3.set(transformAxis("translation3", "knee_tz_r", {0, 0, 1}));
+  knee->spatialTransform.set(std::move(kneeAxes));
+  joints->objects.add(std::move(knee));
 
-  x << "    <ForceSet name=\"forceset\">\n      <objects>\n";
+  auto track = joint<osim::CustomJoint>("pf_track_r", "trochlear_centre", "/bodyset/patella_track");
+  track->coordinates.add(coordinate("pf_flex_r", deg(-40), deg(175)));
+  track->frames.add(offsetFrame("trochlear_centre", "/bodyset/femur", {rounded(kTrochleaCx), rounded(kTrochleaCy), 0}));
+  auto trackAxes = std::make_unique<osim::SpatialTransform>();
+  trackAxes->rotation1.set(transformAxis("rotation1", "pf_flex_r", {0, 0, 1}, -1));
+  trackAxes->rotation2.set(transformAxis("rotation2", "", {1, 0, 0}));
+  trackAxes->rotation3.set(transformAxis("rotation3", "", {0, 1, 0}));
+  trackAxes->translation1.set(transformAxis("translation1", "", {1, 0, 0}));
+  trackAxes->translation2.set(transformAxis("translation2", "", {0, 1, 0}));
+  trackAxes->translation3.set(transformAxis("translation3", "", {0, 0, 1}));
+  track->spatialTransform.set(std::move(trackAxes));
+  joints->objects.add(std::move(track));
+
+  auto lift = joint<osim::SliderJoint>("pf_lift_r", "on_track", "/bodyset/patella");
+  lift->coordinates.add(coordinate("pf_lift_r", -0.01, 0.02));
+  lift->frames.add(offsetFrame("on_track", "/bodyset/patella_track", {rounded(kTrochleaR + kPatellaOffset), 0, 0}));
+  joints->objects.add(std::move(lift));
+  model.jointSet.set(std::move(joints));
+
+  // Ligament bundles (slack length from the reference strain at the reference pose, thesis Eq. 4), then contact.
+  auto forces = named<ForceSet>("forceset");
+  std::ostringstream table3;
   std::vector<BundleSpec> bundles = table3Bundles();
   if (o.acl) bundles.insert(bundles.begin(), aclBundles().begin(), aclBundles().end());
   for (const BundleSpec& b : bundles) {
@@ -414,42 +475,57 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
     const double lRef =
         wrap ? sphereWrappedLength(a, c, atReference(wrap->body, wrap->centre), wrap->radius) : std::sqrt(dot(d, d));
     const double slack = lRef / (1 + b.referenceStrain);  // thesis Eq. 4
-    x << "        <Blankevoort1991Ligament name=\"" << b.name << "\">\n          <appliesForce>true</appliesForce>\n"
-      << "          <GeometryPath name=\"geometrypath\">\n            <PathPointSet>\n              <objects>\n"
-      << "                <PathPoint name=\"" << b.name << "_" << b.body1 << "\"><socket_parent_frame>/bodyset/" << b.body1
-      << "</socket_parent_frame><location>" << vec(b.p1) << "</location></PathPoint>\n"
-      << "                <PathPoint name=\"" << b.name << "_" << b.body2 << "\"><socket_parent_frame>/bodyset/" << b.body2
-      << "</socket_parent_frame><location>" << vec(b.p2) << "</location></PathPoint>\n"
-      << "              </objects>\n              <groups />\n            </PathPointSet>\n            <PathWrapSet><objects>"
-      << (wrap ? "<PathWrap name=\"" + b.name + "_wrap\"><wrap_object>" + wrap->name + "</wrap_object><method>hybrid</method></PathWrap>"
-               : std::string())
-      << "</objects><groups /></PathWrapSet>\n"
-      << "          </GeometryPath>\n"
-      << "          <!-- thesis Table 3: k = " << b.stiffness << " N, reference strain " << b.referenceStrain << ", reference length " << num(lRef)
-      << " m -->\n          <linear_stiffness>" << num(b.stiffness) << "</linear_stiffness>\n"
-      << "          <transition_strain>0.06</transition_strain>\n          <damping_coefficient>0.003</damping_coefficient>\n"
-      << "          <slack_length>" << num(slack) << "</slack_length>\n        </Blankevoort1991Ligament>\n";
-  }
-  x << "        <Smith2018ArticularContactForce name=\"tf_contact\">\n          <socket_target_mesh>/contactgeometryset/femur_condyles</socket_target_mesh>\n"
-    << "          <socket_casting_mesh>/contactgeometryset/tibia_plateau</socket_casting_mesh>\n          <min_proximity>0</min_proximity>\n"
-    << "          <max_proximity>0.01</max_proximity>\n          <elastic_foundation_formulation>linear</elastic_foundation_formulation>\n"
-    << "          <use_lumped_contact_model>true</use_lumped_contact_model>\n        </Smith2018ArticularContactForce>\n"
-    << "        <Smith2018ArticularContactForce name=\"pf_contact\">\n          <socket_target_mesh>/contactgeometryset/femur_trochlea</socket_target_mesh>\n"
-    << "          <socket_casting_mesh>/contactgeometryset/patella_cartilage</socket_casting_mesh>\n          <min_proximity>0</min_proximity>\n"
-    << "          <max_proximity>0.01</max_proximity>\n          <elastic_foundation_formulation>linear</elastic_foundation_formulation>\n"
-    << "          <use_lumped_contact_model>true</use_lumped_contact_model>\n        </Smith2018ArticularContactForce>\n";
-  x << "      </objects>\n    </ForceSet>\n    <ContactGeometrySet name=\"contactgeometryset\">\n      <objects>\n"
-    << contactMesh("femur_condyles", "femur", "femur_condyles_cartilage.stl", o, o.femurThickness)
-    << contactMesh("tibia_plateau", "tibia", "tibia_plateau_cartilage.stl", o, o.tibiaThickness)
-    << contactMesh("femur_trochlea", "femur", "femur_trochlea_cartilage.stl", o, o.femurThickness)
-    << contactMesh("patella_cartilage", "patella", "patella_cartilage.stl", o, o.patellaThickness)
-    << "      </objects>\n    </ContactGeometrySet>\n  </Model>\n</OpenSimDocument>\n";
+    table3 << "\n     " << b.name << ": k = " << b.stiffness << " N, reference strain " << b.referenceStrain << ", reference length "
+           << rounded(lRef) << " m";
 
+    auto path = named<ligaments::GeometryPath>("geometrypath");
+    auto points = std::make_unique<ligaments::PathPointSet>();
+    for (const auto& [bodyName, location] : {std::pair{b.body1, b.p1}, std::pair{b.body2, b.p2}}) {
+      auto p = named<ligaments::PathPoint>(b.name + "_" + bodyName);
+      p->parentFrame.setPath("/bodyset/" + bodyName, kGenerated);
+      p->location.set(point(location));
+      points->objects.add(std::move(p));
+    }
+    path->pathPoints.set(std::move(points));
+    auto wraps = std::make_unique<ligaments::PathWrapSet>();
+    if (wrap) {
+      auto w = named<ligaments::PathWrap>(b.name + "_wrap");
+      w->wrapObject.set(wrap->name);
+      w->method.set("hybrid");
+      wraps->objects.add(std::move(w));
+    }
+    path->pathWraps.set(std::move(wraps));
+
+    auto bundle = named<ligaments::LigamentBundle>(b.name, "Blankevoort1991Ligament");
+    bundle->appliesForce.set(true);
+    bundle->path.set(std::move(path));
+    bundle->linearStiffness.set(rounded(b.stiffness));
+    bundle->transitionStrain.set(0.06);
+    bundle->dampingCoefficient.set(0.003);
+    bundle->slackLength.set(rounded(slack));
+    forces->objects.add(std::move(bundle));
+  }
+  forces->objects.add(contactForce("tf_contact", "femur_condyles", "tibia_plateau"));
+  forces->objects.add(contactForce("pf_contact", "femur_trochlea", "patella_cartilage"));
+  model.forceSet.set(std::move(forces));
+
+  auto surfaces = named<ContactGeometrySet>("contactgeometryset");
+  surfaces->objects.add(contactMesh("femur_condyles", "femur", "femur_condyles_cartilage.stl", o, o.femurThickness));
+  surfaces->objects.add(contactMesh("tibia_plateau", "tibia", "tibia_plateau_cartilage.stl", o, o.tibiaThickness));
+  surfaces->objects.add(contactMesh("femur_trochlea", "femur", "femur_trochlea_cartilage.stl", o, o.femurThickness));
+  surfaces->objects.add(contactMesh("patella_cartilage", "patella", "patella_cartilage.stl", o, o.patellaThickness));
+  model.contactGeometrySet.set(std::move(surfaces));
+
+  std::ostringstream header;
+  header << "Generated by kneesim_make_knee (models/generated_knee); element size " << o.elementSize * 1000 << " mm. Do not edit: regenerate.\n"
+         << "     Right knee, OpenSim axes (x anterior, y superior, z lateral). Femur fixed to ground.\n"
+         << "     knee_r: 6-dof tibiofemoral CustomJoint, flexion (about femur z), adduction (x), internal rotation (y),\n"
+         << "     then translations, a Grood-Suntay-style sequence. Patellofemoral: the patella rides a circular\n"
+         << "     path about the trochlear centre (pf_flex, the independent coordinate) with a radial lift (pf_lift)\n"
+         << "     held by contact. Ligaments: thesis Table 3 (ch. 5), slack lengths from Eq. 4 at this reference pose:"
+         << table3.str();
   out.modelFile = fs::absolute(fs::path(directory) / (o.modelName + ".osim")).string();
-  std::ofstream f(out.modelFile);
-  if (!f) throw std::runtime_error("cannot write " + out.modelFile);
-  f << x.str();
-  if (!f) throw std::runtime_error("failed writing " + out.modelFile);
+  XmlComponentWriter(WriteOptions{40000, header.str()}).writeFile(out.modelFile, model);
   return out;
 }
 

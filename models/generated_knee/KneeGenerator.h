@@ -1,8 +1,10 @@
 #pragma once
 // The generated knee: a 3-body (femur, tibia, patella) OpenSim 4 model with analytic cartilage
 // surfaces, the 17 ligament bundles of thesis Table 3 (and, unless acl is false, the two ACL bundles) and
-// elastic-foundation contact. Written as an .osim file plus binary STL meshes, at a chosen mesh resolution.
-// Standard library only.
+// elastic-foundation contact. Written as an .osim file plus binary STL meshes, at a chosen mesh resolution:
+// the model is built from the components it is made of (Model, bodies, joints, ligament bundles, contact
+// meshes and forces) and written by XmlComponentWriter; the meshes are geometry::TriangleMesh, written by
+// geometry::writeBinaryStl.
 //
 // Frames (right knee, OpenSim axes): x anterior, y superior, z lateral. The femur frame has its
 // origin on the flexion axis midway between the condyle centres; the tibia frame coincides with

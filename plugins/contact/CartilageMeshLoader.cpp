@@ -22,7 +22,7 @@ std::string CartilageMeshLoader::meshPath(const std::string& file) const {
 }
 
 SimTK::Transform CartilageMeshLoader::X_base_mesh() const {
-  return frame.get().X_base() * SimTK::Transform(bodyFixedXYZ(offsetOrientation()), toVec3(offsetTranslation()));
+  return frame.get().X_BF() * SimTK::Transform(bodyFixedXYZ(offsetOrientation()), toVec3(offsetTranslation()));
 }
 
 const geometry::ContactSurface& CartilageMeshLoader::surface() const {

@@ -161,7 +161,7 @@ void GeometryPath::prepare(ModelBuildContext& ctx) const {
       Resolved::Point p;
       const PhysicalFrame& frame = item->parentFrame.get();
       p.body = ctx.mobilizedBody(frame).getMobilizedBodyIndex();
-      p.X_BF = frame.X_base();
+      p.X_BF = frame.X_BF();
       if (auto* c = dynamic_cast<const ConditionalPathPoint*>(item.get())) {
         p.kind = Resolved::Kind::Conditional;
         p.p_F = toVec3(c->location());
@@ -207,7 +207,7 @@ void GeometryPath::prepare(ModelBuildContext& ctx) const {
         throw InputError(pw->location().str() + ": " + pw->describe() + ": cannot wrap over a " + w->typeName());
       }
       rw.body = ctx.mobilizedBody(*frame).getMobilizedBodyIndex();
-      rw.X_BW = frame->X_base() * SimTK::Transform(bodyFixedXYZ(w->xyzBodyRotation()), toVec3(w->translation()));
+      rw.X_BW = frame->X_BF() * SimTK::Transform(bodyFixedXYZ(w->xyzBodyRotation()), toVec3(w->translation()));
       rw.quadrant = parseQuadrant(w->quadrant());
       rw.active = w->active();
       const auto& range = pw->range();
