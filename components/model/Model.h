@@ -40,9 +40,9 @@ class Model : public ModelComponent {
   ObjectProperty<ProbeSet> probeSet{this, "probeset", "Probes"};
   ObjectProperty<ModelComponentSet> componentSet{this, "miscmodelcomponentset", "Other components"};
   Property<Vec3d> gravity{this, "gravity", {0, -9.80665, 0}, "m/s^2", "Gravitational acceleration in ground"};
-  Property<std::string> lengthUnits{this, "length_units", "meters", "", "Must be meters"};
-  Property<std::string> forceUnits{this, "force_units", "N", "", "Must be N"};
-  Property<std::string> credits{this, "credits", "", "", "Authors"};
+  Property<std::string> lengthUnits{this, "length_units", "meters", "", "Length unit of the model's numbers; must be meters"};
+  Property<std::string> forceUnits{this, "force_units", "N", "", "Force unit of the model's numbers; must be N"};
+  Property<std::string> credits{this, "credits", "", "", "Authors of the model"};
   Property<std::string> publications{this, "publications", "", "", "Publications to cite"};
   IgnoredProperty defaults{this, "defaults", "OpenSim default objects; not used"};
 
