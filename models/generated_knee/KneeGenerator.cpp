@@ -214,20 +214,42 @@ std::unique_ptr<T> named(const std::string& name, const char* tag = nullptr) {
   return c;
 }
 
-std::unique_ptr<osim::TransformAxis> transformAxis(const std::string& name, const std::string& coordinate, Vec3d axis, double slope = 1) {
-  auto a = named<osim::TransformAxis>(name);
-  if (!coordinate.empty()) a->coordinateNames.set({coordinate});
-  a->axis.set(axis);
-  if (coordinate.empty()) {
-    auto f = named<osim::Constant>("function");
-    f->value.set(0);
-    a->function.set(std::move(f));
-  } else {
-    auto f = named<osim::LinearFunction>("function");
-    f->coefficients.set({rounded(slope), 0});
-    a->function.set(std::move(f));
+// One transform axis: its coordinate and the slope of the linear function of it, or no coordinate ("") and
+// the constant 0.
+struct AxisMotion {
+  const char* coordinate;
+  double slope;
+};
+
+// The six axes of a CustomJoint in OpenSim's order: rotations about z, x, y (flexion, adduction, rotation), then
+// translations along x, y, z.
+std::unique_ptr<osim::SpatialTransform> spatialTransform(const std::array<AxisMotion, 6>& motions) {
+  using Axis = ObjectProperty<osim::TransformAxis> osim::SpatialTransform::*;
+  static const std::array<std::pair<Axis, Vec3d>, 6> axes = {{{&osim::SpatialTransform::rotation1, {0, 0, 1}},
+                                                               {&osim::SpatialTransform::rotation2, {1, 0, 0}},
+                                                               {&osim::SpatialTransform::rotation3, {0, 1, 0}},
+                                                               {&osim::SpatialTransform::translation1, {1, 0, 0}},
+                                                               {&osim::SpatialTransform::translation2, {0, 1, 0}},
+                                                               {&osim::SpatialTransform::translation3, {0, 0, 1}}}};
+  auto transform = std::make_unique<osim::SpatialTransform>();
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    ObjectProperty<osim::TransformAxis>& slot = (*transform).*axes[k].first;
+    auto a = named<osim::TransformAxis>(slot.name());
+    a->axis.set(axes[k].second);
+    const std::string coordinate = motions[k].coordinate;
+    if (coordinate.empty()) {
+      auto f = named<osim::Constant>("function");
+      f->value.set(0);
+      a->function.set(std::move(f));
+    } else {
+      a->coordinateNames.set({coordinate});
+      auto f = named<osim::LinearFunction>("function");
+      f->coefficients.set({rounded(motions[k].slope), 0});
+      a->function.set(std::move(f));
+    }
+    slot.set(std::move(a));
   }
-  return a;
+  return transform;
 }
 
 std::unique_ptr<Coordinate> coordinate(const std::string& name, double lo, double hi, double value = 0) {
@@ -432,27 +454,14 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
   knee->coordinates.add(coordinate("knee_tx_r", -0.03, 0.03));
   knee->coordinates.add(coordinate("knee_ty_r", -0.03, 0.03));
   knee->coordinates.add(coordinate("knee_tz_r", -0.03, 0.03));
-  auto kneeAxes = std::make_unique<osim::SpatialTransform>();
-  kneeAxes->rotation1.set(transformAxis("rotation1", "knee_flex_r", {0, 0, 1}, -1));
-  kneeAxes->rotation2.set(transformAxis("rotation2", "knee_add_r", {1, 0, 0}));
-  kneeAxes->rotation3.set(transformAxis("rotation3", "knee_rot_r", {0, 1, 0}));
-  kneeAxes->translation1.set(transformAxis("translation1", "knee_tx_r", {1, 0, 0}));
-  kneeAxes->translation2.set(transformAxis("translation2", "knee_ty_r", {0, 1, 0}));
-  kneeAxes->translation3.set(transformAxis("translation3", "knee_tz_r", {0, 0, 1}));
-  knee->spatialTransform.set(std::move(kneeAxes));
+  knee->spatialTransform.set(spatialTransform({{{"knee_flex_r", -1}, {"knee_add_r", 1}, {"knee_rot_r", 1},
+                                                 {"knee_tx_r", 1}, {"knee_ty_r", 1}, {"knee_tz_r", 1}}}));
   joints->objects.add(std::move(knee));
 
   auto track = joint<osim::CustomJoint>("pf_track_r", "trochlear_centre", "/bodyset/patella_track");
   track->coordinates.add(coordinate("pf_flex_r", deg(-40), deg(175)));
   track->frames.add(offsetFrame("trochlear_centre", "/bodyset/femur", {rounded(kTrochleaCx), rounded(kTrochleaCy), 0}));
-  auto trackAxes = std::make_unique<osim::SpatialTransform>();
-  trackAxes->rotation1.set(transformAxis("rotation1", "pf_flex_r", {0, 0, 1}, -1));
-  trackAxes->rotation2.set(transformAxis("rotation2", "", {1, 0, 0}));
-  trackAxes->rotation3.set(transformAxis("rotation3", "", {0, 1, 0}));
-  trackAxes->translation1.set(transformAxis("translation1", "", {1, 0, 0}));
-  trackAxes->translation2.set(transformAxis("translation2", "", {0, 1, 0}));
-  trackAxes->translation3.set(transformAxis("translation3", "", {0, 0, 1}));
-  track->spatialTransform.set(std::move(trackAxes));
+  track->spatialTransform.set(spatialTransform({{{"pf_flex_r", -1}, {"", 0}, {"", 0}, {"", 0}, {"", 0}, {"", 0}}}));
   joints->objects.add(std::move(track));
 
   auto lift = joint<osim::SliderJoint>("pf_lift_r", "on_track", "/bodyset/patella");
