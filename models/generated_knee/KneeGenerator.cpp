@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -485,7 +487,7 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
         wrap ? sphereWrappedLength(a, c, atReference(wrap->body, wrap->centre), wrap->radius) : std::sqrt(dot(d, d));
     const double slack = lRef / (1 + b.referenceStrain);  // thesis Eq. 4
     table3 << "\n     " << b.name << ": k = " << b.stiffness << " N, reference strain " << b.referenceStrain << ", reference length "
-           << rounded(lRef) << " m";
+           << std::setprecision(12) << lRef << std::setprecision(6) << " m";
 
     auto path = named<ligaments::GeometryPath>("geometrypath");
     auto points = std::make_unique<ligaments::PathPointSet>();

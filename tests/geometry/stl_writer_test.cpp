@@ -3,6 +3,8 @@
 #include "geometry/MeshReader.h"
 #include "geometry/StlWriter.h"
 
+#include <Eigen/Geometry>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -26,7 +28,7 @@ std::string scratchFile(const std::string& name) {
 
 TEST_CASE("WrittenBinaryStlReadsBackAsTheSameSurfaceToFloatPrecision") {
   TriangleMesh m = makeSphericalCap(0.02, 1.0, 6, 12);
-  transformMesh(m, Eigen::Matrix3d(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized())), Vec3(0.01, -0.02, 0.3));
+  transformMesh(m, Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix(), Vec3(0.01, -0.02, 0.3));
   const std::string path = scratchFile("cap.stl");
   writeBinaryStl(path, m, "KneeSim test surface (metres)");
   CHECK(fs::file_size(path) == 84 + 50 * m.triangleCount());
