@@ -23,12 +23,15 @@ bool readsBackUnwrapped(const Component& owner, const ComponentHolderBase& holde
   return false;
 }
 
+// tinyxml2's printer keeps the element name's pointer until CloseElement: every name passed is a string that
+// outlives its element (a property's or component's own, or a local held across both calls).
 void writeComponent(tinyxml2::XMLPrinter& out, const Component& c);
 
 void writeProperties(tinyxml2::XMLPrinter& out, const Component& c) {
   for (const SocketBase* s : c.sockets()) {
     if (s->path().empty()) continue;
-    out.OpenElement(s->xmlTag().c_str());
+    const std::string tag = s->xmlTag();
+    out.OpenElement(tag.c_str());
     out.PushText(s->path().c_str());
     out.CloseElement();
   }
@@ -77,7 +80,7 @@ XmlComponentWriter::XmlComponentWriter(WriteOptions options) : options_(std::mov
 
 std::string XmlComponentWriter::writeString(const Component& root) const {
   tinyxml2::XMLPrinter out;
-  out.PushHeader(false, true);
+  out.PushDeclaration("xml version=\"1.0\" encoding=\"UTF-8\"");
   if (!options_.headerComment.empty()) {
     std::string comment = " " + options_.headerComment + " ";
     for (std::size_t at = comment.find("--"); at != std::string::npos; at = comment.find("--", at + 3)) comment.replace(at, 2, "- -");

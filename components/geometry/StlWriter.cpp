@@ -1,5 +1,7 @@
 #include "geometry/StlWriter.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
