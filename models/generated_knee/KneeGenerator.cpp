@@ -390,6 +390,13 @@ double sphereWrappedLength(const V3& P, const V3& S, const V3& C, double R) {
   return std::sqrt(a * a - R * R) + std::sqrt(b * b - R * R) + R * (angle - std::acos(R / a) - std::acos(R / b));
 }
 
+void checkOptions(const KneeGeneratorOptions& o) {
+  if (!(o.elementSize > 1e-5 && o.elementSize < 0.02)) throw std::runtime_error("element size must be in (0.01 mm, 20 mm)");
+  if (!(o.cartilagePoisson > -1 && o.cartilagePoisson < 0.5)) throw std::runtime_error("Poisson's ratio must be in (-1, 0.5)");
+  if (!(o.medialPlateauSagittalRadius >= 0.025))
+    throw std::runtime_error("medial plateau sagittal radius must be >= 25 mm (the medial condyle is 22 mm)");
+}
+
 const WrapSphereSpec* wrapOf(const std::string& bundle) {
   for (const auto& w : wrapSpheres())
     for (const auto& b : w.bundles)
@@ -399,31 +406,15 @@ const WrapSphereSpec* wrapOf(const std::string& bundle) {
 
 }  // namespace
 
-GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOptions& o) {
-  if (!(o.elementSize > 1e-5 && o.elementSize < 0.02)) throw std::runtime_error("element size must be in (0.01 mm, 20 mm)");
-  if (!(o.cartilagePoisson > -1 && o.cartilagePoisson < 0.5)) throw std::runtime_error("Poisson's ratio must be in (-1, 0.5)");
-  if (!(o.medialPlateauSagittalRadius >= 0.025))
-    throw std::runtime_error("medial plateau sagittal radius must be >= 25 mm (the medial condyle is 22 mm)");
-  fs::create_directories(fs::path(directory) / "Geometry");
-  GeneratedKnee out;
-  const std::vector<std::pair<std::string, Mesh>> meshes = {{"femur_condyles_cartilage.stl", femoralCondyles(o.elementSize, o)},
-                                                            {"tibia_plateau_cartilage.stl", tibialPlateau(o.elementSize, o)},
-                                                            {"femur_trochlea_cartilage.stl", trochlea(o.elementSize)},
-                                                            {"patella_cartilage.stl", patellaFacets(o.elementSize)}};
-  for (const auto& [file, mesh] : meshes) {
-    const std::string path = (fs::path(directory) / "Geometry" / file).string();
-    geometry::writeBinaryStl(path, mesh, "KneeSim generated knee cartilage surface (metres)");
-    out.meshFiles.push_back(path);
-    out.triangleCounts.push_back(static_cast<int>(mesh.triangleCount()));
-  }
-
-  Model model;
-  model.setName(o.modelName);
-  model.credits.set("KneeSim generated knee");
-  model.gravity.set({0, 0, 0});
-  model.lengthUnits.set("meters");
-  model.forceUnits.set("N");
-  model.ground.set(named<Ground>("ground"));
+KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
+  checkOptions(o);
+  auto model = std::make_unique<Model>();
+  model->setName(o.modelName);
+  model->credits.set("KneeSim generated knee");
+  model->gravity.set({0, 0, 0});
+  model->lengthUnits.set("meters");
+  model->forceUnits.set("N");
+  model->ground.set(named<Ground>("ground"));
 
   // Bodies; the femoral wrap surfaces on the femur.
   auto bodies = named<BodySet>("bodyset");
@@ -444,7 +435,7 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
   bodies->objects.add(body("tibia", 3.7, {0, -0.18, 0}, {0.05, 0.005, 0.05, 0, 0, 0}));
   bodies->objects.add(body("patella_track", 0.001, {0, 0, 0}, {1e-7, 1e-7, 1e-7, 0, 0, 0}));
   bodies->objects.add(body("patella", 0.1, {0, 0, 0}, {2e-5, 2e-5, 2e-5, 0, 0, 0}));
-  model.bodySet.set(std::move(bodies));
+  model->bodySet.set(std::move(bodies));
 
   // Joints: femur welded to ground; the 6-dof tibiofemoral joint; the patella on its track, lifted by a slider.
   auto joints = named<JointSet>("jointset");
@@ -470,7 +461,7 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
   lift->coordinates.add(coordinate("pf_lift_r", -0.01, 0.02));
   lift->frames.add(offsetFrame("on_track", "/bodyset/patella_track", {rounded(kTrochleaR + kPatellaOffset), 0, 0}));
   joints->objects.add(std::move(lift));
-  model.jointSet.set(std::move(joints));
+  model->jointSet.set(std::move(joints));
 
   // Ligament bundles (slack length from the reference strain at the reference pose, thesis Eq. 4), then contact.
   auto forces = named<ForceSet>("forceset");
@@ -518,14 +509,14 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
   }
   forces->objects.add(contactForce("tf_contact", "femur_condyles", "tibia_plateau"));
   forces->objects.add(contactForce("pf_contact", "femur_trochlea", "patella_cartilage"));
-  model.forceSet.set(std::move(forces));
+  model->forceSet.set(std::move(forces));
 
   auto surfaces = named<ContactGeometrySet>("contactgeometryset");
   surfaces->objects.add(contactMesh("femur_condyles", "femur", "femur_condyles_cartilage.stl", o, o.femurThickness));
   surfaces->objects.add(contactMesh("tibia_plateau", "tibia", "tibia_plateau_cartilage.stl", o, o.tibiaThickness));
   surfaces->objects.add(contactMesh("femur_trochlea", "femur", "femur_trochlea_cartilage.stl", o, o.femurThickness));
   surfaces->objects.add(contactMesh("patella_cartilage", "patella", "patella_cartilage.stl", o, o.patellaThickness));
-  model.contactGeometrySet.set(std::move(surfaces));
+  model->contactGeometrySet.set(std::move(surfaces));
 
   std::ostringstream header;
   header << "Generated by kneesim_make_knee (models/generated_knee); element size " << o.elementSize * 1000 << " mm. Do not edit: regenerate.\n"
@@ -535,8 +526,27 @@ GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOpti
          << "     path about the trochlear centre (pf_flex, the independent coordinate) with a radial lift (pf_lift)\n"
          << "     held by contact. Ligaments: thesis Table 3 (ch. 5), slack lengths from Eq. 4 at this reference pose:"
          << table3.str();
+  return {std::move(model), header.str()};
+}
+
+GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOptions& o) {
+  checkOptions(o);
+  fs::create_directories(fs::path(directory) / "Geometry");
+  GeneratedKnee out;
+  const std::vector<std::pair<std::string, Mesh>> meshes = {{"femur_condyles_cartilage.stl", femoralCondyles(o.elementSize, o)},
+                                                            {"tibia_plateau_cartilage.stl", tibialPlateau(o.elementSize, o)},
+                                                            {"femur_trochlea_cartilage.stl", trochlea(o.elementSize)},
+                                                            {"patella_cartilage.stl", patellaFacets(o.elementSize)}};
+  for (const auto& [file, mesh] : meshes) {
+    const std::string path = (fs::path(directory) / "Geometry" / file).string();
+    geometry::writeBinaryStl(path, mesh, "KneeSim generated knee cartilage surface (metres)");
+    out.meshFiles.push_back(path);
+    out.triangleCounts.push_back(static_cast<int>(mesh.triangleCount()));
+  }
+
+  const KneeModel knee = buildKneeModel(o);
   out.modelFile = fs::absolute(fs::path(directory) / (o.modelName + ".osim")).string();
-  XmlComponentWriter(WriteOptions{40000, header.str()}).writeFile(out.modelFile, model);
+  XmlComponentWriter(WriteOptions{40000, knee.description}).writeFile(out.modelFile, *knee.model);
   return out;
 }
 

@@ -9,6 +9,9 @@
 // Frames (right knee, OpenSim axes): x anterior, y superior, z lateral. The femur frame has its
 // origin on the flexion axis midway between the condyle centres; the tibia frame coincides with
 // it at the reference (all-zero) pose. Anatomy, numbers and sources: models/generated_knee/README.md.
+#include "model/Model.h"
+
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -66,6 +69,15 @@ struct GeneratedKnee {
   std::vector<std::string> meshFiles;  // STL files written beside it
   std::vector<int> triangleCounts;     // per mesh
 };
+
+// The model as components, before it is written: what generateKnee writes, for callers that vary it further (batch
+// studies) and write it with XmlComponentWriter. Its contact meshes name the files generateKnee writes into
+// Geometry/. Throws std::runtime_error on options out of range.
+struct KneeModel {
+  std::unique_ptr<Model> model;
+  std::string description;  // the file's header comment: frames, joints, and each bundle's Table 3 row
+};
+KneeModel buildKneeModel(const KneeGeneratorOptions& options = {});
 
 // Writes DIR/<modelName>.osim and DIR/Geometry/*.stl. Throws std::runtime_error on I/O failure.
 GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOptions& options = {});

@@ -44,6 +44,21 @@ void runQuietly(const std::string& setup) {
 
 }  // namespace
 
+TEST_CASE("GeneratedKneeFileReadsBackAsTheComponentTreeTheGeneratorBuilt") {
+  // The generator builds the model as components and writes it through XmlComponentWriter: the file read back is
+  // the same tree (every component, value property text and socket path).
+  loadKneePlugins();
+  const std::string dir = test::tempDirectory("knee_tree");
+  knee::KneeGeneratorOptions options;
+  options.elementSize = 0.004;
+  const auto written = knee::generateKnee(dir, options);
+  const knee::KneeModel built = knee::buildKneeModel(options);
+  const auto read = test::modelFromXml(test::readFileText(written.modelFile), written.modelFile);
+  const auto a = test::treeListing(*built.model), b = test::treeListing(*read);
+  CHECK(a.size() > 300);
+  CHECK(a == b);
+}
+
 TEST_CASE("GeneratedKneeHasTheSeventeenTable3BundlesWithEq4SlackLengths") {
   loadKneePlugins();
   const std::string dir = test::tempDirectory("knee_gen");
