@@ -75,7 +75,7 @@ TEST_CASE("GrandChallengeDMReadWrittenAndReadAgainIsTheSameTree") {
 }
 
 TEST_CASE("Lenhart2015ReadWrittenAndReadAgainIsTheSameTree") {
-  checkRoundTrip("lenhart2015/lenhart2015.osim", kMusclesAndContact, 4000);
+  checkRoundTrip("lenhart2015/lenhart2015.osim", kMusclesAndContact, 3500);  // 3,591 lines: ligaments included
 }
 
 TEST_CASE("Gait2354ReadWrittenAndReadAgainIsTheSameTree") {
