@@ -1,5 +1,6 @@
 #pragma once
 // Contact pairs shared by the GPU tests: the generated Table 2 knee pair and the DM implant pair.
+#include "RealData.h"
 #include "geometry/ContactEvaluator.h"
 #include "geometry/ContactSurface.h"
 #include "geometry/ContactTestSurfaces.h"
@@ -18,11 +19,8 @@ using geometry::Vec3;
 using Eigen::Isometry3d;
 
 // Shared data: $KNEESIM_SHARED_DATA when set (the device machine, where ../shared is not copied), else the
-// folder beside the checkout.
-inline std::string sharedData(const std::string& relative) {
-  const char* env = std::getenv("KNEESIM_SHARED_DATA");
-  return std::string(env && *env ? env : KNEESIM_SHARED_DATA) + "/" + relative;
-}
+// folder beside the checkout (tests/support/RealData.h).
+inline std::string sharedData(const std::string& relative) { return kneesim::test::realDataRoot() + "/" + relative; }
 
 inline Isometry3d pose(const Vec3& axis, double angle, const Vec3& p) {
   Isometry3d X = Isometry3d::Identity();
@@ -49,6 +47,9 @@ struct KneePair {
 //   tibia_r; the meshes sit in the femur_implant and tibia_implant offset frames (body-fixed XYZ angles).
 // About 3,000 of the 15,042 insert triangles are in contact there.
 struct DmImplantPair {
+  // Whether the DM meshes are there: FAILs the test when they are missing, false when KNEESIM_SKIP_REAL_DATA=1
+  // skips it (the caller returns).
+  static bool available() { return !kneesim::test::realData("tka-grand-challenge-DM/Geometry").empty(); }
   DmImplantPair()
       : insert(geometry::loadMesh(sharedData("tka-grand-challenge-DM/Geometry/Tibial Insert contact.stl")), 0.005,
                geometry::ElasticMaterial{46.3e6, 0.46}),

@@ -252,6 +252,7 @@ TEST_CASE("DeviceRayProcedureRunOnTheHostMatchesTheCpuEvaluatorExactly", "[gpu][
   };
   const KneePair k(26000);
   compare(k.tibia, k.femur, ContactOptions{}, k.X_G_tibia, k.X_G_femur, 1000);
+  if (!DmImplantPair::available()) return;
   const DmImplantPair dm;
   compare(dm.insert, dm.femoral, dm.options, dm.X_G_insert, dm.X_G_femoral, 1000);
 }

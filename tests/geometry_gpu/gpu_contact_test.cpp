@@ -157,6 +157,7 @@ TEST_CASE("GpuMatchesCpuOnTable2KneePairs", "[gpu][table2]") {
 
 TEST_CASE("GpuMatchesCpuOnTheDmImplantPair", "[gpu][dm]") {
   REQUIRE_GPU();
+  if (!DmImplantPair::available()) return;
   const DmImplantPair dm;
   ContactOptions o = withRegions(dm.options, dm.insert, Vec3::UnitZ());
   o.coherent = true;  // the steps below are seeded by the previous hits, on both backends
@@ -204,6 +205,7 @@ TEST_CASE("DeviceBuiltTreeGivesExactlyTheAnswersOfTheUploadedTree", "[gpu][lbvh]
     REQUIRE(a.contactTriangles > 0);
     same(uploaded, a, device, b, "knee 2 x " + std::to_string(perSurface));
   }
+  if (!DmImplantPair::available()) return;
   const DmImplantPair dm;
   ContactOptions o = withRegions(dm.options, dm.insert, Vec3::UnitZ());
   o.coherent = true;
