@@ -52,9 +52,7 @@ TEST_CASE("gait2354 knee_r translation SimmSpline knots are extracted from the m
 }
 
 TEST_CASE("gait2354 knee_r translation SimmSplines interpolate their knots") {
-  const auto axes = kneeAxes();
-  if (axes.empty()) return;
-  for (const auto& axis : axes) {
+  for (const auto& axis : kneeAxes()) {  // none when the real data are skipped
     const SimmSpline s(axis.knots.x, axis.knots.y);
     for (std::size_t i = 0; i < axis.knots.x.size(); ++i) {
       INFO(axis.name << " knot " << i);
@@ -67,9 +65,7 @@ TEST_CASE("gait2354 knee_r translation SimmSplines are C1 and C2 at interior kno
   // Left limit: one ulp below the knot (cubic of the left interval); right:
   // at the knot (cubic of the right interval). Tolerance 1e-9 on value, first
   // and second derivative.
-  const auto axes = kneeAxes();
-  if (axes.empty()) return;
-  for (const auto& axis : axes) {
+  for (const auto& axis : kneeAxes()) {  // none when the real data are skipped
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const auto& x = axis.knots.x;
     for (std::size_t i = 1; i + 1 < x.size(); ++i) {
@@ -91,9 +87,7 @@ TEST_CASE("gait2354 knee_r translation SimmSplines are C1 and C2 at interior kno
 TEST_CASE("gait2354 knee_r translation SimmSplines satisfy the FMM end conditions") {
   // s''' on the end intervals = 6 * third divided difference of the end four
   // knots (what makes them OpenSim's SimmSpline). Relative tolerance 1e-9.
-  const auto axes = kneeAxes();
-  if (axes.empty()) return;
-  for (const auto& axis : axes) {
+  for (const auto& axis : kneeAxes()) {  // none when the real data are skipped
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const auto& x = axis.knots.x;
     const auto& y = axis.knots.y;
@@ -110,9 +104,7 @@ TEST_CASE("gait2354 knee_r translation SimmSplines satisfy the FMM end condition
 TEST_CASE("gait2354 knee_r translation SimmSplines extrapolate linearly outside the knot range") {
   // Outside [-2.0944, 2.0944] rad: tangent line at the end knot, continuous in
   // value and slope there, zero second derivative. Tolerance 1e-12.
-  const auto axes = kneeAxes();
-  if (axes.empty()) return;
-  for (const auto& axis : axes) {
+  for (const auto& axis : kneeAxes()) {  // none when the real data are skipped
     const SimmSpline s(axis.knots.x, axis.knots.y);
     const double x0 = axis.knots.x.front(), xn = axis.knots.x.back();
     const double y0 = axis.knots.y.front(), yn = axis.knots.y.back();
@@ -142,9 +134,7 @@ TEST_CASE("gait2354 knee_angle_r range lies inside the knee SimmSpline knot rang
   const std::vector<double> range = parseNumbers(between(osim, "<range>", "</range>", pos,
                                                          osim.find("</Coordinate>", pos)));
   REQUIRE(range.size() == 2);
-  const auto axes = kneeAxes();
-  if (axes.empty()) return;
-  for (const auto& axis : axes) {
+  for (const auto& axis : kneeAxes()) {  // none when the real data are skipped
     CHECK(range[0] >= axis.knots.x.front());
     CHECK(range[1] <= axis.knots.x.back());
   }
