@@ -2,6 +2,7 @@
 // forces and outputs files end after a whole row that the project's own reader accepts, and the log has every
 // line written before the kill.
 #include "KneeGenerator.h"
+#include "RealData.h"
 #include "TestSupport.h"
 #include "io/StorageReader.h"
 
@@ -103,11 +104,10 @@ TEST_CASE("APassiveFlexionRunKilledMidwayKeepsWholeRows") {
 }
 
 TEST_CASE("AJointMechanicsRunKilledMidwayKeepsWholeRows") {
-  const std::string dm = test::sharedData("tka-grand-challenge-DM/DM.osim");
-  if (dm.empty()) return;  // sharedData has failed the test, or reported the skip
+  if (test::realData("tka-grand-challenge-DM/DM.osim").empty()) return;  // realData has failed the test, or reported the skip
   const std::string dir = test::tempDirectory("kill_jm");
   std::string text = test::readFileText(std::string(KNEESIM_SOURCE_DIR) + "/examples/dm_fluoroscopy_contact/joint_mechanics_setup.xml");
-  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), KNEESIM_SHARED_DATA);
+  text = std::regex_replace(text, std::regex("\\.\\./\\.\\./\\.\\./shared/data"), test::realDataRoot());
   test::writeFile(dir + "/setup.xml", text);
   REQUIRE(runAndKill("setup.xml", dir, dir + "/results/dm_gait_contact_outputs.sto", 5));
   checkWholeRows(dir + "/results/dm_gait_contact_outputs.sto", 1);

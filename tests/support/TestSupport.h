@@ -1,8 +1,9 @@
 #pragma once
-// Shared helpers for tests: a registry with the shipped plugins, inline models, real data.
+// Shared helpers for tests: a registry with the shipped plugins, inline models, real data (RealData.h).
 #include "framework/PluginLoader.h"
 #include "framework/Registry.h"
 #include "model/Model.h"
+#include "RealData.h"  // realData(): a file of ../shared/data, or the test fails (or is skipped)
 
 #include <memory>
 #include <string>
@@ -24,8 +25,10 @@ std::vector<double> stateSnapshot(const Model& model, const SimTK::State& s);
 // (a then b), then a's snapshot, b's, and a's again (all three returned).
 std::vector<std::vector<double>> interleavedSnapshots(const Model& model, SimTK::State& a, SimTK::State& b);
 
-// Absolute path of a file under ../shared/data, or "" (with a WARN) if the data are absent.
-std::string sharedData(const std::string& relative);
+// One line per component, value property and socket of the tree, depth first: "path <Tag>", "path.prop = text"
+// (value properties that were read or set), "path.socket_x -> path". Two trees are the same model file content
+// when their listings are equal.
+std::vector<std::string> treeListing(const Component& root);
 
 // A fresh empty directory under the system temp folder.
 std::string tempDirectory(const std::string& tag);
