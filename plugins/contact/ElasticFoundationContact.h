@@ -22,6 +22,7 @@
 // writeFrame are kept by the element per output stem.
 #include "CartilageMeshLoader.h"
 #include "framework/EnumProperty.h"
+#include "geometry/ContactBackendKind.h"
 #include "geometry/ContactEvaluator.h"
 #include "model/Force.h"
 
