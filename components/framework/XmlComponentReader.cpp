@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +12,10 @@ namespace kneesim {
 struct XmlComponentReader::Context {
   std::string file;
   ReadResult* result;
+  // Given but wrong (bad value, unplaceable component): already reported, not "missing" too.
+  std::set<const PropertyBase*> unreadable;
+  // Line of the first component of each (list, type, name), to report a second one with the same name.
+  std::map<std::tuple<const ComponentHolderBase*, std::string, std::string>, int> firstSibling;
   SourceLocation at(const tinyxml2::XMLElement& e) const { return {file, e.GetLineNum()}; }
 };
 
@@ -18,6 +23,13 @@ XmlComponentReader::XmlComponentReader(const Registry& registry, ReadOptions opt
     : registry_(registry), options_(std::move(options)) {}
 
 ReadResult XmlComponentReader::readFile(const std::string& path, const std::string& expectedClass) const {
+  std::error_code notADirectory;
+  if (std::filesystem::is_directory(path, notADirectory)) {
+    ReadResult r;
+    r.diagnostics.error({path, 0}, path + " is a directory, not a file",
+                        "give the path of the " + expectedClass + " file inside it");
+    return r;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     ReadResult r;
@@ -38,13 +50,23 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
                                             const std::string& expectedClass) const {
   ReadResult result;
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(xml.data(), xml.size()) == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) {
+    result.diagnostics.error({path, 0}, "the file is empty (no XML in it)",
+                             "give the " + expectedClass + " file, or write its <" + expectedClass + "> element");
+    return result;
+  }
+  if (doc.ErrorID() != tinyxml2::XML_SUCCESS) {
     result.diagnostics.error({path, doc.ErrorLineNum()}, std::string("malformed XML: ") + doc.ErrorStr(),
                              "fix the XML syntax at this line (unclosed or mismatched tag?)");
     return result;
   }
-  Context ctx{path, &result};
+  Context ctx{path, &result, {}, {}};
   const tinyxml2::XMLElement* top = doc.RootElement();
+  if (!top) {
+    result.diagnostics.error({path, 0}, "no root element (the file holds only a declaration or comments)",
+                             "write the <" + expectedClass + "> element, or give the right file");
+    return result;
+  }
   if (std::string(top->Name()) == "OpenSimDocument") {
     result.documentVersion = top->IntAttribute("Version", 0);
     if (expectedClass == "Model" && result.documentVersion != 0 && result.documentVersion < 40000) {
@@ -71,7 +93,7 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
   result.root = createFrom(*top, ctx);
   if (!result.root) return result;
   connectSockets(*result.root, result.diagnostics);
-  validateTree(*result.root, result.diagnostics);
+  validateTree(*result.root, result.diagnostics, ctx.unreadable);
   return result;
 }
 
@@ -106,39 +128,64 @@ std::unique_ptr<Component> XmlComponentReader::createFrom(const tinyxml2::XMLEle
   return component;
 }
 
-void XmlComponentReader::readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
+bool XmlComponentReader::readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
                                             const Component& owner, Context& ctx) const {
   const std::string tag = element.Name();
   if (options_.skipTypes.count(tag)) {
     const char* n = element.Attribute("name");
     ctx.result->skipped.push_back({tag, n ? n : "", ctx.at(element)});
-    return;
+    return true;  // listed, not an error
   }
   if (!registry_.has(tag)) {
     const std::string suggestion = didYouMean(registry_.nearest(tag));
     ctx.result->diagnostics.error(ctx.at(element), "unknown type <" + tag + "> in " + owner.describe(),
                                   (suggestion.empty() ? "" : suggestion + " Or ") +
                                       "load the plugin that provides it, or pass --skip-type " + tag);
-    return;
+    return false;
   }
   auto child = createFrom(element, ctx);
   if (!holder.accepts(*child)) {
     ctx.result->diagnostics.error(ctx.at(element),
                                   "<" + tag + "> cannot be placed in '" + holder.name() + "' of " + owner.describe(),
                                   std::string("it needs a ") + holder.acceptedTypeName());
-    return;
+    return false;
+  }
+  // Paths name components: two siblings of one type and name could not be told apart.
+  if (holder.kind() == PropertyKind::List && !child->name().empty()) {
+    const auto [first, inserted] =
+        ctx.firstSibling.emplace(std::make_tuple(&holder, tag, child->name()), element.GetLineNum());
+    if (!inserted) {
+      ctx.result->diagnostics.error(ctx.at(element),
+                                    "two <" + tag + "> named '" + child->name() + "' in '" + holder.name() + "' of " +
+                                        owner.describe() + ": lines " + std::to_string(first->second) + " and " +
+                                        std::to_string(element.GetLineNum()),
+                                    "rename one of them (names must be unique among siblings), or delete the copy");
+    }
   }
   holder.adopt(std::move(child));
+  return true;
 }
 
 void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx) const {
   auto& diags = ctx.result->diagnostics;
+  // The line where each property or socket of this element was first given: a second one is an error
+  // (it would otherwise silently win).
+  std::map<const void*, int> givenAt;
+  auto givenTwice = [&](const void* key, const std::string& tag, const SourceLocation& where) {
+    const auto [first, inserted] = givenAt.emplace(key, where.line);
+    if (inserted) return false;
+    diags.error(where, "<" + tag + "> of " + component.describe() + " is given twice (first at line " +
+                           std::to_string(first->second) + ")",
+                "keep one of them: the second would otherwise replace the first");
+    return true;
+  };
   for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
     const std::string tag = child->Name();
     const SourceLocation where = ctx.at(*child);
 
     if (tag.rfind("socket_", 0) == 0) {
       if (SocketBase* socket = component.findSocket(tag.substr(7))) {
+        if (givenTwice(socket, tag, where)) continue;
         socket->setPath(property_text::trim(elementText(*child)), where);
       } else {
         diags.error(where, "unknown socket <" + tag + "> in " + component.describe(),
@@ -148,15 +195,20 @@ void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component
     }
 
     if (PropertyBase* property = component.findProperty(tag)) {
+      if (property->kind() != PropertyKind::List && property->kind() != PropertyKind::Ignored &&
+          givenTwice(property, tag, where))
+        continue;
       switch (property->kind()) {
         case PropertyKind::Value: {
           auto* value = static_cast<ValuePropertyBase*>(property);
           const std::string problem = value->parseText(elementText(*child));
-          if (!problem.empty())
+          if (!problem.empty()) {
             diags.error(where, "property <" + tag + "> of " + component.describe() + ": " + problem,
                         "it must be " + value->typeDescription() + (value->units().empty() ? "" : " in " + value->units()));
-          else
+            ctx.unreadable.insert(value);
+          } else {
             value->markSet(where);
+          }
           break;
         }
         case PropertyKind::Ignored:
@@ -172,7 +224,8 @@ void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component
                           "keep one");
               break;
             }
-            readChildComponent(*item, *holder, component, ctx);
+            if (!readChildComponent(*item, *holder, component, ctx) && holder->kind() == PropertyKind::Object)
+              ctx.unreadable.insert(holder);
           }
           break;
         }
@@ -199,8 +252,8 @@ void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component
       } else if (!target) {
         diags.error(where, "<" + tag + "> is not allowed in " + component.describe(),
                     "remove it, or check that it belongs to this element");
-      } else {
-        readChildComponent(*child, *target, component, ctx);
+      } else if (!givenTwice(target, tag, where)) {
+        if (!readChildComponent(*child, *target, component, ctx)) ctx.unreadable.insert(target);
       }
       continue;
     }
@@ -257,17 +310,23 @@ void connectSockets(Component& root, DiagnosticList& out) {
   });
 }
 
-void validateTree(const Component& root, DiagnosticList& out) {
+void validateTree(const Component& root, DiagnosticList& out, const std::set<const PropertyBase*>& unreadable) {
   root.forEach([&](const Component& c) {
-    for (const PropertyBase* p : c.properties())
+    bool hasUnreadable = false;
+    for (const PropertyBase* p : c.properties()) {
+      if (unreadable.count(p)) {
+        hasUnreadable = true;
+        continue;
+      }
       if (p->required() && !p->isSet())
         out.error(c.location(), "missing required property <" + p->name() + "> in " + c.describe(),
                   "add <" + p->name() + "> (" + p->typeDescription() + (p->units().empty() ? "" : ", " + p->units()) + ")");
+    }
     for (const SocketBase* s : c.sockets())
       if (s->required() && s->path().empty())
         out.error(c.location(), "missing required socket <" + s->xmlTag() + "> in " + c.describe(),
                   std::string("give the path of a ") + s->connecteeTypeName());
-    c.validate(out);
+    if (!hasUnreadable) c.validate(out);
   });
 }
 

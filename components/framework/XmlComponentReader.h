@@ -5,8 +5,10 @@
 #include "framework/Component.h"
 #include "framework/Registry.h"
 
+#include <map>
 #include <memory>
 #include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -45,7 +47,8 @@ class XmlComponentReader {
  private:
   struct Context;
   void readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx) const;
-  void readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
+  // False when an error was reported (unknown type, or a type the holder does not accept).
+  bool readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
                           const Component& owner, Context& ctx) const;
   std::unique_ptr<Component> createFrom(const tinyxml2::XMLElement& element, Context& ctx) const;
   ReadResult readDocument(const std::string& xml, const std::string& path, const std::string& expectedClass) const;
@@ -56,7 +59,10 @@ class XmlComponentReader {
 
 // Resolves every socket in the tree below `root`; reports dangling and mistyped paths.
 void connectSockets(Component& root, DiagnosticList& out);
-// Required properties and sockets present, and each component's own validate().
-void validateTree(const Component& root, DiagnosticList& out);
+// Required properties and sockets present, and each component's own validate(). Properties in
+// `unreadable` were given but already reported as wrong: they are not reported again as missing, and
+// their components' validate() is not run on the defaults left in their place.
+void validateTree(const Component& root, DiagnosticList& out,
+                  const std::set<const PropertyBase*>& unreadable = {});
 
 }  // namespace kneesim

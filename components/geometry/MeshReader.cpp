@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -26,6 +27,10 @@ bool meshReaderHasZlib() {
 namespace detail {
 
 std::string readWholeFile(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw MeshError(path + " is a directory, not a file: give the path of the mesh file inside it");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MeshError(path + ": cannot open the mesh file (check the path and that the file exists)");
   in.seekg(0, std::ios::end);
@@ -177,29 +182,41 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-}  // namespace
+using Reader = MeshFileData (*)(const std::string&, const std::string&);
 
-MeshFileData readMeshFile(const std::string& path, const MeshReadOptions& opts) {
-  // Reject a scale that would break later math: zero collapses the mesh, a negative one mirrors it
-  // (and turns every normal inward).
+// Rejects a scale that would break later math: zero collapses the mesh, a negative one mirrors it
+// (and turns every normal inward).
+void checkScale(const std::string& path, const MeshReadOptions& opts) {
   if (!(opts.scale > 0.0) || !std::isfinite(opts.scale)) {
     std::ostringstream os;
     os << path << ": MeshReadOptions::scale is " << opts.scale << "; it must be a positive finite factor "
        << "(0.001 for a file in mm, 1 for metres)";
     throw MeshError(os.str());
   }
+}
+
+Reader readerFor(const std::string& path) {
   const std::string ext = lowerExtension(path);
-  using Reader = MeshFileData (*)(const std::string&, const std::string&);
-  Reader reader = nullptr;
-  if (ext == "stl") reader = detail::readStl;
-  else if (ext == "obj") reader = detail::readObj;
-  else if (ext == "ply") reader = detail::readPly;
-  else if (ext == "vtp") reader = detail::readVtp;
-  else {
-    throw MeshError(path + ": unknown mesh extension '" + ext +
-                    "'; supported are .stl (ASCII/binary), .obj, .vtp (VTK XML PolyData) and .ply");
-  }
-  const std::string bytes = detail::readWholeFile(path);
+  if (ext == "stl") return detail::readStl;
+  if (ext == "obj") return detail::readObj;
+  if (ext == "ply") return detail::readPly;
+  if (ext == "vtp") return detail::readVtp;
+  throw MeshError(path + ": unknown mesh extension '" + ext +
+                  "'; supported are .stl (ASCII/binary), .obj, .vtp (VTK XML PolyData) and .ply");
+}
+
+}  // namespace
+
+MeshFileData readMeshFile(const std::string& path, const MeshReadOptions& opts) {
+  checkScale(path, opts);
+  readerFor(path);  // an unknown extension is reported before the file is read
+  return readMeshBytes(path, detail::readWholeFile(path), opts);
+}
+
+MeshFileData readMeshBytes(const std::string& path, const std::string& bytes, const MeshReadOptions& opts) {
+  checkScale(path, opts);
+  const Reader reader = readerFor(path);
+  const std::string ext = lowerExtension(path);
   MeshFileData data = reader(path, bytes);
   data.mesh.sourceFile = path;
 

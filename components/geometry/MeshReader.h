@@ -53,6 +53,10 @@ struct MeshFileData {
 // Reads the file at path (which may contain spaces). Throws MeshError.
 MeshFileData readMeshFile(const std::string& path, const MeshReadOptions& opts = {});
 
+// Reads a mesh file's content held in memory: the extension of `name` picks the format, and `name` is the
+// source in messages and in mesh.sourceFile (e.g. "femur.stl"). Throws MeshError, as readMeshFile does.
+MeshFileData readMeshBytes(const std::string& name, const std::string& bytes, const MeshReadOptions& opts = {});
+
 // The mesh only. Throws MeshError.
 TriangleMesh readMesh(const std::string& path, const MeshReadOptions& opts = {});
 

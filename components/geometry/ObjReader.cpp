@@ -1,11 +1,18 @@
-// Wavefront OBJ: "v x y z [w]" and "f i j k ..." lines. A face index is 1-based, or negative to count
+// Wavefront OBJ (the text geometry format of Wavefront Technologies' Advanced Visualizer, as documented in its
+// "Object Files (.obj)" appendix): "v x y z [w]" and "f i j k ..." lines. A face index is 1-based, or negative to count
 // back from the last vertex defined so far; "i/t", "i/t/n" and "i//n" keep only i. Polygons are
 // fan-triangulated. Other statements (vn, vt, g, o, s, usemtl, mtllib, l, p) are skipped.
 #include "geometry/MeshReaderDetail.h"
 
+#include <limits>
 #include <sstream>
 
 namespace kneesim::geometry::detail {
+
+namespace {
+// Vertex indices are stored as int32 (Tri): an index is usable only below this.
+constexpr std::int64_t kMaxVertexIndex = std::numeric_limits<std::int32_t>::max();
+}  // namespace
 
 MeshFileData readObj(const std::string& path, const std::string& bytes) {
   MeshFileData data;
@@ -52,6 +59,13 @@ MeshFileData readObj(const std::string& path, const std::string& bytes) {
         } else {
           idx -= 1;
         }
+        // Checked in 64 bits before narrowing: an index above 2^31 must not wrap to a valid one.
+        if (idx >= kMaxVertexIndex) {
+          std::ostringstream os;
+          os << "face vertex " << std::string(indexPart) << " is beyond any mesh KneeSim can hold (at most "
+             << kMaxVertexIndex << " vertices); the file is corrupt or the index was written wrongly";
+          fail(path, line, os.str());
+        }
         polygon.push_back(static_cast<std::int32_t>(idx));
       }
       if (polygon.size() < 3) {
@@ -72,7 +86,7 @@ MeshFileData readObj(const std::string& path, const std::string& bytes) {
   const auto nv = static_cast<std::int32_t>(mesh.vertices_B.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) {
-      if (mesh.triangles[t][k] >= nv) {
+      if (mesh.triangles[t][k] < 0 || mesh.triangles[t][k] >= nv) {
         std::ostringstream os;
         os << "face vertex " << mesh.triangles[t][k] + 1 << " does not exist (the file has " << nv << " vertices)";
         fail(path, faceLines[t], os.str());

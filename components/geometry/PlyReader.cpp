@@ -1,9 +1,11 @@
-// PLY (Stanford polygon format): a text header ("ply", "format ...", "element name count",
+// PLY (the Stanford polygon file format of Greg Turk, 1994): a text header ("ply", "format ...", "element name count",
 // "property type name", "property list countType indexType name", "end_header") followed by the
 // elements in header order, as text (ascii) or packed binary records. Only vertex x/y/z and the face
 // index list are kept; every other element and property is read past.
 #include "geometry/MeshReaderDetail.h"
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace kneesim::geometry::detail {
@@ -48,6 +50,19 @@ double loadPly(PlyType t, const unsigned char* p, bool le) {
   }
   return 0.0;
 }
+
+// A PLY number (any type, loaded as a double: exact for every integer type up to 32 bits) as an integer.
+// False when it is not a whole number in int64 range (NaN, 1e30, 2.5), so no float->int cast is undefined.
+bool wholeNumber(double value, std::int64_t& out) {
+  if (!(value >= -9.0e18 && value <= 9.0e18) || value != std::floor(value)) return false;
+  out = static_cast<std::int64_t>(value);
+  return true;
+}
+
+// Vertex indices are stored as int32 (Tri).
+constexpr std::int64_t kMaxVertexIndex = std::numeric_limits<std::int32_t>::max();
+
+bool isIntegerType(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
 
 struct PlyProperty {
   std::string name;
@@ -111,6 +126,10 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
             !parsePlyType(t3, p.type)) {
           fail(path, line, "a list property needs 'property list <count type> <index type> <name>'");
         }
+        if (!isIntegerType(p.countType)) {
+          fail(path, line, "the count type of list property '" + std::string(name) + "' is '" + std::string(t2) +
+                               "'; a count must have an integer type (uchar, int ...)");
+        }
       } else if (!parsePlyType(t1, p.type) || !cur.nextOnLine(name)) {
         fail(path, line, "unknown property type '" + std::string(t1) + "'");
       }
@@ -139,7 +158,12 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
     }
     if (e.name == "face") {
       bool list = false;
-      for (const PlyProperty& p : e.properties) list |= p.isList && (p.name == "vertex_indices" || p.name == "vertex_index");
+      for (const PlyProperty& p : e.properties) {
+        if (!p.isList || (p.name != "vertex_indices" && p.name != "vertex_index")) continue;
+        if (!isIntegerType(p.type)) fail(path, 0, "the face list " + p.name + " has a floating-point index type; "
+                                                  "vertex indices must have an integer type (int, uint ...)");
+        list = true;
+      }
       if (!list) fail(path, 0, "the face element needs a list property vertex_indices (or vertex_index)");
       haveFace = true;
     }
@@ -159,8 +183,20 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
       fail(path, 0, os.str());
     }
   };
+  // A face's vertex index, range-checked in 64 bits before it is narrowed (the count check comes at the end,
+  // since the vertex element may follow the faces).
+  auto addIndex = [&](std::int64_t idx, std::size_t face, int line) {
+    if (idx < 0 || idx >= kMaxVertexIndex) {
+      std::ostringstream os;
+      os << "face " << face << " uses vertex " << idx << ", which is "
+         << (idx < 0 ? "negative" : "beyond any mesh KneeSim can hold (at most 2147483647 vertices)");
+      fail(path, line, os.str());
+    }
+    polygon.push_back(static_cast<std::int32_t>(idx));
+  };
   for (const PlyElement& e : elements) {
     const bool isVertex = e.name == "vertex", isFace = e.name == "face";
+    if (e.properties.empty()) continue;  // nothing stored per item (and a huge count must not spin)
     for (std::size_t i = 0; i < e.count; ++i) {
       Vec3 v = Vec3::Zero();
       polygon.clear();
@@ -179,12 +215,20 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
             if (wanted) v[axis] = value;
             continue;
           }
-          const auto count = static_cast<std::int64_t>(value);
-          if (count < 0 || static_cast<double>(count) != value) fail(path, cur.line(), "bad list count '" + std::string(t) + "'");
+          std::int64_t count = 0;
+          if (!wholeNumber(value, count) || count < 0) fail(path, cur.line(), "bad list count '" + std::string(t) + "'");
           for (std::int64_t k = 0; k < count; ++k) {
+            if (!cur.next(t)) fail(path, cur.line(), "the file ends inside a list of " + e.name + " " + std::to_string(i));
+            if (!wanted) {
+              double item = 0.0;
+              if (!parseDouble(t, item)) fail(path, cur.line(), "expected a list item, got '" + std::string(t) + "'");
+              continue;
+            }
             std::int64_t idx = 0;
-            if (!cur.next(t) || !parseInt(t, idx)) fail(path, cur.line(), "expected a list item, got '" + std::string(t) + "'");
-            if (wanted) polygon.push_back(static_cast<std::int32_t>(idx));
+            if (!parseInt(t, idx)) {
+              fail(path, cur.line(), "expected a vertex index (a whole number), got '" + std::string(t.substr(0, 40)) + "'");
+            }
+            addIndex(idx, i, cur.line());
           }
         } else {
           if (!p.isList) {
@@ -194,13 +238,18 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
             continue;
           }
           need(plySize(p.countType), e, i);
-          const double countValue = loadPly(p.countType, bp, le);
+          std::int64_t countValue = 0;
+          wholeNumber(loadPly(p.countType, bp, le), countValue);  // an integer type (checked in the header)
           bp += plySize(p.countType);
           if (countValue < 0) fail(path, 0, "negative list count in " + e.name);
           const auto count = static_cast<std::size_t>(countValue);
           need(count * plySize(p.type), e, i);
           for (std::size_t k = 0; k < count; ++k) {
-            if (wanted) polygon.push_back(static_cast<std::int32_t>(loadPly(p.type, bp, le)));
+            if (wanted) {
+              std::int64_t idx = 0;
+              wholeNumber(loadPly(p.type, bp, le), idx);  // an integer type (checked in the header)
+              addIndex(idx, i, 0);
+            }
             bp += plySize(p.type);
           }
         }

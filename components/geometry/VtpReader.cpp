@@ -1,4 +1,5 @@
-// VTK XML PolyData (.vtp). The XML is scanned by a small tag parser up to <AppendedData>, whose raw
+// VTK XML PolyData (.vtp), the XML file format of the Visualization Toolkit (Kitware; "VTK File Formats",
+// VTK User's Guide). Written from that description; no VTK code is used. The XML is scanned by a small tag parser up to <AppendedData>, whose raw
 // bytes may contain anything. A DataArray is stored in one of three ways:
 //   format="ascii"     numbers in the element's text;
 //   format="binary"    base64 text of [header][data] (VTK encodes the header and the data separately,
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <type_traits>
 
@@ -327,11 +329,17 @@ std::vector<unsigned char> readBinaryPayload(VtpContext& ctx, const XmlElement& 
   if (!src.read(3 * ctx.headerSize, buf)) failHere("data ends inside the compression header");
   const std::uint64_t nblocks = word(0), blockSize = word(1), lastSize = word(2);
   if (nblocks > (ctx.text.size() + 64)) failHere("compression header says " + std::to_string(nblocks) + " blocks: corrupt");
+  // Sizes bounded before any product: a block inflates at most ~1032-fold, so no block is larger than that times the file.
+  const std::uint64_t maxBlock = std::uint64_t(ctx.text.size()) * 1100 + 1024;
+  if (blockSize > maxBlock || lastSize > maxBlock || (nblocks > 1 && blockSize > maxBlock / (nblocks - 1))) {
+    failHere("compression header says blocks of " + std::to_string(blockSize) + " bytes, the last of " +
+             std::to_string(lastSize) + ": corrupt");
+  }
   if (!src.read(static_cast<std::size_t>(nblocks) * ctx.headerSize, buf)) failHere("data ends inside the block sizes");
   std::vector<unsigned char> out;
   if (nblocks == 0) return out;
   const std::uint64_t total = (nblocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
-  if (total > ctx.text.size() * 1100 + 1024) failHere("compression header announces " + std::to_string(total) + " bytes: corrupt");
+  if (total > maxBlock) failHere("compression header announces " + std::to_string(total) + " bytes: corrupt");
   out.resize(static_cast<std::size_t>(total));
   std::size_t at = 0;
   std::vector<unsigned char> block;
@@ -364,11 +372,21 @@ std::vector<T> readDataArray(VtpContext& ctx, const XmlElement& e) {
     TextCursor cur(ctx.text.data() + e.textBegin, ctx.text.data() + e.textEnd);
     std::string_view tok;
     while (cur.next(tok)) {
-      double v = 0.0;
-      if (!parseDouble(tok, v)) {
-        fail(ctx.path, e.line + cur.line() - 1, where + ": '" + std::string(tok.substr(0, 40)) + "' is not a number");
+      if constexpr (std::is_integral_v<T>) {
+        // Indices and offsets are read as integers: "1e30" or "2.5" is an error, never a float->int cast.
+        std::int64_t v = 0;
+        if (!parseInt(tok, v)) {
+          fail(ctx.path, e.line + cur.line() - 1,
+               where + ": '" + std::string(tok.substr(0, 40)) + "' is not a whole number in 64-bit range");
+        }
+        values.push_back(v);
+      } else {
+        double v = 0.0;
+        if (!parseDouble(tok, v)) {
+          fail(ctx.path, e.line + cur.line() - 1, where + ": '" + std::string(tok.substr(0, 40)) + "' is not a number");
+        }
+        values.push_back(v);
       }
-      values.push_back(static_cast<T>(v));
     }
     return values;
   }
@@ -401,7 +419,20 @@ std::vector<T> readDataArray(VtpContext& ctx, const XmlElement& e) {
   const std::size_t size = vtkSize(type);
   if (bytes.size() % size != 0) fail(ctx.path, e.line, where + ": byte count is not a multiple of the type size");
   values.resize(bytes.size() / size);
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = loadVtk<T>(type, bytes.data() + i * size, ctx.littleEndian);
+  if constexpr (std::is_integral_v<T>) {
+    if (type == VtkType::Float32 || type == VtkType::Float64) {
+      fail(ctx.path, e.line, where + ": type " + typeName + " holds indices, which need an integer type (Int32, Int64 ...)");
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const unsigned char* at = bytes.data() + i * size;
+      if (type == VtkType::UInt64 && loadScalar<std::uint64_t>(at, ctx.littleEndian) > std::uint64_t(INT64_MAX)) {
+        fail(ctx.path, e.line, where + ": value " + std::to_string(i) + " is above 2^63");
+      }
+      values[i] = loadVtk<T>(type, at, ctx.littleEndian);
+    }
+  } else {
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = loadVtk<T>(type, bytes.data() + i * size, ctx.littleEndian);
+  }
   return values;
 }
 
@@ -507,6 +538,9 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
     ignoredVerts += countAttribute(path, piece, "NumberOfVerts");
     ignoredLines += countAttribute(path, piece, "NumberOfLines");
     const std::size_t vertexBase = mesh.vertices_B.size();
+    if (nPoints > std::size_t(INT32_MAX) - vertexBase) {
+      fail(path, piece.line, "NumberOfPoints=" + std::to_string(nPoints) + " is more than a mesh can hold (2^31 - 1 vertices)");
+    }
 
     // Points.
     const XmlElement* points = child(doc, piece, "Points");
@@ -522,7 +556,7 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
         fail(path, pointArray->line, "<Points> DataArray must have NumberOfComponents=\"3\"");
       }
       const std::vector<double> xyz = readDataArray<double>(ctx, *pointArray);
-      if (xyz.size() != 3 * nPoints) {
+      if (nPoints > xyz.size() || xyz.size() != 3 * nPoints) {
         fail(path, pointArray->line, "<Points> holds " + std::to_string(xyz.size()) + " values; NumberOfPoints=" +
                                          std::to_string(nPoints) + " needs " + std::to_string(3 * nPoints));
       }

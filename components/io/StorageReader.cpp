@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <map>
 #include <string_view>
 #include <vector>
 
@@ -61,6 +61,31 @@ void checkColumnCount(const std::string& path, const StorageHeaderFacts& facts,
       "Correct nColumns in the header, or the line of column labels");
 }
 
+// Times must be finite and never decrease. A repeated time is accepted with a warning: OpenSim's
+// analyses write one when an integration restarts at an event.
+void checkTime(const std::string& path, std::size_t line, const StorageTable& table, double time,
+               std::size_t& repeatedTimes, std::size_t& firstRepeatLine, double& firstRepeatedTime) {
+  if (!std::isfinite(time)) {
+    throw FileFormatError(path, line, "the time " + quoted(table.labels.empty() ? "" : table.labels.front()) +
+                                          " of this row is not a finite number",
+                          "Write the time in seconds in the first column");
+  }
+  if (table.rows.empty()) return;
+  const double previous = table.rows.back().front();
+  if (time < previous) {
+    std::string times;
+    detail::appendShortest(times, time);
+    times += " after ";
+    detail::appendShortest(times, previous);
+    throw FileFormatError(path, line, "time goes backwards here (" + times + ")",
+                          "Sort the rows by time, or remove the rows that repeat an earlier part of the motion");
+  }
+  if (time == previous && repeatedTimes++ == 0) {
+    firstRepeatLine = line;
+    firstRepeatedTime = time;
+  }
+}
+
 void readDataRows(LineCursor& cursor, const std::string& path, const StorageHeaderFacts& facts,
                   StorageTable& table) {
   const std::size_t width = table.labels.size();
@@ -69,7 +94,8 @@ void readDataRows(LineCursor& cursor, const std::string& path, const StorageHead
   }
   std::vector<std::string_view> cells;
   std::string_view line;
-  bool warnedTimeOrder = false;
+  std::size_t repeatedTimes = 0, firstRepeatLine = 0;
+  double firstRepeatedTime = 0.0;
   while (cursor.nextNonBlank(line)) {
     const std::size_t number = cursor.lineNumber();
     detail::splitCells(line, cells);
@@ -97,15 +123,24 @@ void readDataRows(LineCursor& cursor, const std::string& path, const StorageHead
                               "Write a decimal number with '.' as the decimal point, e.g. 1.25 or -3e-4");
       }
     }
-    if (!warnedTimeOrder && !table.rows.empty() && row.front() < table.rows.back().front()) {
-      std::string times;
-      detail::appendShortest(times, row.front());
-      times += " after ";
-      detail::appendShortest(times, table.rows.back().front());
-      table.warnings.push_back(located(path, number, "time goes backwards here (" + times + ")"));
-      warnedTimeOrder = true;
-    }
+    checkTime(path, number, table, row.front(), repeatedTimes, firstRepeatLine, firstRepeatedTime);
     table.rows.push_back(std::move(row));
+  }
+  if (table.rows.empty()) {
+    throw FileFormatError(path, std::max<std::size_t>(cursor.lineNumber(), 1),
+                          "the file has column labels but no data rows",
+                          "Add the data rows after the line of labels (a file cut off while being written "
+                          "must be written again)");
+  }
+  if (repeatedTimes > 0) {
+    std::string time;
+    detail::appendShortest(time, firstRepeatedTime);
+    table.warnings.push_back(located(path, firstRepeatLine,
+                                     "time " + time + " repeats the previous row's time" +
+                                         (repeatedTimes > 1 ? " (and " + std::to_string(repeatedTimes - 1) +
+                                                                  " more rows repeat their predecessor's time)"
+                                                            : std::string()) +
+                                         "; interpolation takes the later row"));
   }
 }
 
@@ -115,12 +150,18 @@ void noteSuspiciousLabels(const std::string& path, std::size_t labelLine, Storag
                                      "the first column is " + quoted(table.labels.front()) +
                                          ", not 'time'; it is used as the time column"));
   }
-  std::set<std::string_view> seen;
-  for (const auto& label : table.labels) {
-    if (!seen.insert(label).second) {
-      table.warnings.push_back(located(path, labelLine,
-                                       "the label " + quoted(label) +
-                                           " appears more than once; column() returns the first"));
+}
+
+// A repeated label would make the second column unreachable by name.
+void checkLabelsUnique(const std::string& path, std::size_t labelLine, const StorageTable& table) {
+  std::map<std::string_view, std::size_t> firstColumn;
+  for (std::size_t j = 0; j < table.labels.size(); ++j) {
+    const auto [at, inserted] = firstColumn.emplace(table.labels[j], j);
+    if (!inserted) {
+      throw FileFormatError(path, labelLine,
+                            "the label " + quoted(table.labels[j]) + " names both column " +
+                                std::to_string(at->second + 1) + " and column " + std::to_string(j + 1),
+                            "Give every column its own label");
     }
   }
 }
@@ -147,13 +188,17 @@ void noteHeaderDisagreements(const std::string& path, const StorageHeaderFacts& 
 }  // namespace
 
 StorageTable readStorage(const std::string& path) {
-  const std::string content = detail::readWholeFile(path);
+  return readStorageText(detail::readWholeFile(path), path);
+}
+
+StorageTable readStorageText(std::string_view content, const std::string& path) {
   LineCursor cursor(content);
   StorageTable table;
   table.sourceFile = path;
   const StorageHeaderFacts facts = detail::readStorageHeader(cursor, path, table);
   const std::size_t labelLine = readColumnLabels(cursor, path, table);
   checkColumnCount(path, facts, labelLine, table);
+  checkLabelsUnique(path, labelLine, table);
   readDataRows(cursor, path, facts, table);
   noteSuspiciousLabels(path, labelLine, table);
   noteHeaderDisagreements(path, facts, table);

@@ -183,7 +183,8 @@ class FrameRowReader {
     if (cells_.size() < needed && shortRows_++ == 0) firstShortLine_ = number;
 
     long long frame = 0;
-    if (cells_.empty() || !detail::parseInteger(cells_[0], frame)) {
+    if (cells_.empty() || !detail::parseInteger(cells_[0], frame) || frame < std::numeric_limits<int>::min() ||
+        frame > std::numeric_limits<int>::max()) {
       fail(number, "the frame number " + quoted(cellOrEmpty(0)) + " is not a whole number",
            "Write the frame number (1, 2, ...) in the first column");
     }
@@ -259,8 +260,9 @@ void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& co
 
 }  // namespace
 
-TrcTable readTrc(const std::string& path) {
-  const std::string content = detail::readWholeFile(path);
+TrcTable readTrc(const std::string& path) { return readTrcText(detail::readWholeFile(path), path); }
+
+TrcTable readTrcText(std::string_view content, const std::string& path) {
   LineCursor cursor(content);
   TrcTable table;
   table.sourceFile = path;

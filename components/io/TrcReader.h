@@ -8,6 +8,7 @@
 //   then one row per frame: frame number, time, x y z of each marker; blank cells for markers
 //   that were not seen. Cells are tab-separated.
 #include <string>
+#include <string_view>
 
 #include "io/TrcTable.h"
 
@@ -22,6 +23,12 @@ namespace kneesim::io {
 // Accepted with a note in table.warnings: NumFrames disagreeing with the rows present; rows
 // shorter than the markers need (editors strip trailing tabs of rows whose last markers are
 // missing): the missing coordinates are NaN.
+// The format is Motion Analysis Corporation's Track Row Column (.trc) file, as its software and OpenSim's
+// TRCFileAdapter write it; this reader is written from such files, with no code of either.
 TrcTable readTrc(const std::string& path);
+
+// The same, for a file's content already in memory; `sourceName` stands for the file in messages and
+// in table.sourceFile.
+TrcTable readTrcText(std::string_view content, const std::string& sourceName);
 
 }  // namespace kneesim::io

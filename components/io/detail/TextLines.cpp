@@ -13,6 +13,10 @@
 namespace kneesim::io::detail {
 
 std::string readWholeFile(const std::string& path) {
+  std::error_code notADirectory;
+  if (std::filesystem::is_directory(path, notADirectory)) {
+    throw FileAccessError(path, "it is a directory, not a file. Give the path of the file inside it");
+  }
   errno = 0;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) {

@@ -1,0 +1,1 @@
+<ForwardTool><model_file>x</model_file><final_time>1</final_time><model><Model name="m"><Ground name="ground"/></Model></model></ForwardTool>
