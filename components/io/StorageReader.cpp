@@ -66,8 +66,8 @@ void checkColumnCount(const std::string& path, const StorageHeaderFacts& facts,
 void checkTime(const std::string& path, std::size_t line, const StorageTable& table, double time,
                std::size_t& repeatedTimes, std::size_t& firstRepeatLine, double& firstRepeatedTime) {
   if (!std::isfinite(time)) {
-    throw FileFormatError(path, line, "the time " + quoted(table.labels.empty() ? "" : table.labels.front()) +
-                                          " of this row is not a finite number",
+    throw FileFormatError(path, line, "the time (column " + quoted(table.labels.front()) +
+                                          ") of this row is not a finite number",
                           "Write the time in seconds in the first column");
   }
   if (table.rows.empty()) return;

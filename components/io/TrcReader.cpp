@@ -185,7 +185,7 @@ class FrameRowReader {
     long long frame = 0;
     if (cells_.empty() || !detail::parseInteger(cells_[0], frame) || frame < std::numeric_limits<int>::min() ||
         frame > std::numeric_limits<int>::max()) {
-      fail(number, "the frame number " + quoted(cellOrEmpty(0)) + " is not a whole number",
+      fail(number, "the frame number " + quoted(cellOrEmpty(0)) + " is not a whole number up to 2147483647",
            "Write the frame number (1, 2, ...) in the first column");
     }
     double time = 0.0;

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <string>
 
@@ -268,12 +270,63 @@ TEST_CASE("AnglesSentenceSetsDegreesInOldFiles") {
   CHECK_FALSE(readStorage(explicitPath).inDegrees);
 }
 
-TEST_CASE("TimeGoingBackwardsIsAWarning") {
-  ScratchFolder folder("backwards");
-  const std::string path = folder.write("b.sto", kVersion1Header + "0.5\t1\t1\n0.4\t1\t1\n");
+TEST_CASE("TimeGoingBackwardsIsAnErrorNamingTheRow") {
+  expectFormatError(kVersion1Header + "0.5\t1\t1\n0.4\t1\t1\n", 9, "time goes backwards here (0.4 after 0.5)");
+}
+
+TEST_CASE("NonFiniteTimeIsAnError") {
+  expectFormatError(kVersion1Header + "0\t1\t1\nnan\t1\t1\n", 9, "not a finite number");
+  expectFormatError(kVersion1Header + "inf\t1\t1\n", 8, "not a finite number");
+}
+
+TEST_CASE("RepeatedTimeIsAOneLineWarning") {
+  ScratchFolder folder("repeat");
+  const std::string path =
+      folder.write("r.sto", kVersion1Header + "0.5\t1\t1\n0.5\t2\t2\n0.6\t1\t1\n0.6\t1\t1\n");
+  StorageTable table = readStorage(path);
+  table.warnings.erase(std::remove_if(table.warnings.begin(), table.warnings.end(),
+                                      [](const std::string& w) { return w.find("nRows") != std::string::npos; }),
+                       table.warnings.end());
+  REQUIRE(table.warnings.size() == 1);
+  CHECK_THAT(table.warnings[0], Catch::StartsWith(path + ":9: ") && Catch::Contains("time 0.5 repeats") &&
+                                    Catch::Contains("1 more rows"));
+  CHECK(table.rowCount() == 4);
+}
+
+TEST_CASE("StorageWithoutDataRowsIsAnError") {
+  expectFormatError("x\nversion=1\nnRows=0\nnColumns=2\nendheader\ntime\tq\n\n", 7, "no data rows");
+}
+
+TEST_CASE("LabelNamingTwoColumnsIsAnErrorNamingBoth") {
+  expectFormatError("x\nversion=1\nnRows=1\nnColumns=3\nendheader\ntime\tq\tq\n0\t1\t2\n", 6,
+                    "the label 'q' names both column 2 and column 3");
+}
+
+TEST_CASE("FirstColumnNotCalledTimeIsAWarning") {
+  ScratchFolder folder("frame");
+  const std::string path = folder.write("f.sto", "x\nversion=1\nnRows=1\nnColumns=2\nendheader\nframe\tq\n0\t1\n");
   const StorageTable table = readStorage(path);
   REQUIRE(table.warnings.size() == 1);
-  CHECK_THAT(table.warnings[0], Catch::StartsWith(path + ":9: ") && Catch::Contains("backwards"));
+  CHECK_THAT(table.warnings[0], Catch::StartsWith(path + ":6: ") && Catch::Contains("not 'time'"));
+}
+
+TEST_CASE("StoragePathThatIsADirectoryIsNamedSo") {
+  ScratchFolder folder("dir");
+  const std::string dir = folder.path("results.sto");
+  std::filesystem::create_directories(dir);
+  try {
+    readStorage(dir);
+    FAIL("a directory was read as a storage file");
+  } catch (const FileAccessError& error) {
+    CHECK_THAT(error.what(), Catch::Contains(dir) && Catch::Contains("is a directory, not a file"));
+  }
+}
+
+TEST_CASE("StorageTextInMemoryReadsAsTheFileWould") {
+  const StorageTable table = kneesim::io::readStorageText(kVersion1Header + "0\t1\t2\n0.1\t3\t4\n", "mem.sto");
+  CHECK(table.rowCount() == 2);
+  CHECK(table.sourceFile == "mem.sto");
+  CHECK(table.warnings.empty());
 }
 
 TEST_CASE("ReadingTenMegabyteStorageTakesUnderASecond") {

@@ -140,3 +140,8 @@ TEST_CASE("MissingTrcFileNamesThePath") {
   CHECK_THROWS_AS(readTrc(path), FileAccessError);
   CHECK_THROWS_WITH(readTrc(path), Catch::Contains(path));
 }
+
+TEST_CASE("TrcFrameNumberBeyondIntRangeIsAnError") {
+  // Frame numbers are ints: 2^31 would have wrapped to a negative frame.
+  expectFormatError(kTrcHeader + "2147483648\t0.00\t1\t2\t3\t4\t5\t6\n", 7, "frame number '2147483648'");
+}
