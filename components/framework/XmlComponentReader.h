@@ -1,5 +1,6 @@
 #pragma once
-// Reads a component tree from an OpenSim-style XML document. Every problem is collected
+// Reads a component tree from an OpenSim-style XML document (the .osim and setup file layout of OpenSim,
+// opensim-core, Apache-2.0; written from its files and documentation, no OpenSim code). Every problem is collected
 // (unknown types and properties, wrong value types, missing required values, dangling socket
 // paths) with its file:line, so one run shows the user everything to fix.
 #include "framework/Component.h"

@@ -1,6 +1,7 @@
 // Bad input gets one clear error per problem, naming file:line and the fix.
 #include "TestSupport.h"
 #include "framework/XmlComponentReader.h"
+#include "tools/Tool.h"
 
 #include <catch2/catch.hpp>
 
@@ -138,4 +139,82 @@ TEST_CASE("RenamedJointTypeInGait2354IsReportedAtItsLine") {
   test::writeFile(copy, text);
   const auto r = XmlComponentReader(test::registry(), ReadOptions{{"Thelen2003Muscle"}}).readFile(copy, "Model");
   CHECK_THAT(errors(r), Contains("gait2354_renamed.osim:" + std::to_string(line)) && Contains("<KneeJointX>"));
+}
+
+// ----- Hostile but realistic input (issue 14): each a reproducer of a crash or a misleading report.
+
+TEST_CASE("FileWithOnlyAnXmlDeclarationHasNoRootElement") {
+  // Dereferenced a null root element (SIGSEGV).
+  for (const std::string xml : {"<?xml version=\"1.0\"?>", "<?xml version=\"1.0\"?>\n<!-- only a comment -->\n"}) {
+    const auto r = readModel(xml, "decl.osim");
+    CHECK_THAT(errors(r), Contains("decl.osim: error: no root element (the file holds only a declaration or comments)"));
+    CHECK(r.diagnostics.count(Severity::Error) == 1);
+    CHECK_FALSE(r.root);
+  }
+}
+
+TEST_CASE("EmptyModelFileIsCalledEmpty") {
+  CHECK_THAT(errors(readModel("", "empty.osim")), Contains("empty.osim: error: the file is empty"));
+}
+
+TEST_CASE("SetupFileWithOnlyAnXmlDeclarationIsAnInputErrorNotACrash") {
+  const std::string dir = test::tempDirectory("decl_setup");
+  test::writeFile(dir + "/setup.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- nothing -->\n");
+  try {
+    runToolSetup(dir + "/setup.xml", test::registry(), test::pluginLoader(), ToolOptions{});
+    FAIL("the setup file was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("setup.xml: no root element"));
+  }
+}
+
+TEST_CASE("PathThatIsADirectoryIsCalledADirectoryNotMalformedXml") {
+  const std::string dir = test::tempDirectory("dir_model");
+  const auto r = XmlComponentReader(test::registry()).readFile(dir, "Model");
+  CHECK_THAT(errors(r), Contains(dir + " is a directory, not a file"));
+  CHECK_THAT(errors(r), !Contains("malformed"));
+  try {
+    runToolSetup(dir, test::registry(), test::pluginLoader(), ToolOptions{});
+    FAIL("a directory was run as a setup file");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains(dir + " is a directory, not a file"));
+  }
+}
+
+TEST_CASE("PropertyGivenTwiceIsAnErrorAtTheSecondNamingTheFirst") {
+  // The second <mass> silently won.
+  const auto r = readModel(withBody("<Body name=\"thigh\">\n<mass>3.6</mass>\n<mass>99</mass>\n</Body>"));
+  CHECK_THAT(errors(r), Contains("bad.osim:6") && Contains("<mass> of Body 'thigh' is given twice (first at line 5)"));
+  CHECK(r.diagnostics.count(Severity::Error) == 1);
+}
+
+TEST_CASE("SocketGivenTwiceIsAnError") {
+  const std::string xml = R"(<OpenSimDocument Version="40000"><Model name="m">
+<Ground name="ground"/>
+<BodySet name="bodyset"><objects><Body name="b"><mass>1</mass></Body></objects></BodySet>
+<JointSet name="jointset"><objects><PinJoint name="hip">
+<socket_parent_frame>/ground</socket_parent_frame>
+<socket_child_frame>/bodyset/b</socket_child_frame>
+<socket_parent_frame>/bodyset/b</socket_parent_frame>
+<coordinates><Coordinate name="q"/></coordinates>
+</PinJoint></objects></JointSet></Model></OpenSimDocument>)";
+  CHECK_THAT(errors(readModel(xml)), Contains("bad.osim:7") && Contains("<socket_parent_frame>") &&
+                                         Contains("given twice (first at line 5)"));
+}
+
+TEST_CASE("TwoBodiesWithTheSameNameAreAnErrorNamingBothLines") {
+  const auto r = readModel(withBody("<Body name=\"femur\"><mass>1</mass></Body>\n<Body name=\"femur\"><mass>2</mass></Body>"));
+  CHECK_THAT(errors(r), Contains("bad.osim:5") && Contains("two <Body> named 'femur'") && Contains("lines 4 and 5"));
+  CHECK(r.diagnostics.count(Severity::Error) == 1);
+}
+
+TEST_CASE("BadValueGivesOneErrorNotAlsoMissingRequired") {
+  // Each was followed by a false "missing required property <mass>".
+  for (const std::string value : {"heavy", "1 2", "nan", "inf", ""}) {
+    INFO(value);
+    const auto r = readModel(withBody("<Body name=\"thigh\">\n<mass>" + value + "</mass>\n</Body>"));
+    CHECK_THAT(errors(r), Contains("bad.osim:5") && Contains("<mass>"));
+    CHECK_THAT(errors(r), !Contains("missing required"));
+    CHECK(r.diagnostics.count(Severity::Error) == 1);
+  }
 }
