@@ -87,10 +87,12 @@ void checkTime(const std::string& path, std::size_t line, const StorageTable& ta
 }
 
 void readDataRows(LineCursor& cursor, const std::string& path, const StorageHeaderFacts& facts,
-                  StorageTable& table) {
+                  std::size_t contentSize, StorageTable& table) {
   const std::size_t width = table.labels.size();
   if (facts.rowCount) {
-    table.rows.reserve(static_cast<std::size_t>(std::min(*facts.rowCount, kMaxRowsToReserve)));
+    // A row takes at least two bytes per value, so a wrong nRows cannot reserve more than the file could hold.
+    const auto rowsThatFit = static_cast<long long>(contentSize / (2 * width));
+    table.rows.reserve(static_cast<std::size_t>(std::min({*facts.rowCount, kMaxRowsToReserve, rowsThatFit})));
   }
   std::vector<std::string_view> cells;
   std::string_view line;
@@ -199,7 +201,7 @@ StorageTable readStorageText(std::string_view content, const std::string& path) 
   const std::size_t labelLine = readColumnLabels(cursor, path, table);
   checkColumnCount(path, facts, labelLine, table);
   checkLabelsUnique(path, labelLine, table);
-  readDataRows(cursor, path, facts, table);
+  readDataRows(cursor, path, facts, content.size(), table);
   noteSuspiciousLabels(path, labelLine, table);
   noteHeaderDisagreements(path, facts, table);
   return table;

@@ -238,8 +238,12 @@ class FrameRowReader {
   std::size_t firstShortLine_ = 0;
 };
 
-void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& counts, TrcTable& table) {
-  const auto reserve = static_cast<std::size_t>(std::min(counts.frames, kMaxFramesToReserve));
+void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& counts, std::size_t contentSize,
+                TrcTable& table) {
+  // NumFrames is only a hint: a row takes at least two bytes per coordinate, so a wrong header cannot
+  // reserve more than the file could hold.
+  const long long rowsThatFit = static_cast<long long>(contentSize / (4 + 2 * table.markerNames.size()));
+  const auto reserve = static_cast<std::size_t>(std::min({counts.frames, kMaxFramesToReserve, rowsThatFit}));
   table.positions.assign(table.markerNames.size(), {});
   for (auto& trajectory : table.positions) trajectory.reserve(reserve);
   table.times.reserve(reserve);
@@ -270,7 +274,7 @@ TrcTable readTrcText(std::string_view content, const std::string& path) {
   const TrcCounts counts = readHeaderEntries(cursor, path, table);
   readMarkerNames(cursor, path, counts, table);
   readCoordinateLabels(cursor, path, table);
-  readFrames(cursor, path, counts, table);
+  readFrames(cursor, path, counts, content.size(), table);
   return table;
 }
 
