@@ -340,7 +340,6 @@ std::vector<unsigned char> readBinaryPayload(VtpContext& ctx, const XmlElement& 
   if (nblocks == 0) return out;
   const std::uint64_t total = (nblocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
   if (total > maxBlock) failHere("compression header announces " + std::to_string(total) + " bytes: corrupt");
-  out.resize(static_cast<std::size_t>(total));
   std::size_t at = 0;
   std::vector<unsigned char> block;
   for (std::uint64_t b = 0; b < nblocks; ++b) {
@@ -348,6 +347,9 @@ std::vector<unsigned char> readBinaryPayload(VtpContext& ctx, const XmlElement& 
     const std::uint64_t usize = (b + 1 == nblocks && lastSize) ? lastSize : blockSize;
     block.clear();
     if (!src.read(static_cast<std::size_t>(csize), block)) failHere("data ends inside compressed block " + std::to_string(b));
+    // Memory only for data that is there: zlib inflates at most ~1032-fold.
+    if (usize > csize * 1100 + 1024) failHere("compressed block " + std::to_string(b) + " cannot hold its announced size");
+    out.resize(at + static_cast<std::size_t>(usize));
     uLongf destLen = static_cast<uLongf>(usize);
     const int rc = uncompress(out.data() + at, &destLen, block.data(), static_cast<uLong>(csize));
     if (rc != Z_OK || destLen != usize) failHere("zlib cannot inflate block " + std::to_string(b) + " (corrupt data)");
