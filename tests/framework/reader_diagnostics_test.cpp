@@ -24,6 +24,17 @@ std::string withBody(const std::string& bodyXml) {
          bodyXml + "\n</objects></BodySet>\n</Model></OpenSimDocument>";
 }
 
+// A model with one body and a PinJoint "hip" whose socket elements (one a line) start at line 5.
+std::string hipModel(const std::string& bodyName, const std::string& socketLines) {
+  return R"(<OpenSimDocument Version="40000"><Model name="m">
+<Ground name="ground"/>
+<BodySet name="bodyset"><objects><Body name=")" + bodyName + R"("><mass>1</mass></Body></objects></BodySet>
+<JointSet name="jointset"><objects><PinJoint name="hip">
+)" + socketLines + R"(
+<coordinates><Coordinate name="q"/></coordinates>
+</PinJoint></objects></JointSet></Model></OpenSimDocument>)";
+}
+
 }  // namespace
 
 TEST_CASE("MalformedXmlReportsFileAndLine") {
@@ -83,27 +94,14 @@ TEST_CASE("NegativeMassIsRejectedAtLoad") {
 }
 
 TEST_CASE("DanglingSocketPathIsReportedWithSuggestion") {
-  const std::string xml = R"(<OpenSimDocument Version="40000"><Model name="m">
-<Ground name="ground"/>
-<BodySet name="bodyset"><objects><Body name="femur_r"><mass>1</mass></Body></objects></BodySet>
-<JointSet name="jointset"><objects><PinJoint name="hip">
-<socket_parent_frame>/ground</socket_parent_frame>
-<socket_child_frame>/bodyset/femurr</socket_child_frame>
-<coordinates><Coordinate name="q"/></coordinates>
-</PinJoint></objects></JointSet></Model></OpenSimDocument>)";
-  const auto r = readModel(xml);
+  const auto r = readModel(hipModel("femur_r", "<socket_parent_frame>/ground</socket_parent_frame>\n"
+                                              "<socket_child_frame>/bodyset/femurr</socket_child_frame>"));
   CHECK_THAT(errors(r), Contains("bad.osim:6") && Contains("no component at path '/bodyset/femurr'"));
 }
 
 TEST_CASE("SocketToTheWrongKindOfComponentIsReported") {
-  const std::string xml = R"(<OpenSimDocument Version="40000"><Model name="m">
-<Ground name="ground"/>
-<BodySet name="bodyset"><objects><Body name="b"><mass>1</mass></Body></objects></BodySet>
-<JointSet name="jointset"><objects><PinJoint name="hip">
-<socket_parent_frame>/ground</socket_parent_frame>
-<socket_child_frame>/bodyset</socket_child_frame>
-<coordinates><Coordinate name="q"/></coordinates>
-</PinJoint></objects></JointSet></Model></OpenSimDocument>)";
+  const std::string xml = hipModel("b", "<socket_parent_frame>/ground</socket_parent_frame>\n"
+                                        "<socket_child_frame>/bodyset</socket_child_frame>");
   CHECK_THAT(errors(readModel(xml)), Contains("is a BodySet, but a PhysicalFrame is needed"));
 }
 
@@ -189,15 +187,9 @@ TEST_CASE("PropertyGivenTwiceIsAnErrorAtTheSecondNamingTheFirst") {
 }
 
 TEST_CASE("SocketGivenTwiceIsAnError") {
-  const std::string xml = R"(<OpenSimDocument Version="40000"><Model name="m">
-<Ground name="ground"/>
-<BodySet name="bodyset"><objects><Body name="b"><mass>1</mass></Body></objects></BodySet>
-<JointSet name="jointset"><objects><PinJoint name="hip">
-<socket_parent_frame>/ground</socket_parent_frame>
-<socket_child_frame>/bodyset/b</socket_child_frame>
-<socket_parent_frame>/bodyset/b</socket_parent_frame>
-<coordinates><Coordinate name="q"/></coordinates>
-</PinJoint></objects></JointSet></Model></OpenSimDocument>)";
+  const std::string xml = hipModel("b", "<socket_parent_frame>/ground</socket_parent_frame>\n"
+                                        "<socket_child_frame>/bodyset/b</socket_child_frame>\n"
+                                        "<socket_parent_frame>/bodyset/b</socket_parent_frame>");
   CHECK_THAT(errors(readModel(xml)), Contains("bad.osim:7") && Contains("<socket_parent_frame>") &&
                                          Contains("given twice (first at line 5)"));
 }

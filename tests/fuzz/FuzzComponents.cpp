@@ -11,18 +11,17 @@ void ForwardTool::validate(DiagnosticList& out) const {
   if (!(finalTime() > initialTime())) out.error(location(), "final_time must follow initial_time", "");
 }
 
+namespace {
+template <class... T>
+void addStandIns(Registry& r) {
+  (r.add<T>(std::string("stand-in ") + T::ClassTypeName), ...);
+}
+}  // namespace
+
 const Registry& fuzzRegistry() {
   static const Registry registry = [] {
     Registry r;
-    r.add<Ground>("ground");
-    r.add<Constant>("constant");
-    r.add<Body>("body");
-    r.add<Coordinate>("coordinate");
-    r.add<Joint>("joint");
-    r.add<BodySet>("bodies");
-    r.add<JointSet>("joints");
-    r.add<Model>("model");
-    r.add<ForwardTool>("forward tool");
+    addStandIns<Ground, Constant, Body, Coordinate, Joint, BodySet, JointSet, Model, ForwardTool>(r);
     r.addAlias("CustomJoint", "Joint");
     return r;
   }();
