@@ -1,6 +1,6 @@
-// Wavefront OBJ (the text geometry format of Wavefront Technologies' Advanced Visualizer, as documented in its
-// "Object Files (.obj)" appendix): "v x y z [w]" and "f i j k ..." lines. A face index is 1-based, or negative to count
-// back from the last vertex defined so far; "i/t", "i/t/n" and "i//n" keep only i. Polygons are
+// Wavefront OBJ (the text geometry format of Wavefront Technologies' Advanced Visualizer, as documented
+// in its "Object Files (.obj)" appendix): "v x y z [w]" and "f i j k ..." lines. A face index is 1-based,
+// or negative to count back from the last vertex defined so far; "i/t", "i/t/n" and "i//n" keep only i. Polygons are
 // fan-triangulated. Other statements (vn, vt, g, o, s, usemtl, mtllib, l, p) are skipped.
 #include "geometry/MeshReaderDetail.h"
 

@@ -1,5 +1,5 @@
-// PLY (the Stanford polygon file format of Greg Turk, 1994): a text header ("ply", "format ...", "element name count",
-// "property type name", "property list countType indexType name", "end_header") followed by the
+// PLY (the Stanford polygon file format of Greg Turk, 1994): a text header ("ply", "format ...",
+// "element name count", "property type name", "property list countType indexType name", "end_header") followed by the
 // elements in header order, as text (ascii) or packed binary records. Only vertex x/y/z and the face
 // index list are kept; every other element and property is read past.
 #include "geometry/MeshReaderDetail.h"
@@ -216,9 +216,13 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
             continue;
           }
           std::int64_t count = 0;
-          if (!wholeNumber(value, count) || count < 0) fail(path, cur.line(), "bad list count '" + std::string(t) + "'");
+          if (!wholeNumber(value, count) || count < 0) {
+            fail(path, cur.line(), "bad list count '" + std::string(t) + "'");
+          }
           for (std::int64_t k = 0; k < count; ++k) {
-            if (!cur.next(t)) fail(path, cur.line(), "the file ends inside a list of " + e.name + " " + std::to_string(i));
+            if (!cur.next(t)) {
+              fail(path, cur.line(), "the file ends inside a list of " + e.name + " " + std::to_string(i));
+            }
             if (!wanted) {
               double item = 0.0;
               if (!parseDouble(t, item)) fail(path, cur.line(), "expected a list item, got '" + std::string(t) + "'");
@@ -226,7 +230,8 @@ MeshFileData readPly(const std::string& path, const std::string& bytes) {
             }
             std::int64_t idx = 0;
             if (!parseInt(t, idx)) {
-              fail(path, cur.line(), "expected a vertex index (a whole number), got '" + std::string(t.substr(0, 40)) + "'");
+              fail(path, cur.line(),
+                   "expected a vertex index (a whole number), got '" + std::string(t.substr(0, 40)) + "'");
             }
             addIndex(idx, i, cur.line());
           }

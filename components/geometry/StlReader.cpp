@@ -1,5 +1,6 @@
-// STL (the StereoLithography format of 3D Systems, 1987), ASCII and binary. Binary: 80-byte header, uint32 n, then n records of 50 bytes
-// (float32 normal[3], float32 vertex[3][3], uint16 attribute), little-endian.
+// STL (the StereoLithography format of 3D Systems, 1987), ASCII and binary. Binary: 80-byte header,
+// uint32 n, then n records of 50 bytes (float32 normal[3], float32 vertex[3][3], uint16 attribute),
+// little-endian.
 // A file is binary exactly when its size is 84 + 50*n: many binary files start their header with
 // "solid", so the leading word alone cannot tell.
 #include "geometry/MeshReaderDetail.h"

@@ -1,6 +1,6 @@
 // VTK XML PolyData (.vtp), the XML file format of the Visualization Toolkit (Kitware; "VTK File Formats",
-// VTK User's Guide). Written from that description; no VTK code is used. The XML is scanned by a small tag parser up to <AppendedData>, whose raw
-// bytes may contain anything. A DataArray is stored in one of three ways:
+// VTK User's Guide). Written from that description; no VTK code is used. The XML is scanned by a small
+// tag parser up to <AppendedData>, whose raw bytes may contain anything. A DataArray is stored in one of three ways:
 //   format="ascii"     numbers in the element's text;
 //   format="binary"    base64 text of [header][data] (VTK encodes the header and the data separately,
 //                      each with its own '=' padding; the decoder below accepts either layout);
@@ -329,7 +329,8 @@ std::vector<unsigned char> readBinaryPayload(VtpContext& ctx, const XmlElement& 
   if (!src.read(3 * ctx.headerSize, buf)) failHere("data ends inside the compression header");
   const std::uint64_t nblocks = word(0), blockSize = word(1), lastSize = word(2);
   if (nblocks > (ctx.text.size() + 64)) failHere("compression header says " + std::to_string(nblocks) + " blocks: corrupt");
-  // Sizes bounded before any product: a block inflates at most ~1032-fold, so no block is larger than that times the file.
+  // Sizes bounded before any product: a block inflates at most ~1032-fold, so no block is larger than that
+  // times the file.
   const std::uint64_t maxBlock = std::uint64_t(ctx.text.size()) * 1100 + 1024;
   if (blockSize > maxBlock || lastSize > maxBlock || (nblocks > 1 && blockSize > maxBlock / (nblocks - 1))) {
     failHere("compression header says blocks of " + std::to_string(blockSize) + " bytes, the last of " +
@@ -348,7 +349,9 @@ std::vector<unsigned char> readBinaryPayload(VtpContext& ctx, const XmlElement& 
     block.clear();
     if (!src.read(static_cast<std::size_t>(csize), block)) failHere("data ends inside compressed block " + std::to_string(b));
     // Memory only for data that is there: zlib inflates at most ~1032-fold.
-    if (usize > csize * 1100 + 1024) failHere("compressed block " + std::to_string(b) + " cannot hold its announced size");
+    if (usize > csize * 1100 + 1024) {
+      failHere("compressed block " + std::to_string(b) + " cannot hold its announced size");
+    }
     out.resize(at + static_cast<std::size_t>(usize));
     uLongf destLen = static_cast<uLongf>(usize);
     const int rc = uncompress(out.data() + at, &destLen, block.data(), static_cast<uLong>(csize));
@@ -423,7 +426,8 @@ std::vector<T> readDataArray(VtpContext& ctx, const XmlElement& e) {
   values.resize(bytes.size() / size);
   if constexpr (std::is_integral_v<T>) {
     if (type == VtkType::Float32 || type == VtkType::Float64) {
-      fail(ctx.path, e.line, where + ": type " + typeName + " holds indices, which need an integer type (Int32, Int64 ...)");
+      fail(ctx.path, e.line,
+           where + ": type " + typeName + " holds indices, which need an integer type (Int32, Int64 ...)");
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
       const unsigned char* at = bytes.data() + i * size;
@@ -433,7 +437,9 @@ std::vector<T> readDataArray(VtpContext& ctx, const XmlElement& e) {
       values[i] = loadVtk<T>(type, at, ctx.littleEndian);
     }
   } else {
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = loadVtk<T>(type, bytes.data() + i * size, ctx.littleEndian);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      values[i] = loadVtk<T>(type, bytes.data() + i * size, ctx.littleEndian);
+    }
   }
   return values;
 }
@@ -541,7 +547,8 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
     ignoredLines += countAttribute(path, piece, "NumberOfLines");
     const std::size_t vertexBase = mesh.vertices_B.size();
     if (nPoints > std::size_t(INT32_MAX) - vertexBase) {
-      fail(path, piece.line, "NumberOfPoints=" + std::to_string(nPoints) + " is more than a mesh can hold (2^31 - 1 vertices)");
+      fail(path, piece.line,
+           "NumberOfPoints=" + std::to_string(nPoints) + " is more than a mesh can hold (2^31 - 1 vertices)");
     }
 
     // Points.

@@ -25,7 +25,8 @@ std::string Tool::resolve(const std::string& relative) const {
 void runToolSetup(const std::string& setupFile, Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
   // Which tool? The first element inside <OpenSimDocument> (or the root) names it.
   tinyxml2::XMLDocument doc;
-  if (fs::is_directory(setupFile)) throw InputError(setupFile + " is a directory, not a file (give the setup file inside it)");
+  if (fs::is_directory(setupFile))
+    throw InputError(setupFile + " is a directory, not a file (give the setup file inside it)");
   if (doc.LoadFile(setupFile.c_str()) != tinyxml2::XML_SUCCESS) {
     if (!fs::exists(setupFile)) throw InputError(setupFile + ": cannot open setup file (check the path)");
     throw InputError(setupFile + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " + doc.ErrorStr());
