@@ -183,8 +183,9 @@ class FrameRowReader {
     if (cells_.size() < needed && shortRows_++ == 0) firstShortLine_ = number;
 
     long long frame = 0;
-    if (cells_.empty() || !detail::parseInteger(cells_[0], frame)) {
-      fail(number, "the frame number " + quoted(cellOrEmpty(0)) + " is not a whole number",
+    if (cells_.empty() || !detail::parseInteger(cells_[0], frame) || frame < std::numeric_limits<int>::min() ||
+        frame > std::numeric_limits<int>::max()) {
+      fail(number, "the frame number " + quoted(cellOrEmpty(0)) + " is not a whole number up to 2147483647",
            "Write the frame number (1, 2, ...) in the first column");
     }
     double time = 0.0;
@@ -237,8 +238,12 @@ class FrameRowReader {
   std::size_t firstShortLine_ = 0;
 };
 
-void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& counts, TrcTable& table) {
-  const auto reserve = static_cast<std::size_t>(std::min(counts.frames, kMaxFramesToReserve));
+void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& counts, std::size_t contentSize,
+                TrcTable& table) {
+  // NumFrames is only a hint: a row takes at least two bytes per coordinate, so a wrong header cannot
+  // reserve more than the file could hold.
+  const long long rowsThatFit = static_cast<long long>(contentSize / (4 + 2 * table.markerNames.size()));
+  const auto reserve = static_cast<std::size_t>(std::min({counts.frames, kMaxFramesToReserve, rowsThatFit}));
   table.positions.assign(table.markerNames.size(), {});
   for (auto& trajectory : table.positions) trajectory.reserve(reserve);
   table.times.reserve(reserve);
@@ -259,8 +264,9 @@ void readFrames(LineCursor& cursor, const std::string& path, const TrcCounts& co
 
 }  // namespace
 
-TrcTable readTrc(const std::string& path) {
-  const std::string content = detail::readWholeFile(path);
+TrcTable readTrc(const std::string& path) { return readTrcText(detail::readWholeFile(path), path); }
+
+TrcTable readTrcText(std::string_view content, const std::string& path) {
   LineCursor cursor(content);
   TrcTable table;
   table.sourceFile = path;
@@ -268,7 +274,7 @@ TrcTable readTrc(const std::string& path) {
   const TrcCounts counts = readHeaderEntries(cursor, path, table);
   readMarkerNames(cursor, path, counts, table);
   readCoordinateLabels(cursor, path, table);
-  readFrames(cursor, path, counts, table);
+  readFrames(cursor, path, counts, content.size(), table);
   return table;
 }
 
