@@ -1,5 +1,7 @@
 #include "framework/XmlComponentReader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <tinyxml2.h>
 
 #include <cctype>
@@ -325,10 +327,10 @@ void loadTreeData(Component& root, DiagnosticList& out) {
 
 void validateTree(const Component& root, DiagnosticList& out, const std::set<const PropertyBase*>& unreadable) {
   root.forEach([&](const Component& c) {
-    bool hasUnreadable = false;
+    std::vector<std::string> unreadableNames;
     for (const PropertyBase* p : c.properties()) {
       if (unreadable.count(p)) {
-        hasUnreadable = true;
+        unreadableNames.push_back(p->name());
         continue;
       }
       if (p->required() && !p->isSet())
@@ -339,7 +341,28 @@ void validateTree(const Component& root, DiagnosticList& out, const std::set<con
       if (s->required() && s->path().empty())
         out.error(c.location(), "missing required socket <" + s->xmlTag() + "> in " + c.describe(),
                   std::string("give the path of a ") + s->connecteeTypeName());
-    if (!hasUnreadable) c.validate(out);
+    if (unreadableNames.empty()) {
+      c.validate(out);
+      return;
+    }
+    // The component's own checks still run (a setup's other mistakes are reported together), but what they say
+    // about a property left at its default in place of the wrong value would be noise: such lines are dropped.
+    DiagnosticList own;
+    c.validate(own);
+    for (const Diagnostic& d : own.all()) {
+      const bool aboutUnreadable = std::any_of(unreadableNames.begin(), unreadableNames.end(), [&](const std::string& name) {
+        for (std::size_t at = d.message.find(name); at != std::string::npos; at = d.message.find(name, at + 1)) {
+          const auto isNameChar = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+          const bool startsWord = at == 0 || !isNameChar(d.message[at - 1]);
+          const bool endsWord = at + name.size() >= d.message.size() || !isNameChar(d.message[at + name.size()]);
+          if (startsWord && endsWord) return true;
+        }
+        return false;
+      });
+      if (!aboutUnreadable) d.severity == Severity::Error ? out.error(d.where, d.message, d.fix)
+                                                          : d.severity == Severity::Warning ? out.warning(d.where, d.message, d.fix)
+                                                                                            : out.info(d.where, d.message);
+    }
   });
 }
 

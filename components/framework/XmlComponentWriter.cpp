@@ -68,7 +68,9 @@ void writeProperties(tinyxml2::XMLPrinter& out, const Component& c) {
 }
 
 void writeComponent(tinyxml2::XMLPrinter& out, const Component& c) {
-  out.OpenElement(c.sourceTag().c_str());
+  // XMLPrinter keeps the pointer until CloseElement: the tag must outlive this call's children.
+  const std::string tag = c.sourceTag();
+  out.OpenElement(tag.c_str());
   if (!c.name().empty()) out.PushAttribute("name", c.name().c_str());
   writeProperties(out, c);
   out.CloseElement();

@@ -43,9 +43,9 @@ std::string readWholeFile(const std::string& path) {
 
 void fail(const std::string& path, int line, const std::string& message) {
   std::ostringstream os;
-  os << path << ": ";
-  if (line > 0) os << "line " << line << ": ";
-  os << message;
+  os << path;  // "path:12: message", as every other reader, so that editors and terminals jump to the line
+  if (line > 0) os << ":" << line;
+  os << ": " << message;
   throw MeshError(os.str());
 }
 

@@ -16,7 +16,7 @@ namespace kneesim::geometry::detail {
 // The whole file as bytes. Throws MeshError if it cannot be opened or read.
 std::string readWholeFile(const std::string& path);
 
-// "path: line 12: message" (line > 0) or "path: message".
+// "path:12: message" (line > 0) or "path: message".
 [[noreturn]] void fail(const std::string& path, int line, const std::string& message);
 
 // Parses a whole token as a double (accepts a leading '+', "nan", "inf"). False if it is not a number.

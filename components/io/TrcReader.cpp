@@ -192,6 +192,13 @@ class FrameRowReader {
     if (cells_.size() < 2 || !detail::parseDouble(cells_[1], time)) {
       fail(number, "the time " + quoted(cellOrEmpty(1)) + " is not a number", "Write the time in seconds in the second column");
     }
+    // Inverse kinematics and filtering step through the frames in time order: out-of-order or repeated times are
+    // an export mistake (frames pasted twice, a clock reset), not data.
+    if (!std::isfinite(time))
+      fail(number, "the time " + quoted(cellOrEmpty(1)) + " is not finite", "Write the time in seconds in the second column");
+    if (!table_.times.empty() && !(time > table_.times.back()))
+      fail(number, "the time " + quoted(cellOrEmpty(1)) + " s is not after the previous frame's " + std::to_string(table_.times.back()) + " s",
+           "Sort the frames by time and remove repeated frames");
     table_.frameNumbers.push_back(static_cast<int>(frame));
     table_.times.push_back(time);
 

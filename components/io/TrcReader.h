@@ -18,7 +18,8 @@ namespace kneesim::io {
 // Errors (thrown): FileAccessError naming the path if the file cannot be read; FileFormatError
 // "FILE:LINE: problem. Fix." if the first line is not "PathFileType 4", the header lacks DataRate,
 // NumFrames, NumMarkers or Units or has a malformed value, the number of marker names differs from
-// NumMarkers, a frame number or time is missing or not a number, a coordinate is not a number, or
+// NumMarkers, a frame number or time is missing or not a number, a time is not after the previous
+// frame's, a coordinate is not a number, or
 // a row has more values than the markers need.
 // Accepted with a note in table.warnings: NumFrames disagreeing with the rows present; rows
 // shorter than the markers need (editors strip trailing tabs of rows whose last markers are

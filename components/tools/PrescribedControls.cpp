@@ -6,6 +6,17 @@
 
 namespace kneesim {
 
+namespace {
+
+// The reader's notes, for an error they may explain (e.g. the first column is not time).
+std::string noted(const std::vector<std::string>& warnings) {
+  std::string text;
+  for (const auto& w : warnings) text += "\n  note: " + w;
+  return text;
+}
+
+}  // namespace
+
 PrescribedControls::PrescribedControls(const std::string& controlsFile, const std::vector<Actuator*>& actuators) {
   io::StorageTable table;
   try {
@@ -40,7 +51,7 @@ PrescribedControls::PrescribedControls(const std::string& controlsFile, const st
   if (!actuators.empty() && unused_.size() + 1 == table.columnCount() && table.columnCount() > 1)
     throw InputError(controlsFile + ": no column names an actuator of the model (columns: " + table.labels[1] +
                      (table.columnCount() > 2 ? ", ..." : "") + "; actuators: " + actuators.front()->name() +
-                     (actuators.size() > 1 ? ", ..." : "") + "); name the columns after the actuators");
+                     (actuators.size() > 1 ? ", ..." : "") + "); name the columns after the actuators" + noted(warnings_));
 }
 
 double PrescribedControls::control(int index, const SimTK::State& state) const {

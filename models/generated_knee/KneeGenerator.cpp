@@ -4,10 +4,10 @@
 #include "CustomJoint.h"
 #include "ElasticFoundationContact.h"
 #include "FunctionComponents.h"
-#include "GeometryPath.h"
+#include "paths/GeometryPath.h"
 #include "LigamentBundle.h"
 #include "SimpleJoints.h"
-#include "WrapSurfaces.h"
+#include "paths/WrapSurfaces.h"
 #include "framework/XmlComponentWriter.h"
 #include "geometry/StlWriter.h"
 #include "geometry/TriangleMesh.h"
@@ -304,7 +304,7 @@ std::unique_ptr<contact::ElasticFoundationContact> contactForce(const std::strin
   f->castingMesh.setPath("/contactgeometryset/" + casting, kGenerated);
   f->minProximity.set(0);
   f->maxProximity.set(0.01);
-  f->formulation.set("linear");
+  f->formulation.set(geometry::PressureLaw::Linear);
   f->useLumpedModel.set(true);
   return f;
 }
@@ -422,7 +422,7 @@ KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
   auto femurWraps = named<WrapObjectSet>("wrapobjectset");
   for (const auto& w : wrapSpheres()) {
     if (w.body != "femur") throw std::runtime_error("wrap sphere " + w.name + ": only femoral wrap surfaces are written");
-    auto sphere = named<osim::WrapSphere>(w.name);
+    auto sphere = named<paths::WrapSphere>(w.name);
     sphere->active.set(true);
     sphere->xyzBodyRotation.set({0, 0, 0});
     sphere->translation.set(point(w.centre));
@@ -480,18 +480,18 @@ KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
     table3 << "\n     " << b.name << ": k = " << b.stiffness << " N, reference strain " << b.referenceStrain << ", reference length "
            << std::setprecision(12) << lRef << std::setprecision(6) << " m";
 
-    auto path = named<ligaments::GeometryPath>("geometrypath");
-    auto points = std::make_unique<ligaments::PathPointSet>();
+    auto path = named<paths::GeometryPath>("geometrypath");
+    auto points = std::make_unique<paths::PathPointSet>();
     for (const auto& [bodyName, location] : {std::pair{b.body1, b.p1}, std::pair{b.body2, b.p2}}) {
-      auto p = named<ligaments::PathPoint>(b.name + "_" + bodyName);
+      auto p = named<paths::PathPoint>(b.name + "_" + bodyName);
       p->parentFrame.setPath("/bodyset/" + bodyName, kGenerated);
       p->location.set(point(location));
       points->objects.add(std::move(p));
     }
     path->pathPoints.set(std::move(points));
-    auto wraps = std::make_unique<ligaments::PathWrapSet>();
+    auto wraps = std::make_unique<paths::PathWrapSet>();
     if (wrap) {
-      auto w = named<ligaments::PathWrap>(b.name + "_wrap");
+      auto w = named<paths::PathWrap>(b.name + "_wrap");
       w->wrapObject.set(wrap->name);
       w->method.set("hybrid");
       wraps->objects.add(std::move(w));

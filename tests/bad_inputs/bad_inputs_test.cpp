@@ -156,7 +156,7 @@ std::vector<BadInputCase> storageCases() {
   };
   const std::string run = "run setup.xml";
   return {
-      {"controls whose time goes backwards", controls(storage("", "time\tdrive", "0\t0\n0.2\t1\n0.1\t2\n")), run, 1, {"c.sto", "increasing"}},
+      {"controls whose time goes backwards", controls(storage("", "time\tdrive", "0\t0\n0.2\t1\n0.1\t2\n")), run, 1, {"c.sto:8", "backwards"}},
       {"controls with a repeated time", controls(storage("", "time\tdrive", "0\t0\n0.1\t1\n0.1\t2\n")), run, 1, {"c.sto"}},
       {"controls naming no actuator", controls(storage("", "time\tsoleus_r", "0\t0\n0.1\t1\n")), run, 1, {"c.sto", "no column names an actuator"}},
       {"controls with a word for a number", controls(storage("", "time\tdrive", "0\t0\n0.1\tlots\n")), run, 1, {"c.sto:7"}},

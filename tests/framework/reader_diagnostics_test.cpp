@@ -162,7 +162,7 @@ TEST_CASE("SetupFileWithOnlyAnXmlDeclarationIsAnInputErrorNotACrash") {
     runToolSetup(dir + "/setup.xml", test::registry(), test::pluginLoader(), ToolOptions{});
     FAIL("the setup file was accepted");
   } catch (const InputError& e) {
-    CHECK_THAT(std::string(e.what()), Contains("setup.xml: no root element"));
+    CHECK_THAT(std::string(e.what()), Contains("setup.xml") && Contains("no root element"));
   }
 }
 

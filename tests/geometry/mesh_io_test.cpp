@@ -411,7 +411,7 @@ TEST_CASE("AsciiStlParseErrorNamesFileAndLine") {
     readMesh(dir.file("bad.stl"));
     FAIL("no error");
   } catch (const MeshError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("bad.stl: line 5") && Catch::Contains("zero"));
+    CHECK_THAT(e.what(), Catch::Contains("bad.stl:5") && Catch::Contains("zero"));
   }
 }
 
@@ -448,7 +448,7 @@ TEST_CASE("ObjFaceIndexBeyondTheVerticesNamesFileAndLine") {
     readMesh(dir.file("bad.obj"));
     FAIL("no error");
   } catch (const MeshError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("bad.obj: line 6") && Catch::Contains("7"));
+    CHECK_THAT(e.what(), Catch::Contains("bad.obj:6") && Catch::Contains("7"));
   }
 }
 

@@ -46,7 +46,7 @@ const std::string kPlyHeader =
 TEST_CASE("ObjFaceIndexAbove2To31IsAnErrorNamingTheLine") {
   // 2^32 + 1 wrapped to 1 when indices were 32-bit: a valid index, silently.
   const std::string e = readError("wrap.obj", kTriangleVertices + "f 1 2 4294967297\n");
-  CHECK_THAT(e, Contains("wrap.obj: line 4:") && Contains("4294967297"));
+  CHECK_THAT(e, Contains("wrap.obj:4:") && Contains("4294967297"));
 }
 
 TEST_CASE("ObjFaceIndexWrappingNegativeIsAnErrorAlsoWhenWelding") {
@@ -54,20 +54,20 @@ TEST_CASE("ObjFaceIndexWrappingNegativeIsAnErrorAlsoWhenWelding") {
   // bounds by the vertex welding.
   for (const bool weld : {false, true}) {
     const std::string e = readError("negative.obj", kTriangleVertices + "f 1 2 2147483649\n", weld);
-    CHECK_THAT(e, Contains("negative.obj: line 4:") && Contains("2147483649"));
+    CHECK_THAT(e, Contains("negative.obj:4:") && Contains("2147483649"));
   }
 }
 
 TEST_CASE("ObjIndexBeyondTheVerticesIsStillNamedWithItsLine") {
   CHECK_THAT(readError("short.obj", kTriangleVertices + "f 1 2 3\nf 1 2 7\n"),
-             Contains("short.obj: line 5:") && Contains("face vertex 7 does not exist"));
+             Contains("short.obj:5:") && Contains("face vertex 7 does not exist"));
 }
 
 TEST_CASE("PlyAsciiIndexOf2To31IsAnError") {
   std::string text = kPlyHeader + "3 0 1 2147483648\n";
-  CHECK_THAT(readError("big.ply", text), Contains("big.ply: line 13:") && Contains("2147483648"));
+  CHECK_THAT(readError("big.ply", text), Contains("big.ply:13:") && Contains("2147483648"));
   text = kPlyHeader + "3 0 1 -1\n";
-  CHECK_THAT(readError("neg.ply", text), Contains("neg.ply: line 13:") && Contains("negative"));
+  CHECK_THAT(readError("neg.ply", text), Contains("neg.ply:13:") && Contains("negative"));
 }
 
 TEST_CASE("PlyBinaryUint32IndexOf2To31IsAnError") {
@@ -83,13 +83,13 @@ TEST_CASE("PlyBinaryUint32IndexOf2To31IsAnError") {
 
 TEST_CASE("PlyAsciiListCountOf1e30IsAnError") {
   // The count was cast float->int (undefined behaviour).
-  CHECK_THAT(readError("count.ply", kPlyHeader + "1e30 0 1 2\n"), Contains("count.ply: line 13:") && Contains("1e30"));
+  CHECK_THAT(readError("count.ply", kPlyHeader + "1e30 0 1 2\n"), Contains("count.ply:13:") && Contains("1e30"));
 }
 
 TEST_CASE("PlyFloatingPointListCountOrIndexTypeIsAnErrorInTheHeader") {
   std::string text = kPlyHeader;
   text.replace(text.find("list uchar int"), 14, "list float int");
-  CHECK_THAT(readError("count.ply", text), Contains("count.ply: line 8:") && Contains("integer type"));
+  CHECK_THAT(readError("count.ply", text), Contains("count.ply:8:") && Contains("integer type"));
   text = kPlyHeader;
   text.replace(text.find("list uchar int"), 14, "list uchar float");
   CHECK_THAT(readError("index.ply", text), Contains("index.ply:") && Contains("integer type"));
@@ -117,7 +117,7 @@ TEST_CASE("VtpAsciiConnectivity1e30IsAnErrorNamingTheLine") {
       "</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n0 1\n1e30\n</DataArray>\n"
       "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n"
       "</VTKFile>\n";
-  CHECK_THAT(readError("big.vtp", text), Contains("big.vtp: line 8:") && Contains("'1e30' is not a whole number"));
+  CHECK_THAT(readError("big.vtp", text), Contains("big.vtp:8:") && Contains("'1e30' is not a whole number"));
 }
 
 TEST_CASE("VtpFloatingPointConnectivityIsAnError") {
@@ -126,7 +126,7 @@ TEST_CASE("VtpFloatingPointConnectivityIsAnError") {
       "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray>"
       "</Points>\n<Polys>\n<DataArray type=\"Float32\" Name=\"connectivity\" format=\"binary\">DAAAAAAAAAAAAIA/AAAAQA==</DataArray>\n"
       "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray>\n</Polys></Piece></PolyData></VTKFile>\n";
-  CHECK_THAT(readError("float.vtp", text), Contains("float.vtp: line 4:") && Contains("integer type"));
+  CHECK_THAT(readError("float.vtp", text), Contains("float.vtp:4:") && Contains("integer type"));
 }
 
 TEST_CASE("VtpZlibHeaderWhoseSizesOverflowIsAnError") {
@@ -144,7 +144,7 @@ TEST_CASE("VtpZlibHeaderWhoseSizesOverflowIsAnError") {
       "<Piece NumberOfPoints=\"1\">\n<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"appended\" "
       "offset=\"0\"/></Points>\n</Piece></PolyData>\n<AppendedData encoding=\"raw\">_" + appended +
       "</AppendedData></VTKFile>\n";
-  CHECK_THAT(readError("zlib.vtp", text), Contains("zlib.vtp: line 3:") && Contains("corrupt"));
+  CHECK_THAT(readError("zlib.vtp", text), Contains("zlib.vtp:3:") && Contains("corrupt"));
 }
 
 TEST_CASE("MeshPathThatIsADirectoryIsNamedSo") {

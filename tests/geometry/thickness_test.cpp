@@ -179,13 +179,13 @@ TEST_CASE("VertexThicknessTextFileIsAveragedToTriangles") {
   const std::vector<double> h = thicknessFromVertexValues(c, perVertex);
   for (std::size_t t = 0; t < h.size(); ++t) CHECK(h[t] == Approx(hAt(c.centroids_B[t])).epsilon(1e-12));
   // Read without the mm scale, the values are not plausible metres.
-  CHECK_THROWS_WITH(readVertexThickness(path), Catch::Contains(path + ": line 3") && Catch::Contains("valueScale 0.001"));
+  CHECK_THROWS_WITH(readVertexThickness(path), Catch::Contains(path + ":3:") && Catch::Contains("valueScale 0.001"));
   // One value too few.
   std::vector<double> shortMap(perVertex.begin(), perVertex.end() - 1);
   CHECK_THROWS_WITH(thicknessFromVertexValues(c, shortMap), Catch::Contains("120 values but the mesh has 121 vertices"));
   // A bad line.
   std::ofstream(dir.file("bad.txt")) << "0.002\n0.002 0.003\n";
-  CHECK_THROWS_WITH(readVertexThickness(dir.file("bad.txt")), Catch::Contains("bad.txt: line 2: one value per line"));
+  CHECK_THROWS_WITH(readVertexThickness(dir.file("bad.txt")), Catch::Contains("bad.txt:2: one value per line"));
   // A non-positive vertex value.
   std::vector<double> withZero = perVertex;
   withZero[7] = 0.0;

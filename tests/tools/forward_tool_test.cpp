@@ -225,7 +225,7 @@ TEST_CASE("ControlsWhoseTimeGoesBackwardsAreAnErrorNamingTheRow") {
   const std::string dir = test::tempDirectory("controls_back");
   test::writeFile(dir + "/c.sto", sto("time\tdrive", "0\t0.1\n0.02\t0.2\n0.01\t0.3\n"));
   CHECK_THROWS_WITH(runActuatedPendulum(dir, "<controls_file>c.sto</controls_file>"),
-                    Contains("c.sto") && Contains("data row 3") && Contains("increasing time"));
+                    Contains("c.sto:8") && Contains("time goes backwards"));
 }
 
 TEST_CASE("ControlColumnsThatNameNoActuatorAreListed") {
