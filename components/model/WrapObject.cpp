@@ -2,12 +2,16 @@
 
 namespace kneesim {
 
-void WrapObject::validate(DiagnosticList& out) const {
-  static const char* valid[] = {"all", "+x", "-x", "+y", "-y", "+z", "-z", "x", "y", "z"};
-  for (const char* v : valid)
-    if (quadrant() == v) return;
-  out.error(quadrant.location().known() ? quadrant.location() : location(),
-            describe() + ": quadrant '" + quadrant() + "' is not valid", "use all, +x, -x, +y, -y, +z or -z");
+const Choices<WrapQuadrant>& wrapQuadrantChoices() {
+  // OpenSim writes "+x" or "x" for the positive side.
+  static const Choices<WrapQuadrant> choices{{{WrapQuadrant::All, "all", {}},
+                                              {WrapQuadrant::PlusX, "+x", {"x"}},
+                                              {WrapQuadrant::MinusX, "-x", {}},
+                                              {WrapQuadrant::PlusY, "+y", {"y"}},
+                                              {WrapQuadrant::MinusY, "-y", {}},
+                                              {WrapQuadrant::PlusZ, "+z", {"z"}},
+                                              {WrapQuadrant::MinusZ, "-z", {}}}};
+  return choices;
 }
 
 }  // namespace kneesim

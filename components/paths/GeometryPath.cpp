@@ -59,10 +59,13 @@ void MovingPathPoint::validate(DiagnosticList& out) const {
   }
 }
 
+const Choices<WrapMethod>& wrapMethodChoices() {
+  static const Choices<WrapMethod> choices{
+      {{WrapMethod::Hybrid, "hybrid", {}}, {WrapMethod::Midpoint, "midpoint", {}}, {WrapMethod::Axial, "axial", {}}}};
+  return choices;
+}
+
 void PathWrap::validate(DiagnosticList& out) const {
-  const std::string& m = method();
-  if (m != "hybrid" && m != "midpoint" && m != "axial")
-    out.error(at(method, *this), describe() + ": method '" + m + "' is not one of OpenSim's", "use hybrid, midpoint or axial");
   if (range().size() != 2)
     out.error(at(range, *this), describe() + ": range needs two point numbers", "use -1 -1 for the whole path");
   // The surface is looked up by name in the whole model (only possible once the model is read).
@@ -209,7 +212,7 @@ std::unique_ptr<BuiltPath> GeometryPath::build(ModelBuildContext& ctx) const {
       }
       rw.body = ctx.mobilizedBody(*frame).getMobilizedBodyIndex();
       rw.X_BW = frame->X_BF() * SimTK::Transform(bodyFixedXYZ(w->xyzBodyRotation()), toVec3(w->translation()));
-      rw.quadrant = parseQuadrant(w->quadrant());
+      rw.quadrant = quadrantOf(w->quadrant());
       rw.active = w->active();
       const auto& range = pw->range();
       if (range.size() == 2) {

@@ -85,13 +85,17 @@ class MovingPathPoint : public AbstractPathPoint {
   void validate(DiagnosticList& out) const override;
 };
 
+// OpenSim's methods for wrapping over an ellipsoid. KneeSim computes the geodesic for all three.
+enum class WrapMethod : std::uint8_t { Hybrid, Midpoint, Axial };
+const Choices<WrapMethod>& wrapMethodChoices();
+
 // The path wraps over a WrapObject (named; it may be on any body).
 class PathWrap : public ModelComponent {
   KNEESIM_COMPONENT(PathWrap)
  public:
   Property<std::string> wrapObject{this, "wrap_object", Required{}, "", "Name of a WrapObject of the model"};
-  Property<std::string> method{this, "method", "hybrid", "", "OpenSim's ellipsoid method (hybrid, midpoint, axial); "
-                                                              "KneeSim uses the geodesic for all"};
+  EnumProperty<WrapMethod> method{this, "method", WrapMethod::Hybrid, wrapMethodChoices(),
+                                  "OpenSim's ellipsoid wrapping method (KneeSim uses the geodesic for each)"};
   Property<std::vector<double>> range{this, "range", {-1, -1}, "",
                                       "First and last path point (1-based) between which it may wrap; -1 -1 for all"};
   void validate(DiagnosticList& out) const override;

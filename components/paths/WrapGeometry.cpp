@@ -7,19 +7,20 @@ namespace kneesim::paths {
 
 using SimTK::Vec3;
 
-Quadrant parseQuadrant(const std::string& text) {
-  if (text.size() < 1 || text == "all") return {};
-  std::string t = text;
-  int sign = 1;
-  if (t[0] == '+' || t[0] == '-') {
-    sign = t[0] == '-' ? -1 : 1;
-    t = t.substr(1);
+Quadrant quadrantOf(WrapQuadrant q) {
+  switch (q) {
+    case WrapQuadrant::All: return {};
+    case WrapQuadrant::PlusX: return {0, 1};
+    case WrapQuadrant::MinusX: return {0, -1};
+    case WrapQuadrant::PlusY: return {1, 1};
+    case WrapQuadrant::MinusY: return {1, -1};
+    case WrapQuadrant::PlusZ: return {2, 1};
+    case WrapQuadrant::MinusZ: return {2, -1};
   }
-  if (t == "x" || t == "X") return {0, sign};
-  if (t == "y" || t == "Y") return {1, sign};
-  if (t == "z" || t == "Z") return {2, sign};
   return {};
 }
+
+Quadrant parseQuadrant(const std::string& text) { return quadrantOf(wrapQuadrantChoices().parseOrThrow(text, "quadrant")); }
 
 namespace {
 

@@ -42,6 +42,8 @@
 //     (not seen on DM or Lenhart), the affine path is returned with `approximate` set.
 #include <SimTKcommon.h>
 
+#include "model/WrapObject.h"
+
 #include <string>
 
 namespace kneesim::paths {
@@ -52,6 +54,8 @@ struct Quadrant {
   int sign = 0;   // +1 or -1 (0 for all)
   bool constrained() const { return axis >= 0; }
 };
+Quadrant quadrantOf(WrapQuadrant quadrant);
+// From OpenSim's text ("all", "+x", "x", "-y", ...); throws std::invalid_argument for other text (tests, tools).
 Quadrant parseQuadrant(const std::string& text);
 
 struct WrapResult {

@@ -426,7 +426,7 @@ KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
     sphere->active.set(true);
     sphere->xyzBodyRotation.set({0, 0, 0});
     sphere->translation.set(point(w.centre));
-    sphere->quadrant.set("all");
+    sphere->quadrant.set(WrapQuadrant::All);
     sphere->radius.set(rounded(w.radius));
     femurWraps->objects.add(std::move(sphere));
   }
@@ -493,7 +493,7 @@ KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
     if (wrap) {
       auto w = named<paths::PathWrap>(b.name + "_wrap");
       w->wrapObject.set(wrap->name);
-      w->method.set("hybrid");
+      w->method.set(paths::WrapMethod::Hybrid);
       wraps->objects.add(std::move(w));
     }
     path->pathWraps.set(std::move(wraps));

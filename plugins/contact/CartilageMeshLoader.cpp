@@ -33,7 +33,7 @@ const geometry::ContactSurface& CartilageMeshLoader::surface() const {
 }
 
 void CartilageMeshLoader::loadSurface() {
-  const std::string where = location().str() + ": " + describe();
+  const std::string where = describe();  // the diagnostic carries the file and line
   const Vec3d& s = scaleFactors();
   if (s[0] != s[1] || s[1] != s[2])
     throw InputError(where + ": non-uniform scale_factors are not supported for contact meshes; use one factor for x, y and z");
@@ -51,6 +51,7 @@ void CartilageMeshLoader::loadSurface() {
   }
   notes_ = report.warnings;
   notes_.insert(notes_.end(), report.info.begin(), report.info.end());
+  warnings_ = report.warnings;
 
   std::vector<double> h;
   if (useVariableThickness()) {
@@ -78,6 +79,7 @@ void CartilageMeshLoader::loadSurface() {
     };
     h = geometry::thicknessFromBone(mesh, bone, t, &thicknessReport, cast);
     notes_.insert(notes_.end(), thicknessReport.warnings.begin(), thicknessReport.warnings.end());
+    warnings_.insert(warnings_.end(), thicknessReport.warnings.begin(), thicknessReport.warnings.end());
   } else if (!thicknessFile().empty()) {
     try {
       h = geometry::thicknessFromVertexValues(mesh, geometry::readVertexThickness(meshPath(thicknessFile())));
@@ -118,7 +120,10 @@ void CartilageMeshLoader::loadData(DiagnosticList& out) {
     loadSurface();
   } catch (const InputError& e) {
     out.error(location(), e.what());
+    return;
   }
+  // Accepted but worth a look (a mesh in millimetres in a metre model, repaired triangles): said, not silent.
+  for (const auto& w : warnings_) out.warning(location(), describe() + ": " + w);
 }
 
 }  // namespace kneesim::contact

@@ -54,6 +54,7 @@ class CartilageMeshLoader : public ModelComponent {
   void loadSurface();
   std::unique_ptr<geometry::ContactSurface> surface_;
   std::vector<std::string> notes_;
+  std::vector<std::string> warnings_;  // the notes a user must see (units, repairs); loadData reports them
 };
 
 }  // namespace kneesim::contact

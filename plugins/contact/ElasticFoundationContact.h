@@ -52,8 +52,8 @@ class ElasticFoundationContact : public Force {
   EnumProperty<geometry::ContactBackend> broadphase{this, "broadphase", geometry::ContactBackend::Cpu, contactBackendChoices(),
                                                    "cpu, gpu or auto (GPU if one is usable; kneesim --broadphase overrides)"};
   Property<int> threads{this, "threads", 1, "", "CPU threads for the ray queries (0: all cores)"};
-  Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse each batch's target leaves, or on coarse meshes each triangle's target triangles within reach, while the pose moves less than coherence_slack (same answers; 20-40% faster on integration steps, bench/README.md)"};
-  Property<double> coherenceSlack{this, "coherence_slack", -1, "m", "How far the casting surface may move, relative to the target, before temporal_coherence collects its lists again; -1 (default): chosen from the target mesh, 0.075 to 0.15 mm (bench/README.md)"};
+  Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse the BVH leaves (or target triangles) each casting batch may hit while the pose moves less than coherence_slack (same answers)"};
+  Property<double> coherenceSlack{this, "coherence_slack", -1, "m", "How far the casting surface may move relative to the target before the coherence lists are collected again; -1: chosen from the target mesh"};
   Property<Vec3d> regionPlaneNormal{this, "region_plane_normal", {0, 0, 1}, "", "Normal, in the casting body's frame, of the plane splitting the casting surface into two regions"};
   Property<double> regionPlaneOffset{this, "region_plane_offset", 0.0, "m", "Plane: normal . x = offset (casting mesh frame), if not through the centroid"};
   Property<bool> regionPlaneThroughCentroid{this, "region_plane_through_centroid", true, "",

@@ -213,6 +213,8 @@ std::vector<BadInputCase> meshCases() {
       {"a VTP connectivity value that is negative", with("insert.vtp", vtp + "-7</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys></Piece></PolyData></VTKFile>\n"),
        inspect, 1, {"insert.vtp"}},
       {"a mesh format kneesim does not read", with("insert.3ds", "MM"), inspect, 1, {"insert.3ds"}},
+      {"a contact mesh in millimetres in a metre model (a warning, not silence)",
+       with("insert.obj", "v 0 0 0\nv 40 0 0\nv 0 40 0\nv 40 40 0\nf 1 2 3\nf 2 4 3\n"), inspect, 0, {"model.osim:12", "insert.obj", "millimetres"}},
   };
 }
 
