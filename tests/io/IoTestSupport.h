@@ -1,13 +1,12 @@
 #pragma once
 // Helpers shared by the io tests: scratch files, and the shared real-data folder (RealData.h).
 #include "RealData.h"
+#include "TempDir.h"
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 
@@ -17,21 +16,9 @@ namespace kneesim::io::test {
 // test cases in parallel.
 class ScratchFolder {
  public:
-  explicit ScratchFolder(const std::string& testName) {
-    std::random_device entropy;
-    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
-    folder_ = std::filesystem::temp_directory_path() /
-              ("kneesim_io_" + testName + "_" + std::to_string(ticks) + "_" + std::to_string(entropy()));
-    std::filesystem::create_directories(folder_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(folder_, ignored);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  explicit ScratchFolder(const std::string& testName) : dir_("io " + testName) {}
 
-  std::string path(const std::string& fileName) const { return (folder_ / fileName).string(); }
+  std::string path(const std::string& fileName) const { return dir_.file(fileName); }
 
   // Writes `content` byte for byte and returns the file's path.
   std::string write(const std::string& fileName, const std::string& content) const {
@@ -42,7 +29,7 @@ class ScratchFolder {
   }
 
  private:
-  std::filesystem::path folder_;
+  kneesim::test::TempDir dir_;  // the one temporary-folder helper of the tests
 };
 
 inline std::string readText(const std::string& path) {
