@@ -1,6 +1,7 @@
 # Pure-math function library (OpenSim function types: Constant, LinearFunction,
 # PolynomialFunction, PiecewiseLinearFunction, NaturalCubicSpline, SimmSpline,
-# MultiplierFunction, StepFunction). C++17 standard library only: no Simbody,
+# MultiplierFunction, StepFunction), and the low-pass filter of coordinates
+# (ButterworthLowpass). C++17 standard library only: no Simbody,
 # no Eigen, so the XML and SimTK::Function adapters can sit on top of it.
 add_library(kneesim_functions SHARED
   ScalarFunction.cpp
@@ -13,7 +14,8 @@ add_library(kneesim_functions SHARED
   NaturalCubicSpline.cpp
   SimmSpline.cpp
   MultiplierFunction.cpp
-  StepFunction.cpp)
+  StepFunction.cpp
+  ButterworthLowpass.cpp)
 target_include_directories(kneesim_functions PUBLIC ${CMAKE_SOURCE_DIR}/components)
 target_compile_features(kneesim_functions PUBLIC cxx_std_17)
 kneesim_warnings(kneesim_functions)

@@ -1,4 +1,4 @@
-# Storage I/O: OpenSim .sto/.mot tables (read, write, stream-write), CSV export, .trc markers.
+# Storage I/O: OpenSim .sto/.mot tables (read, write, stream-write), CSV export, .trc markers, SVG line plots.
 # Standard C++17 only, so every other area can use it without pulling in Simbody or Eigen.
 add_library(kneesim_io SHARED
   FileErrors.cpp
@@ -9,6 +9,7 @@ add_library(kneesim_io SHARED
   TrcTable.cpp
   TrcReader.cpp
   WholeFile.cpp
+  SvgPlot.cpp
   detail/CellSplitting.cpp
   detail/FileOutput.cpp
   detail/NumberText.cpp

@@ -1,6 +1,6 @@
 #include "ReportWriter.h"
 
-#include "SvgPlot.h"
+#include "io/SvgPlot.h"
 #include "io/WholeFile.h"
 
 #include <cmath>
@@ -13,6 +13,9 @@
 namespace kneesim::knee {
 
 namespace fs = std::filesystem;
+using io::Plot;
+using io::PlotSeries;
+using io::writeSvg;
 
 namespace {
 

@@ -236,6 +236,41 @@ std::vector<BadInputCase> commandLineCases() {
   };
 }
 
+// Inverse dynamics setups (lines: 7 time_range, 8 cutoff, 9 forces_to_exclude) on the one-body model with a
+// spring "spring", and a motion whose column labels are on line 7.
+std::vector<BadInputCase> inverseDynamicsCases() {
+  const std::string model = oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                                         "<ForceSet name=\"forceset\"><objects><SpringGeneralizedForce name=\"spring\"><coordinate>q</coordinate>"
+                                         "<stiffness>1</stiffness></SpringGeneralizedForce></objects></ForceSet>");
+  auto motion = [](const std::string& column) {
+    std::string rows;
+    for (int k = 0; k <= 10; ++k) rows += std::to_string(0.1 * k) + "\t" + std::to_string(5.0 * k) + "\n";
+    return "motion\nversion=1\nnRows=11\nnColumns=2\ninDegrees=yes\nendheader\ntime\t" + column + "\n" + rows;
+  };
+  auto setup = [](const std::string& range, const std::string& cutoff, const std::string& exclude) {
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSimDocument Version=\"20302\">\n<InverseDynamicsTool name=\"id\">\n"
+           "<results_directory>out</results_directory>\n<model_file>model.osim</model_file>\n<coordinates_file>motion.mot</coordinates_file>\n"
+           "<time_range>" + range + "</time_range>\n<lowpass_cutoff_frequency_for_coordinates>" + cutoff +
+           "</lowpass_cutoff_frequency_for_coordinates>\n<forces_to_exclude>" + exclude + "</forces_to_exclude>\n"
+           "</InverseDynamicsTool>\n</OpenSimDocument>\n";
+  };
+  auto files = [&](const std::string& column, const std::string& setupText) {
+    return std::vector<std::pair<std::string, std::string>>{{"model.osim", model}, {"motion.mot", motion(column)}, {"setup.xml", setupText}};
+  };
+  return {
+      {"an inverse dynamics run that works (the rows below differ in one thing)", files("q", setup("0 1", "3", "Muscles")), "run setup.xml", 0,
+       {"done: 11 frames"}},
+      {"a coordinates file without a column for a model coordinate", files("p", setup("0 1", "3", "")), "run setup.xml", 1,
+       {"motion.mot:7", "no column for the model coordinate(s) q", "add the column"}},
+      {"a time_range outside the coordinates file", files("q", setup("5 6", "3", "")), "run setup.xml", 1,
+       {"setup.xml:7", "holds no frame", "0 to 1 s"}},
+      {"a negative lowpass cutoff other than -1", files("q", setup("0 1", "-2", "")), "run setup.xml", 1,
+       {"setup.xml:8", "-2", "-1 for no filtering"}},
+      {"forces_to_exclude naming no force of the model", files("q", setup("0 1", "3", "sprng")), "run setup.xml", 1,
+       {"setup.xml:9", "'sprng'", "did you mean 'spring'", "All, Actuators, Muscles"}},
+  };
+}
+
 }  // namespace
 
 TEST_CASE("BadModelFilesAreReportedWithTheirFileAndLineAndNeverCrash") { checkAll(modelCases()); }
@@ -244,6 +279,7 @@ TEST_CASE("BadSetupFilesAreReportedWithTheirFileAndLineAndNeverCrash") { checkAl
 TEST_CASE("BadStorageFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(storageCases()); }
 TEST_CASE("BadMeshFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(meshCases()); }
 TEST_CASE("BadCommandLinesAreUsageErrorsOrNameWhatIsMissing") { checkAll(commandLineCases()); }
+TEST_CASE("BadInverseDynamicsInputsNameTheFileLineAndFix") { checkAll(inverseDynamicsCases()); }
 
 namespace {
 

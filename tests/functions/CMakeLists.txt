@@ -8,4 +8,5 @@ kneesim_add_test(NAME functions_tests
     finite_difference_test.cpp
     invalid_input_test.cpp
     allocation_test.cpp
+    butterworth_lowpass_test.cpp
   LIBS kneesim_functions kneesim_allocation_counter)

@@ -1,1 +1,1 @@
-kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp LIBS kneesim_test_support)
+kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp inverse_dynamics_test.cpp LIBS kneesim_test_support)

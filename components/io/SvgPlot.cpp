@@ -1,4 +1,4 @@
-#include "SvgPlot.h"
+#include "io/SvgPlot.h"
 #include "io/WholeFile.h"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace kneesim::knee {
+namespace kneesim::io {
 
 namespace {
 
@@ -100,4 +100,4 @@ void writeSvg(const Plot& plot, const std::string& path, int width, int height) 
   io::writeWholeFile(path, o.str());
 }
 
-}  // namespace kneesim::knee
+}  // namespace kneesim::io

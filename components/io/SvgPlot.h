@@ -1,10 +1,10 @@
 #pragma once
-// Minimal SVG line plots for reports: several named series over one x axis, with axes, ticks,
+// Minimal SVG line plots for reports (the knee mechanics and inverse dynamics reports): several named series over one x axis, with axes, ticks,
 // grid and a legend. Non-finite points break a line. No dependencies.
 #include <string>
 #include <vector>
 
-namespace kneesim::knee {
+namespace kneesim::io {
 
 struct PlotSeries {
   std::string name;
@@ -26,4 +26,4 @@ struct Plot {
 // Writes the plot as an SVG file (width x height pixels). Throws std::runtime_error on I/O failure.
 void writeSvg(const Plot& plot, const std::string& path, int width = 640, int height = 400);
 
-}  // namespace kneesim::knee
+}  // namespace kneesim::io
