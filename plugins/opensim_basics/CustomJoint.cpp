@@ -1,4 +1,5 @@
 #include "CustomJoint.h"
+#include "FunctionComponents.h"
 
 #include "functions/ConstantFunction.h"
 #include "functions/LinearFunction.h"
@@ -96,18 +97,29 @@ void CustomJoint::validate(DiagnosticList& out) const {
 }
 
 void CustomJoint::assignMotionTypes() const {
+  // OpenSim's rule (CustomJoint::constructCoordinates): an axis whose function is the coordinate itself
+  // (a LinearFunction of slope +-1) makes it Rotational (rotation axes) or Translational (translation axes),
+  // the last such axis deciding; a coordinate that only scales or bends axes is Coupled. So gait2354's knee
+  // angle, a pure rotation that also drives spline translations, is Rotational (OpenSim's knee_angle_r_moment).
   if (!spatialTransform) return;
-  std::vector<int> usage(coordinates.size(), 0);  // bit 1: rotation, bit 2: translation
+  enum class Kind { Undefined, Rotational, Translational, Coupled };
+  std::vector<Kind> kind(coordinates.size(), Kind::Undefined);
   const auto axes = spatialTransform.get()->axes();
   for (int i = 0; i < 6; ++i) {
     if (!axes[i]) continue;
+    const auto* linear = axes[i]->function ? dynamic_cast<const LinearFunction*>(axes[i]->function.get()) : nullptr;
+    const bool pure = linear && axes[i]->coordinateNames().size() == 1 && linear->coefficients().size() >= 1 &&
+                      std::abs(std::abs(linear->coefficients()[0]) - 1.0) == 0.0;
     for (const auto& n : axes[i]->coordinateNames())
-      if (int k = coordinateIndex(n); k >= 0) usage[k] |= (i < 3 ? 1 : 2);
+      if (int k = coordinateIndex(n); k >= 0) {
+        if (pure) kind[k] = i < 3 ? Kind::Rotational : Kind::Translational;
+        else if (!pure && kind[k] == Kind::Undefined) kind[k] = Kind::Coupled;
+      }
   }
   for (std::size_t k = 0; k < coordinates.size(); ++k)
-    coordinates[k].setMotionType(usage[k] == 2 ? Coordinate::MotionType::Translational
-                                 : usage[k] == 3 ? Coordinate::MotionType::Coupled
-                                                 : Coordinate::MotionType::Rotational);
+    coordinates[k].setMotionType(kind[k] == Kind::Translational ? Coordinate::MotionType::Translational
+                                 : kind[k] == Kind::Coupled     ? Coordinate::MotionType::Coupled
+                                                                : Coordinate::MotionType::Rotational);
 }
 
 namespace {

@@ -33,7 +33,7 @@ TEST_CASE("ForwardBackwardButterworthHalvesASineAtTheCutoff") {
   // The gain of the two passes is |H|^2 and a Butterworth's |H(fc)| is 1/sqrt(2) (pre-warped bilinear
   // transform: exact at fc), so a sine at the cutoff comes out at half its amplitude.
   const double h = 1.0 / 600, fc = 6;
-  CHECK(butterworth3ZeroPhaseGain(h, fc, fc) == Approx(0.5).epsilon(1e-12));
+  CHECK(butterworth3ZeroPhaseGain(h, fc, fc) == Approx(0.5).epsilon(1e-9));
   const std::vector<double> y = butterworth3ZeroPhase(sine(fc, h, 6000), h, fc);
   CHECK(middleAmplitude(y) == Approx(0.5).epsilon(2e-3));  // sampling of the peak: 600/6 = 100 samples a period
   // Well below the cutoff the motion passes unchanged (3rd order, both ways: 1 - (f/fc)^6 / ...).

@@ -5,10 +5,12 @@
 #include "io/StorageReader.h"
 #include "tools/ForwardTool.h"
 #include "tools/InverseDynamicsReport.h"
+#include "tools/InverseDynamicsSolver.h"
 #include "tools/InverseDynamicsTool.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -110,12 +112,82 @@ TEST_CASE("InverseDynamicsToolReadsOpenSimSetupPropertiesAndRejectsUnknownOnes")
   // The option not computed yet is said once, as a warning naming its line.
   std::string warnings;
   for (const auto& d : read.diagnostics.all()) warnings += d.format() + "\n";
-  CHECK_THAT(warnings, Contains("setup.xml:9") && Contains("joints_to_report_body_forces"));
+  CHECK_THAT(warnings, Contains("setup.xml:8") && Contains("joints_to_report_body_forces"));
 
   test::writeFile(dir + "/bad.xml", idSetup("<lowpass_cutoff>6</lowpass_cutoff>"));
   ReadResult bad = XmlComponentReader(test::registry()).readFile(dir + "/bad.xml", "InverseDynamicsTool");
   CHECK(bad.diagnostics.hasErrors());
 }
+
+namespace {
+
+// The largest difference between a forward run's states and the filtered kinematics, per coordinate.
+struct ReplayErrors {
+  std::vector<double> worst;  // per model coordinate: deg (rotational) or mm (translational)
+  std::vector<std::string> names;
+  double worstOf(const std::vector<std::string>& which) const {
+    double w = 0;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(which.begin(), which.end(), names[i]) != which.end()) w = std::max(w, worst[i]);
+    return w;
+  }
+  std::string table() const {
+    std::ostringstream o;
+    o.precision(3);
+    for (std::size_t i = 0; i < names.size(); ++i) o << " " << names[i] << " " << worst[i] << ";";
+    return o.str();
+  }
+};
+
+// gait2354's subject01 forward from the filtered IK state at t0 for 0.1 s, one CoordinateActuator per coordinate
+// (named after the ID columns, optimal force 1) driven by `controls`, with the trial's ground reaction loads.
+ReplayErrors replay(const std::string& dir, const std::string& pipeline, const Model& model, const CoordinateTrajectory& q,
+                    const std::string& controls, double t0, double tf) {
+  const std::vector<Coordinate*> coords = model.coordinates();
+  std::ostringstream actuators, states;
+  states.precision(17);
+  std::string labels = "time";
+  for (Coordinate* c : coords) labels += "\t" + c->name();
+  for (Coordinate* c : coords) labels += "\t" + c->name() + "_u";
+  states << t0;
+  for (std::size_t i = 0; i < coords.size(); ++i) states << "\t" << q.value(i, t0);
+  for (std::size_t i = 0; i < coords.size(); ++i) states << "\t" << q.speed(i, t0);
+  for (Coordinate* c : coords)
+    actuators << "<CoordinateActuator name=\"" << c->name() << (c->motionType() == Coordinate::MotionType::Rotational ? "_moment" : "_force")
+              << "\"><coordinate>" << c->name() << "</coordinate><optimal_force>1</optimal_force></CoordinateActuator>\n";
+  test::writeFile(dir + "/actuators.xml", "<OpenSimDocument Version=\"40000\"><ForceSet name=\"id\"><objects>\n" + actuators.str() +
+                                              "</objects></ForceSet></OpenSimDocument>\n");
+  test::writeFile(dir + "/initial.sto", "initial\nversion=1\nnRows=1\nnColumns=" + std::to_string(1 + 2 * coords.size()) +
+                                            "\ninDegrees=no\nendheader\n" + labels + "\n" + states.str() + "\n");
+  std::ostringstream forward;
+  forward << "<OpenSimDocument Version=\"40000\"><ForwardTool name=\"replay\">\n<model_file>" << pipeline
+          << "/subject01_simbody.osim</model_file>\n<results_directory>fwd</results_directory>\n"
+          << "<skip_types>Thelen2003Muscle</skip_types>\n"  // ID left the muscles out (forces_to_exclude Muscles): so does the replay
+          << "<force_set_files>actuators.xml</force_set_files>\n<controls_file>" << controls << "</controls_file>\n"
+          << "<external_loads_file>" << pipeline << "/subject01_walk1_grf.xml</external_loads_file>\n"
+          << "<states_file>initial.sto</states_file>\n<initial_time>" << t0 << "</initial_time><final_time>" << tf << "</final_time>\n"
+          << "<integrator_error_tolerance>1e-8</integrator_error_tolerance><reporting_interval>0.01</reporting_interval>\n"
+          << "</ForwardTool></OpenSimDocument>\n";
+  test::writeFile(dir + "/forward.xml", forward.str());
+  ToolOptions forwardOptions;
+  forwardOptions.quiet = true;
+  const ForwardRunResult run = runForwardTool(dir + "/forward.xml", test::registry(), test::pluginLoader(), forwardOptions);
+  const io::StorageTable sim = io::readStorage(run.statesFile);
+  REQUIRE(sim.rowCount() == 11);
+  ReplayErrors e;
+  for (std::size_t i = 0; i < coords.size(); ++i) {
+    const int col = sim.columnIndex(coords[i]->path() + "/value");
+    REQUIRE(col > 0);
+    const double unit = coords[i]->motionType() == Coordinate::MotionType::Rotational ? 180 / kPi : 1000;
+    double w = 0;
+    for (const auto& row : sim.rows) w = std::max(w, std::abs(row[static_cast<std::size_t>(col)] - q.value(i, row[0])) * unit);
+    e.names.push_back(coords[i]->name());
+    e.worst.push_back(w);
+  }
+  return e;
+}
+
+}  // namespace
 
 // gait2354 subject01, OpenSim's setup unmodified (results elsewhere): the generalized forces, applied as one
 // CoordinateActuator per coordinate with the ID .sto as prescribed controls and the same ground reaction
@@ -123,6 +195,7 @@ TEST_CASE("InverseDynamicsToolReadsOpenSimSetupPropertiesAndRejectsUnknownOnes")
 TEST_CASE("Gait2354GeneralizedForcesReproduceTheFilteredKinematicsForward") {
   const std::string setup = test::realData("gait2354/pipeline/subject01_Setup_InverseDynamics.xml");
   if (setup.empty()) return;
+  const std::string pipeline = std::filesystem::path(setup).parent_path().string();
   const std::string dir = test::tempDirectory("id_gait2354");
   ToolOptions options;
   options.quiet = true;
@@ -136,80 +209,65 @@ TEST_CASE("Gait2354GeneralizedForcesReproduceTheFilteredKinematicsForward") {
   REQUIRE(id.labels.size() == 24);
   CHECK(id.labels[1] == "pelvis_tilt_moment");
   CHECK(id.labels[4] == "pelvis_tx_force");
-  CHECK(id.labels[10] == "knee_angle_r_moment");
+  CHECK(id.labels[10] == "knee_angle_r_moment");  // OpenSim's motion type: a pure rotation that also drives translations
 
   // Report figure: peak sagittal moments per body mass beside Winter's walking range (not a tight test).
   for (const PeakMoment& p : sagittalPeaks(id))
     std::cout << "  peak |" << p.column << "| = " << p.peakPerKg << " N m/kg (walking: " << p.publishedLow << "-" << p.publishedHigh << ")\n";
 
-  // The forward run: actuators named after the .sto columns, so the file is their controls as it is.
   const std::unique_ptr<Model> model = tool.loadModel(test::registry(), test::pluginLoader(), options);
   const CoordinateTrajectory q = tool.trajectory(*model, options);
-  const std::vector<Coordinate*> coords = model->coordinates();
-  std::ostringstream actuators, states;
-  states.precision(17);
-  std::string labels = "time";
-  for (Coordinate* c : coords) labels += "\t" + c->name();
-  for (Coordinate* c : coords) labels += "\t" + c->name() + "_u";
   const double t0 = 0.6, tf = t0 + 0.1;  // single stance of the right foot, both loads defined
-  states << t0;
-  for (std::size_t i = 0; i < coords.size(); ++i) states << "\t" << q.value(i, t0);
-  for (std::size_t i = 0; i < coords.size(); ++i) states << "\t" << q.speed(i, t0);
-  for (Coordinate* c : coords)
-    actuators << "<CoordinateActuator name=\"" << c->name() << (c->motionType() == Coordinate::MotionType::Rotational ? "_moment" : "_force")
-              << "\"><coordinate>" << c->name() << "</coordinate><optimal_force>1</optimal_force></CoordinateActuator>\n";
-  test::writeFile(dir + "/actuators.xml", "<OpenSimDocument Version=\"40000\"><ForceSet name=\"id\"><objects>\n" + actuators.str() +
-                                              "</objects></ForceSet></OpenSimDocument>\n");
-  test::writeFile(dir + "/initial.sto", "initial\nversion=1\nnRows=1\nnColumns=" + std::to_string(1 + 2 * coords.size()) +
-                                            "\ninDegrees=no\nendheader\n" + labels + "\n" + states.str() + "\n");
-  const std::string pipeline = std::filesystem::path(setup).parent_path().string();
-  std::ostringstream forward;
-  forward << "<OpenSimDocument Version=\"40000\"><ForwardTool name=\"replay\">\n<model_file>" << pipeline
-          << "/subject01_simbody.osim</model_file>\n<results_directory>fwd</results_directory>\n"
-          << "<skip_types>Thelen2003Muscle</skip_types>\n"  // ID left the muscles out (forces_to_exclude Muscles): so does the replay
-          << "<force_set_files>actuators.xml</force_set_files>\n<controls_file>" << id.forcesFile << "</controls_file>\n"
-          << "<external_loads_file>" << pipeline << "/subject01_walk1_grf.xml</external_loads_file>\n"
-          << "<states_file>initial.sto</states_file>\n<initial_time>" << t0 << "</initial_time><final_time>" << tf << "</final_time>\n"
-          << "<integrator_error_tolerance>1e-8</integrator_error_tolerance><reporting_interval>0.01</reporting_interval>\n"
-          << "</ForwardTool></OpenSimDocument>\n";
-  test::writeFile(dir + "/forward.xml", forward.str());
-  ToolOptions forwardOptions;
-  forwardOptions.quiet = true;
-  const ForwardRunResult run = runForwardTool(dir + "/forward.xml", test::registry(), test::pluginLoader(), forwardOptions);
-  const io::StorageTable sim = io::readStorage(run.statesFile);
-  REQUIRE(sim.rowCount() == 11);
 
-  // Tolerance: the forces reach the forward run as controls interpolated linearly between the 60 Hz frames,
-  // so the applied force errs by up to h^2/8 |tau''| (h = 1/60 s) and the accelerations by M^-1 of that;
-  // open loop, a double integrator turns an acceleration error da into da T^2 / 2 after T = 0.1 s (5e-3 da).
-  // At heel strike-free stance |tau''| reaches ~1e4 N m/s^2 at the hip, da ~ 0.5 rad/s^2 for a thigh: ~0.15 deg.
-  // The filter and the spline are common to both sides (the IK state and the forces come from the same
-  // splines), so they add nothing here; against the raw IK they add the filter's own effect (reported below).
-  constexpr double kRotationalDeg = 0.5, kTranslationalMm = 2.0;
-  double worstDeg = 0, worstMm = 0, worstRawDeg = 0;
-  std::string worstName;
-  const io::StorageTable raw = io::readStorage(pipeline + "/subject01_walk1_ik.mot");
-  for (std::size_t row = 0; row < sim.rowCount(); ++row) {
-    const double t = sim.rows[row][0];
-    for (std::size_t i = 0; i < coords.size(); ++i) {
-      const int col = sim.columnIndex(coords[i]->path() + "/value");
-      REQUIRE(col > 0);
-      const double err = std::abs(sim.rows[row][static_cast<std::size_t>(col)] - q.value(i, t));
-      if (coords[i]->motionType() == Coordinate::MotionType::Rotational) {
-        if (err * 180 / kPi > worstDeg) worstName = coords[i]->name();
-        worstDeg = std::max(worstDeg, err * 180 / kPi);
-        // The filter's effect: the filtered spline against the raw IK at the frames of the file.
-        const int rawCol = raw.columnIndex(coords[i]->name());
-        for (std::size_t k = 0; k < raw.rowCount(); ++k)
-          if (std::abs(raw.rows[k][0] - t) < 1e-6)
-            worstRawDeg = std::max(worstRawDeg, std::abs(raw.rows[k][static_cast<std::size_t>(rawCol)] - q.value(i, t) * 180 / kPi));
-      } else {
-        worstMm = std::max(worstMm, err * 1000);
+  // 1. The tool's own .sto (60 Hz frames) as the controls. PrescribedControls interpolates them linearly, so
+  // the applied force errs by up to h^2/8 |tau''| (h = 1/60 s) and, open loop, a double integrator turns the
+  // acceleration error da = I^-1 dtau into da T^2/2 after T = 0.1 s. Where the inertia is large (pelvis, trunk,
+  // hips, knees) that stays below 0.5 deg and 2 mm; the foot segments (ankle, subtalar, toes: 0.1-1.2 kg,
+  // inertias ~1e-3 kg m^2 about their joints) turn the same interpolation error into degrees, so they are
+  // bounded loosely here and tightly in step 2, where the controls are dense.
+  const std::vector<std::string> proximal{"pelvis_tilt", "pelvis_list", "pelvis_rotation", "hip_flexion_r", "hip_adduction_r",
+                                          "hip_rotation_r", "knee_angle_r", "hip_flexion_l", "hip_adduction_l", "hip_rotation_l",
+                                          "knee_angle_l", "lumbar_extension", "lumbar_bending", "lumbar_rotation"};
+  const std::vector<std::string> distal{"ankle_angle_r", "subtalar_angle_r", "mtp_angle_r", "ankle_angle_l", "subtalar_angle_l", "mtp_angle_l"};
+  const std::vector<std::string> translations{"pelvis_tx", "pelvis_ty", "pelvis_tz"};
+  const ReplayErrors sixty = replay(dir, pipeline, *model, q, id.forcesFile, t0, tf);
+  std::cout << "  replay of the 60 Hz .sto over " << t0 << "-" << tf << " s (deg or mm):" << sixty.table() << "\n";
+  CHECK(sixty.worstOf(proximal) < 0.5);
+  CHECK(sixty.worstOf(translations) < 2.0);
+  CHECK(sixty.worstOf(distal) < 45.0);
+
+  // 2. The same solver on the same splines every 1 ms: the interpolation error is (1 ms / 16.7 ms)^2 = 3.6e-3 of
+  // step 1's, so a correct solution must shrink the drift by about that (measured: 4e-3 to 7e-3 on the foot
+  // coordinates, 20x-1000x more elsewhere), and a wrong force would not shrink. Bounds: step 1's worst foot
+  // drift (~30 deg) times 3.6e-3 plus margin for the integrator (accuracy 1e-8): 0.25 deg on the foot
+  // coordinates; 0.01 deg and 0.01 mm on the rest (measured <= 0.002).
+  {
+    const InverseDynamicsSolver solver(*model);
+    const std::vector<Coordinate*> coords = model->coordinates();
+    SimTK::State s = model->initialState();
+    std::ostringstream rows;
+    rows.precision(12);
+    int n = 0;
+    std::vector<double> qv(coords.size()), uv(coords.size()), av(coords.size()), tau;
+    for (double t = t0 - 0.01; t <= tf + 0.01 + 1e-9; t += 0.001, ++n) {
+      for (std::size_t i = 0; i < coords.size(); ++i) {
+        qv[i] = q.value(i, t);
+        uv[i] = q.speed(i, t);
+        av[i] = q.acceleration(i, t);
       }
+      solver.solve(s, t, qv, uv, av, tau);
+      rows << t;
+      for (double v : tau) rows << "\t" << v;
+      rows << "\n";
     }
+    std::string header = "time";
+    for (Coordinate* c : coords) header += "\t" + c->name() + (c->motionType() == Coordinate::MotionType::Rotational ? "_moment" : "_force");
+    test::writeFile(dir + "/dense.sto", "dense ID\nversion=1\nnRows=" + std::to_string(n) + "\nnColumns=" + std::to_string(1 + coords.size()) +
+                                            "\ninDegrees=no\nendheader\n" + header + "\n" + rows.str());
   }
-  std::cout << "  forward replay over " << t0 << "-" << tf << " s: worst rotation " << worstDeg << " deg (" << worstName
-            << "), translation " << worstMm << " mm; filtered vs raw IK at the same frames: " << worstRawDeg << " deg\n";
-  CHECK(worstDeg < kRotationalDeg);
-  CHECK(worstMm < kTranslationalMm);
+  const ReplayErrors dense = replay(dir, pipeline, *model, q, dir + "/dense.sto", t0, tf);
+  std::cout << "  replay of 1 kHz ID (deg or mm):" << dense.table() << "\n";
+  CHECK(dense.worstOf(proximal) < 0.01);
+  CHECK(dense.worstOf(translations) < 0.01);
+  CHECK(dense.worstOf(distal) < 0.25);
 }
