@@ -102,3 +102,25 @@ TEST_CASE("JointWithUnconnectedBodyIsABuildError") {
   auto model = test::modelFromXml(xml, "lost.osim");
   CHECK_THROWS_WITH(model->build(), Catch::Contains("lost.osim:2") && Catch::Contains("Body 'lost' has no joint"));
 }
+
+TEST_CASE("CustomJointMotionTypesFollowOpenSimPureAxisRule") {
+  // OpenSim (CustomJoint::constructCoordinates): an axis that is the coordinate itself (LinearFunction, slope
+  // +-1) makes it Rotational or Translational; a coordinate that only scales or bends an axis is Coupled. A knee
+  // angle that rotates purely and also drives spline translations (gait2354) is therefore Rotational.
+  auto axis = [](const std::string& tag, const std::string& coord, const std::string& dir, const std::string& fn) {
+    return "<TransformAxis name=\"" + tag + "\"><coordinates>" + coord + "</coordinates><axis>" + dir + "</axis>" + fn + "</TransformAxis>";
+  };
+  const std::string none = "<Constant><value>0</value></Constant>";
+  auto linear = [](const std::string& slope) { return "<LinearFunction><coefficients>" + slope + " 0</coefficients></LinearFunction>"; };
+  const std::string spline = "<SimmSpline><x>-2 -1 0 1</x><y>0.01 0.02 0.01 0</y></SimmSpline>";
+  const std::string joint = R"(<CustomJoint name="j2"><socket_parent_frame>/bodyset/a</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>
+<coordinates><Coordinate name="flex"/><Coordinate name="scaled"/></coordinates><SpatialTransform>)" +
+                            axis("rotation1", "scaled", "1 0 0", linear("0.5")) + axis("rotation2", "", "0 1 0", none) +
+                            axis("rotation3", "flex", "0 0 1", linear("1")) + axis("translation1", "flex", "1 0 0", spline) +
+                            axis("translation2", "", "0 1 0", none) + axis("translation3", "", "0 0 1", none) +
+                            "</SpatialTransform></CustomJoint>";
+  auto model = test::modelFromXml(twoBodies(joint));
+  model->build();
+  CHECK(model->findCoordinate("flex")->motionType() == Coordinate::MotionType::Rotational);
+  CHECK(model->findCoordinate("scaled")->motionType() == Coordinate::MotionType::Coupled);
+}
