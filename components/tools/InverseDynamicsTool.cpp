@@ -96,7 +96,7 @@ void InverseDynamicsTool::addToModel(Model& model, const Registry& registry, con
       if (const std::string near = nearestName(unmatched[i], names); !near.empty()) message += " (did you mean '" + near + "'?)";
     }
     message += "; give force names of the model's ForceSet or the keywords All, Actuators, Muscles"
-               " (OpenSim only warns and includes the force)";
+               " (ForceSet groups are not read: list a group's forces by name; OpenSim only warns and keeps the force)";
     throw InputError(message);
   }
   if (!externalLoadsFile().empty() && externalLoadsFile() != "Unassigned") {

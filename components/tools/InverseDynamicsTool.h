@@ -9,6 +9,11 @@
 // moments per body mass against the published range of walking.
 // Accepted but not computed (one log line each): joints_to_report_body_forces (and output_body_forces_file),
 // input_directory.
+// Differences from OpenSim, on purpose: a forces_to_exclude entry that names nothing is an error (OpenSim warns
+// and keeps the force); a negative cutoff other than -1, or 0, is an error (OpenSim: any negative is "none");
+// a time_range reaching beyond the file is clamped to the file's own frames (OpenSim clamps to its padded
+// copy and so can solve frames of the padding); ForceSet groups are not read, so only force names and the
+// keywords select forces; a file without a column for a free coordinate is an error (CoordinateTrajectory.h).
 #include "tools/CoordinateTrajectory.h"
 #include "tools/ModelTool.h"
 

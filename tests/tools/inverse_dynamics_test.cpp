@@ -82,6 +82,7 @@ double pendulumTorqueError(const std::string& extraSetup) {
   CHECK(written.rows[100][1] == Approx(r.forces[100][0]).epsilon(1e-7));
   CHECK(std::filesystem::exists(r.reportFile));
   CHECK(std::filesystem::exists(r.plotFile));
+  std::cout << "  pendulum (" << extraSetup << "): worst |ID - closed form| / peak torque = " << worst / peak << "\n";
   return worst / peak;
 }
 
@@ -235,6 +236,25 @@ TEST_CASE("Gait2354GeneralizedForcesReproduceTheFilteredKinematicsForward") {
   CHECK(sixty.worstOf(proximal) < 0.5);
   CHECK(sixty.worstOf(translations) < 2.0);
   CHECK(sixty.worstOf(distal) < 45.0);
+  // The filter's own effect over the same window (report figure): filtered spline against the raw IK frames.
+  {
+    const io::StorageTable raw = io::readStorage(pipeline + "/subject01_walk1_ik.mot");
+    const std::vector<Coordinate*> coords = model->coordinates();
+    double worstRaw = 0;
+    std::string which;
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      if (coords[i]->motionType() != Coordinate::MotionType::Rotational) continue;
+      const int col = raw.columnIndex(coords[i]->name());
+      REQUIRE(col > 0);
+      for (const auto& row : raw.rows)
+        if (row[0] >= t0 - 1e-6 && row[0] <= tf + 1e-6) {
+          const double d = std::abs(row[static_cast<std::size_t>(col)] - q.value(i, row[0]) * 180 / kPi);
+          if (d > worstRaw) which = coords[i]->name();
+          worstRaw = std::max(worstRaw, d);
+        }
+    }
+    std::cout << "  6 Hz filter's effect over " << t0 << "-" << tf << " s: filtered vs raw IK up to " << worstRaw << " deg (" << which << ")\n";
+  }
 
   // 2. The same solver on the same splines every 1 ms: the interpolation error is (1 ms / 16.7 ms)^2 = 3.6e-3 of
   // step 1's, so a correct solution must shrink the drift by about that (measured: 4e-3 to 7e-3 on the foot
