@@ -91,14 +91,14 @@ double pendulumTorqueError(const std::string& extraSetup) {
 TEST_CASE("PendulumInverseDynamicsTorqueIsTheClosedForm") {
   // tau = m L^2 theta'' + m g L sin(theta). Unfiltered, only the quintic spline's second derivative errs:
   // O(h^4 theta^(6)) = (1/200 s)^4 a w^6 ~ 4e-5 rad/s^2 against a w^2 = 20 rad/s^2 (2e-6 relative);
-  // the ends' natural conditions are 0.5 s (100 samples) outside the solved range.
-  CHECK(pendulumTorqueError("<lowpass_cutoff_frequency_for_coordinates>-1</lowpass_cutoff_frequency_for_coordinates>") < 1e-4);
+  // the ends' natural conditions are 0.5 s (100 samples) outside the solved range. Measured 1.6e-8.
+  CHECK(pendulumTorqueError("<lowpass_cutoff_frequency_for_coordinates>-1</lowpass_cutoff_frequency_for_coordinates>") < 1e-6);
 }
 
 TEST_CASE("FilteredPendulumTorqueIsTheClosedFormBelowTheCutoff") {
   // A 1 Hz swing through the 6 Hz filter keeps its amplitude to 1 - 1/(1 + 6^6) ~ 2e-5 (ButterworthLowpass.h):
-  // the filter and padding path must not change a motion well below the cutoff (1e-3 of the peak torque).
-  CHECK(pendulumTorqueError("<lowpass_cutoff_frequency_for_coordinates>6</lowpass_cutoff_frequency_for_coordinates>") < 1e-3);
+  // the filter and padding path must not change a motion well below the cutoff: 5x that (measured 2.0e-5).
+  CHECK(pendulumTorqueError("<lowpass_cutoff_frequency_for_coordinates>6</lowpass_cutoff_frequency_for_coordinates>") < 1e-4);
 }
 
 TEST_CASE("InverseDynamicsToolReadsOpenSimSetupPropertiesAndRejectsUnknownOnes") {
