@@ -1,5 +1,7 @@
 #include "framework/XmlComponentReader.h"
 
+#include "framework/OpenSim3ModelUpdate.h"
+
 #include <algorithm>
 #include <cctype>
 #include <tinyxml2.h>
@@ -18,7 +20,13 @@ struct XmlComponentReader::Context {
   std::set<const PropertyBase*> unreadable;
   // Line of the first component of each (list, type, name), to report a second one with the same name.
   std::map<std::tuple<const ComponentHolderBase*, std::string, std::string>, int> firstSibling;
-  SourceLocation at(const tinyxml2::XMLElement& e) const { return {file, e.GetLineNum()}; }
+  // Elements an OpenSim 3.x update created, at the line of the element each stands for.
+  const std::map<const tinyxml2::XMLElement*, int>* createdLines = nullptr;
+  SourceLocation at(const tinyxml2::XMLElement& e) const {
+    if (createdLines)
+      if (auto it = createdLines->find(&e); it != createdLines->end()) return {file, it->second};
+    return {file, e.GetLineNum()};
+  }
 };
 
 XmlComponentReader::XmlComponentReader(const Registry& registry, ReadOptions options)
@@ -70,15 +78,9 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
                                  " in it, inside <OpenSimDocument Version=\"40000\">, or give the right file");
     return result;
   }
+  OpenSim3Update update;
   if (std::string(top->Name()) == "OpenSimDocument") {
     result.documentVersion = top->IntAttribute("Version", 0);
-    if (expectedClass == "Model" && result.documentVersion != 0 && result.documentVersion < 40000) {
-      result.diagnostics.error(ctx.at(*top),
-                               "OpenSim document Version " + std::to_string(result.documentVersion) +
-                                   " (OpenSim 3.x or older) is not supported",
-                               "open and save the file once in OpenSim 4.x to convert it to the 4.0 format");
-      return result;
-    }
     top = top->FirstChildElement();
     if (!top) {
       result.diagnostics.error({path, doc.RootElement()->GetLineNum()}, "OpenSimDocument is empty",
@@ -86,6 +88,11 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
                                                      : "put a <" + expectedClass + "> element inside it");
       return result;
     }
+  }
+  // OpenSim 3.x and 2.x models are read as OpenSim 4.0 would write them (OpenSim3ModelUpdate.h).
+  if (result.documentVersion != 0 && result.documentVersion < 40000 && std::string(top->Name()) == "Model") {
+    updateOpenSim3Model(*doc.RootElement()->FirstChildElement(), result.documentVersion, path, update, result.diagnostics);
+    ctx.createdLines = &update.lineOf;
   }
   const TypeEntry* entry = registry_.find(top->Name());
   if (expectedClass.empty() && !entry) {
@@ -164,12 +171,12 @@ bool XmlComponentReader::readChildComponent(const tinyxml2::XMLElement& element,
   // Paths name components: two siblings of one type and name could not be told apart.
   if (holder.kind() == PropertyKind::List && !child->name().empty()) {
     const auto [first, inserted] =
-        ctx.firstSibling.emplace(std::make_tuple(&holder, tag, child->name()), element.GetLineNum());
+        ctx.firstSibling.emplace(std::make_tuple(&holder, tag, child->name()), ctx.at(element).line);
     if (!inserted) {
       ctx.result->diagnostics.error(ctx.at(element),
                                     "two <" + tag + "> named '" + child->name() + "' in '" + holder.name() + "' of " +
                                         owner.describe() + ": lines " + std::to_string(first->second) + " and " +
-                                        std::to_string(element.GetLineNum()),
+                                        std::to_string(ctx.at(element).line),
                                     "rename one of them (names must be unique among siblings), or delete the copy");
     }
   }
