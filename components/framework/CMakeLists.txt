@@ -4,5 +4,5 @@ add_library(kneesim_framework SHARED
   Component.cpp Diagnostics.cpp OpenSim3ModelUpdate.cpp PluginLoader.cpp PropertyValue.cpp Registry.cpp XmlComponentReader.cpp
   XmlComponentWriter.cpp)
 target_include_directories(kneesim_framework PUBLIC ${CMAKE_SOURCE_DIR}/components)
-target_link_libraries(kneesim_framework PUBLIC tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+target_link_libraries(kneesim_framework PUBLIC tinyxml2::tinyxml2 kneesim_io ${CMAKE_DL_LIBS})
 kneesim_warnings(kneesim_framework)

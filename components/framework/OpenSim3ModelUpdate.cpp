@@ -59,7 +59,7 @@ class Updater {
                        "frames, path point frames)";
     if (displayElements_ > 0) what += "; " + std::to_string(displayElements_) + " display element(s) (VisibleObject) ignored";
     out_.warning({file_, model_.GetLineNum()}, what,
-                 "nothing to do; to skip the conversion, save the model once in OpenSim 4.x");
+                 "to read it without converting it each time, open and save it once in OpenSim 4.x");
   }
 
  private:

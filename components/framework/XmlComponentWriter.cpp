@@ -1,8 +1,9 @@
 #include "framework/XmlComponentWriter.h"
 
+#include "io/WholeFile.h"
+
 #include <tinyxml2.h>
 
-#include <fstream>
 #include <stdexcept>
 
 namespace kneesim {
@@ -99,10 +100,7 @@ std::string XmlComponentWriter::writeString(const Component& root) const {
 
 void XmlComponentWriter::writeFile(const std::string& path, const Component& root) const {
   const std::string text = writeString(root);
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path + ": cannot open for writing (does the folder exist and is it writable?)");
-  file << text;
-  if (!file) throw std::runtime_error(path + ": writing failed (disk full?)");
+  io::writeWholeFile(path, text);
 }
 
 }  // namespace kneesim

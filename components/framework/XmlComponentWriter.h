@@ -32,7 +32,8 @@ class XmlComponentWriter {
 
   // The document text.
   std::string writeString(const Component& root) const;
-  // Writes the document to `path`. Throws std::runtime_error naming the path if it cannot be written.
+  // Writes the document to `path`, whole (a temporary name, then renamed). Throws io::FileAccessError (a
+  // std::runtime_error) naming the path and the system's reason if it cannot be written.
   void writeFile(const std::string& path, const Component& root) const;
 
  private:

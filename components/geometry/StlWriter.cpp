@@ -1,24 +1,26 @@
 #include "geometry/StlWriter.h"
 
+#include "io/WholeFile.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <string>
 #include <stdexcept>
 
 namespace kneesim::geometry {
 
 void writeBinaryStl(const std::string& path, const TriangleMesh& mesh, const std::string& header) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing (does the folder exist and is it writable?)");
+  std::string out;  // written whole at the end
+  out.reserve(84 + 50 * mesh.triangles.size());
   char head[80] = {};
   std::memcpy(head, header.data(), std::min<std::size_t>(header.size(), sizeof head));
-  out.write(head, sizeof head);
+  out.append(head, sizeof head);
   const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
-  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  out.append(reinterpret_cast<const char*>(&count), sizeof count);
   for (const Tri& t : mesh.triangles) {
     const Vec3& v0 = mesh.vertices_B[static_cast<std::size_t>(t[0])];
     const Vec3& v1 = mesh.vertices_B[static_cast<std::size_t>(t[1])];
@@ -32,11 +34,11 @@ void writeBinaryStl(const std::string& path, const TriangleMesh& mesh, const std
       record[6 + k] = static_cast<float>(v1[k]);
       record[9 + k] = static_cast<float>(v2[k]);
     }
-    out.write(reinterpret_cast<const char*>(record), sizeof record);
+    out.append(reinterpret_cast<const char*>(record), sizeof record);
     const std::uint16_t attribute = 0;
-    out.write(reinterpret_cast<const char*>(&attribute), sizeof attribute);
+    out.append(reinterpret_cast<const char*>(&attribute), sizeof attribute);
   }
-  if (!out) throw std::runtime_error(path + ": writing failed (disk full?)");
+  io::writeWholeFile(path, out);
 }
 
 }  // namespace kneesim::geometry

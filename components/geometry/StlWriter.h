@@ -9,7 +9,8 @@
 
 namespace kneesim::geometry {
 
-// `header` is cut to 80 bytes and padded with zero bytes. Throws std::runtime_error naming the path if the file cannot be written.
+// `header` is cut to 80 bytes and padded with zero bytes. Written whole (a temporary
+// name, then renamed); throws io::FileAccessError (a std::runtime_error) naming the path and reason if it cannot be.
 void writeBinaryStl(const std::string& path, const TriangleMesh& mesh, const std::string& header);
 
 }  // namespace kneesim::geometry

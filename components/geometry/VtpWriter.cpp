@@ -1,49 +1,61 @@
 #include "geometry/VtpWriter.h"
 
+#include "io/WholeFile.h"
+
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace kneesim::geometry {
 
 namespace {
-struct File {
-  std::FILE* f;
-  explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w")) {
-    if (!f) throw std::runtime_error("cannot write " + path + " (does the folder exist and is it writable?)");
+
+// printf into a growing text (the file is written whole at the end).
+template <class... Args>
+void appendf(std::string& out, const char* format, Args... args) {
+  char buffer[256];
+  const int n = std::snprintf(buffer, sizeof buffer, format, args...);
+  if (n < 0) throw std::runtime_error("writeVtp: cannot format a number");
+  if (static_cast<std::size_t>(n) < sizeof buffer) {
+    out.append(buffer, static_cast<std::size_t>(n));
+    return;
   }
-  ~File() { std::fclose(f); }
-};
+  std::string big(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(big.data(), big.size(), format, args...);
+  out.append(big.data(), static_cast<std::size_t>(n));
+}
+
 }  // namespace
 
 void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_GB,
               const std::vector<CellArray>& cells) {
-  File out(path);
-  std::FILE* f = out.f;
-  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n");
-  std::fprintf(f, "<Piece NumberOfPoints=\"%zu\" NumberOfPolys=\"%zu\">\n", mesh.vertices_B.size(), mesh.triangles.size());
-  std::fprintf(f, "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  std::string text;
+  std::string& f = text;
+  appendf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n");
+  appendf(f, "<Piece NumberOfPoints=\"%zu\" NumberOfPolys=\"%zu\">\n", mesh.vertices_B.size(), mesh.triangles.size());
+  appendf(f, "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const Vec3& v : mesh.vertices_B) {
     const Vec3 p = X_GB * v;
-    std::fprintf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    appendf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
   }
-  std::fprintf(f, "</DataArray></Points>\n<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (const Tri& t : mesh.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
-  std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) std::fprintf(f, "%zu\n", 3 * (i + 1));
-  std::fprintf(f, "</DataArray></Polys>\n");
+  appendf(f, "</DataArray></Points>\n<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const Tri& t : mesh.triangles) appendf(f, "%d %d %d\n", t[0], t[1], t[2]);
+  appendf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) appendf(f, "%zu\n", 3 * (i + 1));
+  appendf(f, "</DataArray></Polys>\n");
   if (!cells.empty()) {
-    std::fprintf(f, "<CellData Scalars=\"%s\">\n", cells.front().name.c_str());
+    appendf(f, "<CellData Scalars=\"%s\">\n", cells.front().name.c_str());
     for (const CellArray& c : cells) {
       if (!c.values || c.values->size() != mesh.triangles.size())
         throw std::invalid_argument("writeVtp: cell array '" + c.name + "' needs one value per triangle");
-      std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", c.name.c_str());
-      for (double v : *c.values) std::fprintf(f, "%.9g\n", v);
-      std::fprintf(f, "</DataArray>\n");
+      appendf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", c.name.c_str());
+      for (double v : *c.values) appendf(f, "%.9g\n", v);
+      appendf(f, "</DataArray>\n");
     }
-    std::fprintf(f, "</CellData>\n");
+    appendf(f, "</CellData>\n");
   }
-  std::fprintf(f, "</Piece>\n</PolyData>\n</VTKFile>\n");
-  if (std::ferror(f)) throw std::runtime_error("error while writing " + path + " (disk full?)");
+  appendf(f, "</Piece>\n</PolyData>\n</VTKFile>\n");
+  io::writeWholeFile(path, text);
 }
 
 void PvdSeries::add(double time, const std::string& file) {
@@ -52,11 +64,12 @@ void PvdSeries::add(double time, const std::string& file) {
 }
 
 void PvdSeries::write() const {
-  File out(path_);
-  std::fprintf(out.f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
+  std::string text;
+  appendf(text, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
   for (const auto& [t, file] : entries_)
-    std::fprintf(out.f, "  <DataSet timestep=\"%.9g\" part=\"0\" file=\"%s\"/>\n", t, file.c_str());
-  std::fprintf(out.f, "</Collection>\n</VTKFile>\n");
+    appendf(text, "  <DataSet timestep=\"%.9g\" part=\"0\" file=\"%s\"/>\n", t, file.c_str());
+  appendf(text, "</Collection>\n</VTKFile>\n");
+  io::writeWholeFile(path_, text);
 }
 
 }  // namespace kneesim::geometry

@@ -17,12 +17,13 @@ struct CellArray {
 };
 
 // The mesh posed by X_GB (points written in G) with the given cell arrays.
-// Throws std::runtime_error naming the path if it cannot be written.
+// Written whole (io::writeWholeFile: a temporary name, then renamed), so a failed write never leaves half a
+// file; throws io::FileAccessError naming the path and the system's reason if it cannot be written.
 void writeVtp(const std::string& path, const TriangleMesh& mesh, const Eigen::Isometry3d& X_GB,
               const std::vector<CellArray>& cells = {});
 
-// A .pvd collection: one entry per written .vtp, with its time. Rewritten on every add() so the
-// series is readable even if the run stops early.
+// A .pvd collection: one entry per written .vtp, with its time. Rewritten whole on every add() so the
+// series is readable even if the run stops early; add() throws io::FileAccessError as writeVtp.
 class PvdSeries {
  public:
   explicit PvdSeries(std::string path) : path_(std::move(path)) {}

@@ -8,6 +8,7 @@ add_library(kneesim_io SHARED
   StorageStreamWriter.cpp
   TrcTable.cpp
   TrcReader.cpp
+  TextStreamWriter.cpp
   WholeFile.cpp
   detail/CellSplitting.cpp
   detail/FileOutput.cpp

@@ -3,8 +3,6 @@
 #include <cerrno>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include "io/detail/FileOutput.h"
 #include "io/detail/StorageFormat.h"
 
@@ -94,15 +92,12 @@ void StorageStreamWriter::close() {
 void StorageStreamWriter::writePending() {
   errno = 0;
   if (!pending_.empty()) {
-    if (std::fwrite(pending_.data(), 1, pending_.size(), file_) != pending_.size() ||
-        std::fflush(file_) != 0) {
+    // Whole rows or nothing: a failed write is cut off and its rows forgotten.
+    if (!detail::appendWholeOrCutBack(file_, pending_, committedBytes_)) {
       const int error = errno;
-      // Whole rows or nothing: cut the partly written rows off and forget them.
       pending_.clear();
       rowCount_ = committedRows_;
-      std::clearerr(file_);
-      if (::ftruncate(::fileno(file_), committedBytes_) == 0 && std::fseek(file_, 0, SEEK_END) == 0 &&
-          rowCountInFile_ != rowCount_) {
+      if (rowCountInFile_ != rowCount_) {
         try {
           rewriteRowCount(rowCount_);  // overwrites digits in place: needs no new space
         } catch (...) {
@@ -112,7 +107,6 @@ void StorageStreamWriter::writePending() {
       detail::throwFromErrno(path_, "write to the file (it keeps the " + std::to_string(committedRows_) + " whole rows written before)");
     }
     pending_.clear();
-    committedBytes_ = std::ftell(file_);
     committedRows_ = rowCount_;
   }
   // The rows are with the OS before nRows counts them, so nRows never exceeds the rows present.

@@ -13,6 +13,10 @@ using SimTK::Vec3;
 
 namespace {
 
+// Path points closer than this [m] are one place: far below any anatomical distance, far above the rounding of a
+// pose (about 1e-16 m at a metre).
+constexpr double kCoincidentPoints = 1e-12;
+
 const SourceLocation& at(const PropertyBase& p, const Component& c) {
   return p.location().known() ? p.location() : c.location();
 }
@@ -152,6 +156,20 @@ void GeometryPath::validate(DiagnosticList& out) const {
   if (n < 2)
     out.error(location(), describe() + (parent() ? " of " + parent()->describe() : "") + " has " + std::to_string(n) +
                               " path point(s)", "a path needs at least two points in its <PathPointSet>");
+  // Two neighbours fixed at one place of one frame: a segment of zero length, which adds nothing to the path and has
+  // no direction to pull along (it is skipped when forces are applied). Usually a point copied twice.
+  const PathPoint* previous = nullptr;
+  if (pathPoints)
+    for (const auto& item : pathPoints.get()->objects) {
+      const auto* point = dynamic_cast<const PathPoint*>(item.get());
+      if (point && previous && !point->parentFrame.path().empty() && point->parentFrame.path() == previous->parentFrame.path() &&
+          point->location() == previous->location())
+        out.warning(at(point->location, *point),
+                    "path point '" + point->name() + "' of " + describe() + (parent() ? " of " + parent()->describe() : "") +
+                        " is at the same place of the same frame as '" + previous->name() + "' before it: a path segment of zero length",
+                    "delete one of the two points, or move it to where the path should run");
+      previous = point;
+    }
 }
 
 std::unique_ptr<BuiltPath> GeometryPath::build(ModelBuildContext& ctx) const {
@@ -280,6 +298,9 @@ void BuiltPath::computePath(const SimTK::State& s, PathState& out) const {
       const PathPointState& a = out.points[j];
       if (a.arcToNext >= 0 || a.segment < w.firstSegment || a.segment > w.lastSegment) continue;
       const Vec3 P_W = ~X_GW * a.p_G, S_W = ~X_GW * out.points[j + 1].p_G;
+      // Coincident points (a zero-length segment) do not wrap: the straight path between them is already shortest,
+      // and the segment has no direction for the wrap geometry.
+      if ((S_W - P_W).norm() < kCoincidentPoints) continue;
       WrapResult res;
       switch (w.shape) {
         case Resolved::Shape::Cylinder: res = wrapCylinder(P_W, S_W, w.radius, w.quadrant); break;

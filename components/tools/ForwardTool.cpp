@@ -3,6 +3,8 @@
 #include "framework/XmlComponentReader.h"
 #include "io/StorageReader.h"
 #include "io/StorageStreamWriter.h"
+#include "io/FileErrors.h"
+#include "io/TextStreamWriter.h"
 #include "model/Model.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/ForceOutputs.h"
@@ -12,7 +14,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -185,10 +186,13 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
   forceLabels.insert(forceLabels.end(), forceOutputs.labels().begin(), forceOutputs.labels().end());
   writerOptions.name = "forces";
   io::StorageStreamWriter forces(result.forcesFile, forceLabels, writerOptions);
-  std::ofstream log(result.logFile);
-  log << std::unitbuf;  // every line reaches the file at once: a killed run keeps its log
-  log << "KneeSim forward simulation\nsetup: " << setupFile << "\nmodel: " << model.location().file << "\nintegrator: "
-      << integrator->name() << ", accuracy " << settings.accuracy << "\n";
+  io::TextStreamWriter log(result.logFile);  // each piece reaches the file at once, whole: a killed run keeps its log
+  {
+    std::ostringstream head;
+    head << "KneeSim forward simulation\nsetup: " << setupFile << "\nmodel: " << model.location().file << "\nintegrator: "
+         << integrator->name() << ", accuracy " << settings.accuracy << "\n";
+    log.write(head.str());
+  }
 
   const auto coords = model.coordinates();
   std::vector<double> stateRow(2 * coords.size()), forceRow;
@@ -231,7 +235,7 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
         hint << "note: RungeKuttaMerson is taking tiny steps (mean " << (t - t0) / integrator->stepsTaken()
              << " s): the model is stiff; CVODE or CPodes (<integrator>CVODE</integrator> or --integrator CVODE) is usually far faster";
         say(hint.str());
-        log << hint.str() << "\n";
+        log.write(hint.str() + "\n");
       }
       if (now - lastProgress > std::chrono::seconds(1)) {
         lastProgress = now;
@@ -251,7 +255,11 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
     std::string message = failure.what();
     if (result.reportedRows == 0)
       if (const std::string masses = describeMassProblems(model); !masses.empty()) message += "\nlikely cause:\n" + masses;
-    log << "FAILED: " << message << "\nrows written: " << result.reportedRows << "\n";
+    try {
+      log.write("FAILED: " + message + "\nrows written: " + std::to_string(result.reportedRows) + "\n");
+    } catch (const io::FileAccessError& e) {
+      message += "\n(and the log could not be written: " + std::string(e.what()) + ")";
+    }
     throw InputError(message + "\nresults up to t = " + std::to_string(result.reachedTime) + " s (" + std::to_string(result.reportedRows) +
                      " rows) are in " + result.statesFile + " and " + result.forcesFile + "; the log is " + result.logFile);
   }
@@ -260,8 +268,13 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
   result.reachedTime = integrator->getState().getTime();
   result.steps = integrator->stepsTaken();
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  log << "steps: " << result.steps << "\nright-hand-side evaluations: " << integrator->rhsEvaluations()
-      << "\nrows: " << result.reportedRows << "\nwall time: " << result.wallSeconds << " s\n";
+  {
+    std::ostringstream tail;
+    tail << "steps: " << result.steps << "\nright-hand-side evaluations: " << integrator->rhsEvaluations()
+         << "\nrows: " << result.reportedRows << "\nwall time: " << result.wallSeconds << " s\n";
+    log.write(tail.str());
+  }
+  log.close();
   say("done: " + std::to_string(result.steps) + " steps, " + std::to_string(result.reportedRows) + " rows in " + result.statesFile);
   return result;
 }

@@ -9,6 +9,7 @@
 #include "SimpleJoints.h"
 #include "paths/WrapSurfaces.h"
 #include "framework/XmlComponentWriter.h"
+#include "io/WholeFile.h"
 #include "geometry/StlWriter.h"
 #include "geometry/TriangleMesh.h"
 #include "model/Model.h"
@@ -531,7 +532,7 @@ KneeModel buildKneeModel(const KneeGeneratorOptions& o) {
 
 GeneratedKnee generateKnee(const std::string& directory, const KneeGeneratorOptions& o) {
   checkOptions(o);
-  fs::create_directories(fs::path(directory) / "Geometry");
+  io::createFolder((fs::path(directory) / "Geometry").string(), "the generated knee's meshes");
   GeneratedKnee out;
   const std::vector<std::pair<std::string, Mesh>> meshes = {{"femur_condyles_cartilage.stl", femoralCondyles(o.elementSize, o)},
                                                             {"tibia_plateau_cartilage.stl", tibialPlateau(o.elementSize, o)},

@@ -2,6 +2,7 @@
 
 #include "geometry/VtpWriter.h"
 #include "geometry/cuda/ContactBackend.h"
+#include "io/WholeFile.h"
 #include "model/Model.h"
 
 #include <cmath>
@@ -153,8 +154,8 @@ class ContactForceElement : public SimTK::Force::Custom::Implementation, public 
     const std::filesystem::path vtpDir = outputStem + "_" + name + "_vtp";
     auto it = series_.find(outputStem);
     if (it == series_.end()) {
+      io::createFolder(vtpDir.string(), "the VTP pressure maps of contact '" + name + "'");
       it = series_.emplace(outputStem, Series{std::make_unique<geometry::PvdSeries>(outputStem + "_" + name + ".pvd"), 0}).first;
-      std::filesystem::create_directories(vtpDir);
     }
     Series& series = it->second;
     const std::string folder = vtpDir.filename().string();

@@ -3,6 +3,8 @@
 #include "QuasiStaticSettler.h"
 #include "ReportWriter.h"
 #include "io/StorageStreamWriter.h"
+#include "io/TextStreamWriter.h"
+#include "io/WholeFile.h"
 #include "model/Model.h"
 #include "tools/ForceOutputs.h"
 
@@ -11,7 +13,6 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -172,8 +173,9 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
   outOptions.name = stem + "_outputs";
   outOptions.description = {"Force outputs (SI) at each quasi-static frame. time = knee flexion [deg]."};
   io::StorageStreamWriter outWriter(base + "_outputs.sto", outLabels, outOptions);
-  std::ofstream conv(base + "_convergence.csv");
-  conv << "flexion_deg,converged,iterations,residual_evaluations,max_force_residual_N,max_moment_residual_Nm,message\n";
+  // Per frame, each row whole: a killed run keeps the rows of the frames it finished, a failed write is reported.
+  io::TextStreamWriter conv(base + "_convergence.csv");
+  conv.write("flexion_deg,converged,iterations,residual_evaluations,max_force_residual_N,max_moment_residual_Nm,message\n");
 
   SimTK::State s = model.initialState();
   std::vector<SimTK::State> frameStates;
@@ -204,8 +206,10 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
     // A frame costs a quasi-static solve: hand each one to the OS, so a killed run keeps every frame it finished.
     kinWriter.flush();
     outWriter.flush();
-    conv << angle << "," << (r.converged ? "yes" : "NO") << "," << r.iterations << "," << r.residualEvaluations << "," << r.maxForceResidual << ","
-         << r.maxMomentResidual << ",\"" << r.message << "\"" << std::endl;
+    std::ostringstream convRow;
+    convRow << angle << "," << (r.converged ? "yes" : "NO") << "," << r.iterations << "," << r.residualEvaluations << "," << r.maxForceResidual << ","
+            << r.maxMomentResidual << ",\"" << r.message << "\"\n";
+    conv.write(convRow.str());
     if (!r.converged)
       options.say("  WARNING: flexion " + shortNumber(angle) + " deg did not converge (" + r.message + "; max residual " +
                   shortNumber(r.maxForceResidual) + " N, " + shortNumber(r.maxMomentResidual) + " N m)");
@@ -218,7 +222,7 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
   conv.close();
 
   // 2. Laxity tests.
-  std::ofstream lax(base + "_laxity.csv");
+  std::ostringstream lax;  // written whole when the tests are done (io::writeWholeFile)
   // Every force magnitude (ligament bundles, contacts: the ".force" outputs) at each laxity point, so that the
   // restraint that carries a test load can be read off the file.
   std::vector<std::size_t> forceColumns;
@@ -307,7 +311,7 @@ void PassiveMechanicsTool::run(Registry& registry, PluginLoader& pluginLoader, c
     }
     options.say("  laxity tests at " + std::to_string(static_cast<int>(std::lround(angle))) + " deg done");
   }
-  lax.close();
+  io::writeWholeFile(base + "_laxity.csv", lax.str());
 
   report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   const std::string html = writeReport(report, outDir, stem);

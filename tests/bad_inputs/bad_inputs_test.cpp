@@ -25,6 +25,16 @@ void checkAll(const std::vector<BadInputCase>& cases) {
   for (const auto& c : cases) test::checkBadInput(c, kKneesim);
 }
 
+// An OpenSim 3.x model (converted on read): ground and body "b"; `jointXml` is the inside of b's <Joint>, from line 5.
+std::string opensim3Model(const std::string& jointXml) {
+  return "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><Model name=\"m\"><BodySet><objects>\n"
+         "<Body name=\"ground\"><mass>0</mass><Joint/></Body>\n"
+         "<Body name=\"b\"><mass>1</mass><inertia_xx>0.1</inertia_xx><inertia_yy>0.1</inertia_yy><inertia_zz>0.1</inertia_zz><Joint>\n" +
+         jointXml + "\n</Joint></Body></objects></BodySet></Model></OpenSimDocument>\n";
+}
+
+const std::string kPin3 = "<CoordinateSet><objects><Coordinate name=\"q\"/></objects></CoordinateSet></PinJoint>";
+
 // Model files: line 6 holds the body's properties, line 12 the first extra set (see oneBodyModel).
 std::vector<BadInputCase> modelCases() {
   const std::string inspect = "inspect model.osim";
@@ -58,6 +68,26 @@ std::vector<BadInputCase> modelCases() {
        {{"model.osim", oneBodyModel("<mass>1</mass>", "<MarkerSet name=\"markerset\"><objects><Marker name=\"m1\"><socket_parent_frame>/bodyset/nobody</socket_parent_frame></Marker></objects></MarkerSet>")}},
        inspect, 1, {"model.osim:12", "/bodyset/nobody"}},
       {"gravity of two numbers", {{"model.osim", oneBodyModel("<mass>1</mass>", "<gravity>0 -9.8</gravity>")}}, inspect, 1, {"model.osim:12", "gravity"}},
+      {"an OpenSim 3 joint whose parent body does not exist", {{"model.osim", opensim3Model("<PinJoint name=\"pin\"><parent_body>femur</parent_body>" + kPin3)}},
+       inspect, 1, {"model.osim:5", "/bodyset/femur"}},
+      {"an OpenSim 3 joint without a parent body", {{"model.osim", opensim3Model("<PinJoint name=\"pin\">" + kPin3)}}, inspect, 1,
+       {"model.osim:5", "no <parent_body>"}},
+      {"an OpenSim 3 body with two joints",
+       {{"model.osim", opensim3Model("<PinJoint name=\"a\"><parent_body>ground</parent_body>" + kPin3 +
+                                     "\n<PinJoint name=\"c\"><parent_body>ground</parent_body></PinJoint>")}},
+       inspect, 1, {"model.osim:6", "2 joints"}},
+      {"an OpenSim 3 location_in_parent of two numbers",
+       {{"model.osim", opensim3Model("<PinJoint name=\"pin\"><parent_body>ground</parent_body>\n<location_in_parent>0 1</location_in_parent>" + kPin3)}},
+       inspect, 1, {"model.osim:6", "translation"}},
+      {"two coincident path points (a zero-length segment: a warning)",
+       {{"model.osim", oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                                    "<ForceSet name=\"forceset\"><objects><Blankevoort1991Ligament name=\"lig\"><GeometryPath name=\"geometrypath\">"
+                                    "<PathPointSet><objects><PathPoint name=\"p1\"><socket_parent_frame>/ground</socket_parent_frame><location>0 0.1 0</location></PathPoint>"
+                                    "<PathPoint name=\"p1b\"><socket_parent_frame>/ground</socket_parent_frame><location>0 0.1 0</location></PathPoint>"
+                                    "<PathPoint name=\"p2\"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0 0 0</location></PathPoint>"
+                                    "</objects></PathPointSet></GeometryPath><linear_stiffness>100</linear_stiffness><slack_length>0.1</slack_length>"
+                                    "</Blankevoort1991Ligament></objects></ForceSet>")}},
+       inspect, 0, {"model.osim:12", "'p1b'", "zero length", "delete one of the two points"}},
       {"a body that no joint moves",
        {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}, {"setup.xml", forwardSetup("model.osim", "")}},
        "run setup.xml", 1, {"loose"}},

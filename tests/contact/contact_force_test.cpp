@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -128,6 +129,23 @@ TEST_CASE("ForwardSimulationWritesContactOutputsAndAPressureMapSeries") {
   CHECK(test::readFileText(dir + "/results/drop_contact_vtp/contact_2_casting.vtp").find("pressure_Pa") != std::string::npos);
   const std::string forces = test::readFileText(dir + "/results/drop_forces.sto");
   CHECK(forces.find("contact.medial_force") != std::string::npos);
+}
+
+TEST_CASE("APressureMapFolderThatCannotBeCreatedIsNamedWithTheReason") {
+  // A file where the contact's VTP folder would go: the run stops at the first frame, naming the folder and why.
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const std::string dir = makeMeshes(0.01);
+  test::writeFile(dir + "/ball.osim", ballOnPlate(dir, 0.5, 0.0101, "linear"));
+  test::writeFile(dir + "/setup.xml", "<OpenSimDocument Version=\"40000\"><ForwardTool name=\"drop\"><model_file>ball.osim</model_file>"
+                                      "<final_time>0.004</final_time><reporting_interval>0.002</reporting_interval>"
+                                      "<visualization_interval>1</visualization_interval></ForwardTool></OpenSimDocument>");
+  std::filesystem::create_directories(dir + "/results");
+  test::writeFile(dir + "/results/drop_contact_vtp", "in the way");
+  ToolOptions options;
+  options.quiet = true;
+  CHECK_THROWS_WITH(runToolSetup(dir + "/setup.xml", test::registry(), test::pluginLoader(), options),
+                    Catch::Contains("results/drop_contact_vtp") && Catch::Contains("VTP pressure maps of contact 'contact'") &&
+                        Catch::Contains("a file of that name is in the way"));
 }
 
 TEST_CASE("ForwardSimulationIsTheSameWithAndWithoutTemporalCoherence") {

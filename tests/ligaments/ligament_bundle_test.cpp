@@ -545,3 +545,50 @@ TEST_CASE("ALigamentModelReadAndBuiltTwiceGivesBitwiseTheSameForcesAndSlackLengt
   const std::vector<double> a = test::stateSnapshot(*first, bundleState(*first, 0.002, -0.3));
   CHECK(test::stateSnapshot(*second, bundleState(*second, 0.002, -0.3)) == a);
 }
+
+TEST_CASE("CoincidentPathPointsOnOneFrameAreReportedAtTheSecondPointsLine") {
+  XmlComponentReader reader(test::ligamentRegistry());
+  const std::string points = point("p1", "/ground", Vec3(0.01, 0, 0)) + "\n" + point("p1_copy", "/ground", Vec3(0.01, 0, 0)) + "\n" +
+                             point("p2", "/bodyset/a", Vec3(0.1, 0, 0));
+  const std::string xml = model(body("a"), freeJoint("ja", "/ground", "/bodyset/a", kQa),
+                                ligament(points, "", std::string(kLinear) + "<slack_length>0.1</slack_length>"));
+  const ReadResult r = reader.readString(xml, "twice.osim", "Model");
+  CHECK_FALSE(r.diagnostics.hasErrors());  // a warning: the path still works, the segment adds nothing
+  const std::string text = r.diagnostics.format(Severity::Warning);
+  INFO(text);
+  using Catch::Contains;
+  CHECK_THAT(text, Contains("twice.osim:2") && Contains("'p1_copy'") && Contains("same place of the same frame as 'p1'") &&
+                       Contains("zero length") && Contains("delete one of the two points"));
+  // The same place on two frames is not reported: the frames may move apart.
+  const std::string apart = point("p1", "/ground", Vec3(0.01, 0, 0)) + point("p1b", "/bodyset/a", Vec3(0.01, 0, 0));
+  const ReadResult r2 = reader.readString(model(body("a"), freeJoint("ja", "/ground", "/bodyset/a", kQa),
+                                                ligament(apart, "", std::string(kLinear) + "<slack_length>0.1</slack_length>")),
+                                          "apart.osim", "Model");
+  CHECK(r2.diagnostics.count(Severity::Warning) == 0);
+}
+
+TEST_CASE("AZeroLengthPathSegmentAddsNoLengthAndNoForceAndNeverANaN") {
+  // p1 on ground and p2 on a meet at the default pose (a's origin is at 0 -0.1 0); p3 is 0.1 m along a's x. Once
+  // straight, once with a cylinder on ground just beside the meeting point (a PathWrap over every segment).
+  const double q[6] = {0, 0, 0, 0, -0.1, 0};
+  const Vec3 meet(0.02, -0.1, 0);
+  for (const std::string& wrap : {std::string(), std::string("<PathWrap><wrap_object>W</wrap_object></PathWrap>")}) {
+    auto m = test::ligamentModelFromXml(model(
+        body("a"), freeJoint("ja", "/ground", "/bodyset/a", q),
+        ligament(point("p1", "/ground", meet) + point("p2", "/bodyset/a", meet - Vec3(0, -0.1, 0)) + point("p3", "/bodyset/a", Vec3(0.1, 0, 0)),
+                 wrap, std::string(kLinear) + "<slack_length>0.05</slack_length>"),
+        "<WrapCylinder name=\"W\"><translation>0.02 -0.094 0</translation><radius>0.004</radius></WrapCylinder>"));
+    m->build();
+    const SimTK::State s = m->initialState();
+    INFO("wrap: " << (wrap.empty() ? "none" : "cylinder"));
+    const LigamentBundle& lig = theLigament(*m);
+    const double L = lig.length(s);
+    REQUIRE(std::isfinite(L));
+    if (wrap.empty()) CHECK(L == Approx(0.08).epsilon(1e-12));  // only the p2-p3 segment: 0.1 - 0.02
+    CHECK(L >= 0.08 - 1e-12);
+    const SimTK::Vector Q = generalizedForces(*m, s);
+    for (int k = 0; k < Q.size(); ++k) CHECK(std::isfinite(Q[k]));
+    m->system().realize(s, SimTK::Stage::Acceleration);
+    for (int k = 0; k < s.getNU(); ++k) CHECK(std::isfinite(s.getUDot()[k]));
+  }
+}

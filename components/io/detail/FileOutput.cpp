@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include <unistd.h>
+
 #include "io/FileErrors.h"
 
 namespace kneesim::io::detail {
@@ -14,6 +16,19 @@ void throwFromErrno(const std::string& path, const std::string& action) {
   throw FileAccessError(path, "cannot " + action + " (" +
                                   (reason ? std::strerror(reason) : "unknown reason") +
                                   "). Check that the folder exists, is writable and has space");
+}
+
+bool appendWholeOrCutBack(std::FILE* file, std::string_view bytes, long& committedBytes) {
+  errno = 0;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() && std::fflush(file) == 0) {
+    committedBytes = std::ftell(file);
+    return true;
+  }
+  const int reason = errno;
+  std::clearerr(file);
+  if (::ftruncate(::fileno(file), committedBytes) == 0) (void)std::fseek(file, 0, SEEK_END);
+  errno = reason;
+  return false;
 }
 
 ReplacingFileWriter::ReplacingFileWriter(const std::string& path)

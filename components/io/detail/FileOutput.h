@@ -28,6 +28,11 @@ class ReplacingFileWriter {
   std::FILE* file_ = nullptr;
 };
 
+// Appends `bytes` to the unbuffered `file` at once and whole. On failure the file is cut back to
+// `committedBytes` (the end of the last whole write), errno keeps the write's reason, and false is returned;
+// on success `committedBytes` moves to the new end.
+bool appendWholeOrCutBack(std::FILE* file, std::string_view bytes, long& committedBytes);
+
 // Throws FileAccessError for `path` with the reason in errno, e.g. "cannot write (No space left on device)".
 [[noreturn]] void throwFromErrno(const std::string& path, const std::string& action);
 
