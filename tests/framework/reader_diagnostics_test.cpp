@@ -115,11 +115,16 @@ TEST_CASE("MissingFileIsReported") {
   CHECK_THAT(errors(r), Contains("/nonexistent/dir/model.osim") && Contains("cannot open"));
 }
 
-TEST_CASE("OldOpenSimFormatIsRefusedWithTheFix") {
+TEST_CASE("AnOldOpenSimFormatIsReadThroughTheConversionWithOneWarning") {
+  // OpenSim 2.x and 3.x models are converted on read (OpenSim3ModelUpdate.h); what is left is the one type of
+  // pendulum.osim KneeSim does not have, at its line.
   const std::string pendulum = test::realData("opensim-core-tests/pendulum.osim");
   if (pendulum.empty()) return;
   const auto r = XmlComponentReader(test::registry()).readFile(pendulum, "Model");
-  CHECK_THAT(errors(r), Contains("Version 20001") && Contains("OpenSim 4"));
+  CHECK(r.diagnostics.count(Severity::Error) == 1);
+  CHECK_THAT(errors(r), Contains("pendulum.osim:12") && Contains("BodyDragForce"));
+  CHECK(r.diagnostics.count(Severity::Warning) == 1);
+  CHECK_THAT(r.diagnostics.format(Severity::Warning), Contains("Version 20001") && Contains("converted on read to the OpenSim 4.0 layout"));
 }
 
 TEST_CASE("RenamedJointTypeInGait2354IsReportedAtItsLine") {

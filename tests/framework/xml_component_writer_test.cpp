@@ -109,5 +109,6 @@ TEST_CASE("TextWithMarkupCharactersIsEscapedAndReadsBackUnchanged") {
 TEST_CASE("WritingIntoAMissingFolderNamesThePath") {
   const auto model = test::modelFromXml(test::pendulumModelXml(1.0, 1.0, 0.0));
   CHECK_THROWS_WITH(XmlComponentWriter().writeFile("/nonexistent-folder/model.osim", *model),
-                    Contains("/nonexistent-folder/model.osim") && Contains("cannot open"));
+                    Contains("/nonexistent-folder/model.osim") && Contains("cannot create the file") &&
+                        Contains("No such file or directory"));
 }
