@@ -215,6 +215,17 @@ std::string binaryStlHeaderClaiming(std::uint32_t triangles) {
   return s;
 }
 
+// Two flat patches in contact, for the outputs of a contact (its VTP pressure-map folder).
+std::string twoPatchContactModel() {
+  return oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                      "<ContactGeometrySet name=\"contactgeometryset\"><objects>"
+                      "<Smith2018ContactMesh name=\"lower\"><socket_frame>/ground</socket_frame><mesh_file>patch.obj</mesh_file><thickness>0.003</thickness></Smith2018ContactMesh>"
+                      "<Smith2018ContactMesh name=\"upper\"><socket_frame>/bodyset/b</socket_frame><mesh_file>patch.obj</mesh_file><thickness>0.003</thickness></Smith2018ContactMesh>"
+                      "</objects></ContactGeometrySet><ForceSet name=\"forceset\"><objects><Smith2018ArticularContactForce name=\"contact\">"
+                      "<socket_casting_mesh>/contactgeometryset/lower</socket_casting_mesh><socket_target_mesh>/contactgeometryset/upper</socket_target_mesh>"
+                      "</Smith2018ArticularContactForce></objects></ForceSet>");
+}
+
 std::vector<BadInputCase> meshCases() {
   const std::string inspect = "inspect model.osim";
   auto with = [&](const std::string& name, const std::string& content) {
@@ -248,6 +259,19 @@ std::vector<BadInputCase> meshCases() {
   };
 }
 
+// Outputs that cannot be written: each names the path and the system's reason (exit 1, never a raw exception).
+std::vector<BadInputCase> outputCases() {
+  return {
+      {"a file where the contact's VTP pressure-map folder must go",
+       {{"model.osim", twoPatchContactModel()}, {"patch.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0.01 0.01 0\nf 1 2 3\nf 2 4 3\n"},
+        {"setup.xml", forwardSetup("model.osim", "<visualization_interval>1</visualization_interval>")}, {"out/run_contact_vtp", "in the way"}},
+       "run setup.xml", 1, {"out/run_contact_vtp", "VTP pressure maps of contact 'contact'", "in the way"}},
+      {"a folder where the forward log must go",
+       {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}, {"out/run_log.txt/keep", ""}},
+       "run setup.xml", 1, {"out/run_log.txt", "cannot create the file", "Is a directory"}},
+  };
+}
+
 std::vector<BadInputCase> commandLineCases() {
   return {
       {"no arguments at all", {}, "", 2, {"usage: kneesim"}},
@@ -274,6 +298,7 @@ TEST_CASE("BadSetupFilesAreReportedWithTheirFileAndLineAndNeverCrash") { checkAl
 TEST_CASE("BadStorageFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(storageCases()); }
 TEST_CASE("BadMeshFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(meshCases()); }
 TEST_CASE("BadCommandLinesAreUsageErrorsOrNameWhatIsMissing") { checkAll(commandLineCases()); }
+TEST_CASE("OutputsThatCannotBeWrittenNameThePathAndTheReason") { checkAll(outputCases()); }
 
 namespace {
 
