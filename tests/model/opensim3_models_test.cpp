@@ -210,3 +210,36 @@ TEST_CASE("AnErrorInAConvertedOpenSim3JointNamesTheLineTheUserWrote") {
     CHECK(read.diagnostics.count(Severity::Warning) == 1);
   }
 }
+
+TEST_CASE("AReversedOpenSim3JointSwapsItsFramesAndAMarkerNamesItsBodyAsAFramePath") {
+  // reverse=true: the 3.x joint's coordinates move the parent relative to the child, so the 4.0 joint has the
+  // child's frame as its parent frame (Model::build then mounts it as a reversed mobilizer).
+  const std::string xml =
+      "<?xml version=\"1.0\"?>\n"
+      "<OpenSimDocument Version=\"30000\"><Model name=\"m\"><BodySet><objects>\n"
+      "<Body name=\"ground\"><mass>0</mass><Joint/></Body>\n"
+      "<Body name=\"b\"><mass>1</mass><inertia_xx>0.1</inertia_xx><inertia_yy>0.1</inertia_yy><inertia_zz>0.1</inertia_zz>\n"
+      "<Joint><PinJoint name=\"pin\"><parent_body>ground</parent_body><location_in_parent>0 1 0</location_in_parent>\n"
+      "<CoordinateSet><objects><Coordinate name=\"q\"><default_value>0.3</default_value></Coordinate></objects></CoordinateSet>\n"
+      "<reverse>true</reverse></PinJoint></Joint></Body></objects></BodySet>\n"
+      "<MarkerSet><objects><Marker name=\"tip\"><body>b</body><location>0 -0.5 0</location><fixed>false</fixed></Marker></objects></MarkerSet>\n"
+      "</Model></OpenSimDocument>\n";
+  XmlComponentReader reader(test::registry());
+  ReadResult read = reader.readString(xml, "reversed.osim", "Model");
+  INFO(read.diagnostics.format(Severity::Info));
+  REQUIRE_FALSE(read.diagnostics.hasErrors());
+  auto model = std::unique_ptr<Model>(static_cast<Model*>(read.root.release()));
+  const Joint& pin = *model->joints().at(0);
+  CHECK(pin.parentFrame.get().name() == "b_offset");
+  CHECK(&pin.parentFrame.get().baseFrame() == model->bodies().at(0));
+  CHECK(pin.childFrame.get().name() == "ground_offset");
+  checkVec3(offsetFrame(pin.childFrame.get()).translation(), {0, 1, 0});
+  REQUIRE(model->markerSet);
+  const Marker& tip = *model->markerSet.get()->objects.begin()[0];
+  CHECK(&tip.parentFrame.get() == model->bodies().at(0));
+  model->build();
+  // The pin is at ground (0 1 0) either way: b's origin stays there whatever q is.
+  const SimTK::State s = model->initialState();
+  const SimTK::Vec3 p_G = model->buildContext().mobilizedBody(*model->bodies().at(0)).getBodyOriginLocation(s);
+  CHECK(p_G[1] == Approx(1).epsilon(1e-12));
+}
