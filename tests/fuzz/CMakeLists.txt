@@ -33,7 +33,7 @@ set(KNEESIM_FUZZ_IO_SOURCES
   ${C}/io/detail/StorageHeader.cpp ${C}/io/detail/TextLines.cpp)
 set(KNEESIM_FUZZ_XML_SOURCES
   ${C}/framework/Component.cpp ${C}/framework/Diagnostics.cpp ${C}/framework/PropertyValue.cpp
-  ${C}/framework/Registry.cpp ${C}/framework/XmlComponentReader.cpp FuzzComponents.cpp)
+  ${C}/framework/Registry.cpp ${C}/framework/XmlComponentReader.cpp ${C}/framework/OpenSim3ModelUpdate.cpp FuzzComponents.cpp)
 
 add_custom_target(fuzzers)
 function(kneesim_add_fuzzer name)

@@ -147,6 +147,21 @@ def xml():
              '</CustomJoint>\n</objects></JointSet>\n</Model>\n</OpenSimDocument>\n')
     put("xml_model", "knee.osim", model)
     put("xml_model", "bare.osim", '<Model name="m"><Ground name="ground"/></Model>')
+    # An OpenSim 3.x model: read through the conversion to the 4.0 layout (framework/OpenSim3ModelUpdate.h).
+    put("xml_model", "opensim3.osim",
+        '<?xml version="1.0"?>\n<OpenSimDocument Version="30000">\n<Model name="old">\n<BodySet><objects>\n'
+        '<Body name="ground"><mass>0</mass><Joint/><VisibleObject/></Body>\n'
+        '<Body name="b"><mass>1</mass><inertia_xx>0.1</inertia_xx><inertia_yz>0</inertia_yz>\n'
+        '<Joint><CustomJoint name="j"><parent_body>ground</parent_body><location_in_parent>0 1 0</location_in_parent>'
+        '<orientation_in_parent>0 0 1</orientation_in_parent><location>0 0.5 0</location><orientation>0 0 0</orientation>\n'
+        '<CoordinateSet><objects><Coordinate name="q"><motion_type>rotational</motion_type></Coordinate></objects>'
+        '<groups/></CoordinateSet><reverse>true</reverse></CustomJoint></Joint></Body>\n</objects><groups/></BodySet>\n'
+        '<ForceSet><objects><Ligament name="l"><GeometryPath><PathPointSet><objects>'
+        '<PathPoint name="p1"><body>ground</body><location>0 0 0</location></PathPoint>'
+        '<ConditionalPathPoint name="p2"><body>b</body><coordinate>q</coordinate></ConditionalPathPoint>'
+        '</objects></PathPointSet><VisibleObject name="display"/></GeometryPath></Ligament></objects></ForceSet>\n'
+        '<MarkerSet><objects><Marker name="m"><body>b</body></Marker></objects></MarkerSet>\n'
+        '</Model>\n</OpenSimDocument>\n')
     setup = ('<?xml version="1.0"?>\n<OpenSimDocument Version="40000">\n<ForwardTool name="walk">\n'
              '<model_file>knee.osim</model_file>\n<initial_time>0</initial_time>\n<final_time>1.5</final_time>\n'
              '<plugins>a.so b.so</plugins>\n<solve_for_equilibrium_for_auxiliary_states>true'
