@@ -2,7 +2,6 @@
 
 #include <tinyxml2.h>
 
-#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -29,7 +28,7 @@ std::vector<XMLElement*> children(XMLElement& parent, const char* name = nullptr
   return out;
 }
 
-// The members of a 3.x set: the children of its <objects> (or, written without one, its own element children).
+// The members of a 3.x set: the children of its <objects> (none without one).
 std::vector<XMLElement*> setMembers(XMLElement& set) {
   XMLElement* objects = set.FirstChildElement("objects");
   return objects ? children(*objects) : std::vector<XMLElement*>{};
