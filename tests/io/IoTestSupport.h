@@ -7,8 +7,18 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#define KNEESIM_IO_TEST_CAN_FORK 1
+#endif
 
 namespace kneesim::io::test {
 
@@ -38,5 +48,24 @@ inline std::string readText(const std::string& path) {
   content << in.rdbuf();
   return content.str();
 }
+
+#ifdef KNEESIM_IO_TEST_CAN_FORK
+// Runs `body` in a child process whose files cannot grow past `bytes` (RLIMIT_FSIZE): write(2) then stops short
+// with EFBIG, as a full disk stops it with ENOSPC. Returns body's result as the child's exit status, -1 if the
+// child did not exit normally.
+inline int exitStatusUnderFileSizeLimit(rlim_t bytes, const std::function<int()>& body) {
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of killing the process
+    const rlimit limit{bytes, bytes};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    _exit(body());
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+#endif
 
 }  // namespace kneesim::io::test

@@ -4,15 +4,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <csignal>
-#define KNEESIM_IO_TEST_CAN_FORK 1
-#endif
-
 #include "IoTestSupport.h"
 #include "io/FileErrors.h"
 #include "io/StorageReader.h"
@@ -105,26 +96,17 @@ TEST_CASE("StreamWriterOnAFullDiskKeepsWholeRowsOnly") {
   // as a full disk stops it with ENOSPC. The file must end after a whole row that the reader accepts.
   ScratchFolder folder("stream_full");
   const std::string path = folder.path("full.sto");
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of killing the process
-    const rlimit limit{5000, 5000};
-    setrlimit(RLIMIT_FSIZE, &limit);
-    int code = 3;  // the limit was never hit
+  const int status = kneesim::io::test::exitStatusUnderFileSizeLimit(5000, [&] {
     try {
       StorageStreamWriter writer(path, kLabels, StreamWriterOptions{"", false, 8, {}, {}, 700});
       for (std::size_t i = 0; i < 10000; ++i) writer.appendRow(timeAt(i), valuesAt(i));
       writer.close();
     } catch (const kneesim::io::FileAccessError& e) {
-      code = std::string(e.what()).find("whole rows") != std::string::npos ? 0 : 4;
+      return std::string(e.what()).find("whole rows") != std::string::npos ? 0 : 4;
     }
-    _exit(code);
-  }
-  int status = 0;
-  REQUIRE(waitpid(child, &status, 0) == child);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+    return 3;  // the limit was never hit
+  });
+  CHECK(status == 0);
   const StorageTable table = readStorage(path);
   CHECK(table.rowCount() > 10);
   CHECK(table.warnings.empty());  // nRows agrees with the rows present

@@ -4,15 +4,6 @@
 
 #include <string>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <csignal>
-#define KNEESIM_IO_TEST_CAN_FORK 1
-#endif
-
 #include "IoTestSupport.h"
 #include "io/FileErrors.h"
 #include "io/TextStreamWriter.h"
@@ -20,6 +11,7 @@
 
 using kneesim::io::FileAccessError;
 using kneesim::io::TextStreamWriter;
+using kneesim::io::test::exitStatusUnderFileSizeLimit;
 using kneesim::io::test::readText;
 using kneesim::io::test::ScratchFolder;
 
@@ -53,25 +45,16 @@ TEST_CASE("TextStreamWriterOnAFullDiskEndsAfterAWholePieceAndSaysWhere") {
   // with ENOSPC. The file must end after a whole line, and the error must name the file.
   ScratchFolder folder("text_stream_full");
   const std::string path = folder.path("convergence.csv");
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit limit{3000, 3000};
-    setrlimit(RLIMIT_FSIZE, &limit);
-    int code = 3;  // the limit was never hit
+  const int status = exitStatusUnderFileSizeLimit(3000, [&] {
     try {
       TextStreamWriter writer(path);
       for (int i = 0; i < 10000; ++i) writer.write(numberedLine(i));
     } catch (const FileAccessError& e) {
-      code = std::string(e.what()).find(path) != std::string::npos ? 0 : 4;
+      return std::string(e.what()).find(path) != std::string::npos ? 0 : 4;
     }
-    _exit(code);
-  }
-  int status = 0;
-  REQUIRE(waitpid(child, &status, 0) == child);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+    return 3;  // the limit was never hit
+  });
+  CHECK(status == 0);
   const std::string text = readText(path);
   REQUIRE(text.size() > 100);
   CHECK(text.size() <= 3000);
