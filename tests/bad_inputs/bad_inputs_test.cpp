@@ -25,6 +25,16 @@ void checkAll(const std::vector<BadInputCase>& cases) {
   for (const auto& c : cases) test::checkBadInput(c, kKneesim);
 }
 
+// An OpenSim 3.x model (converted on read): ground and body "b"; `jointXml` is the inside of b's <Joint>, from line 5.
+std::string opensim3Model(const std::string& jointXml) {
+  return "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><Model name=\"m\"><BodySet><objects>\n"
+         "<Body name=\"ground\"><mass>0</mass><Joint/></Body>\n"
+         "<Body name=\"b\"><mass>1</mass><inertia_xx>0.1</inertia_xx><inertia_yy>0.1</inertia_yy><inertia_zz>0.1</inertia_zz><Joint>\n" +
+         jointXml + "\n</Joint></Body></objects></BodySet></Model></OpenSimDocument>\n";
+}
+
+const std::string kPin3 = "<CoordinateSet><objects><Coordinate name=\"q\"/></objects></CoordinateSet></PinJoint>";
+
 // Model files: line 6 holds the body's properties, line 12 the first extra set (see oneBodyModel).
 std::vector<BadInputCase> modelCases() {
   const std::string inspect = "inspect model.osim";
@@ -58,6 +68,26 @@ std::vector<BadInputCase> modelCases() {
        {{"model.osim", oneBodyModel("<mass>1</mass>", "<MarkerSet name=\"markerset\"><objects><Marker name=\"m1\"><socket_parent_frame>/bodyset/nobody</socket_parent_frame></Marker></objects></MarkerSet>")}},
        inspect, 1, {"model.osim:12", "/bodyset/nobody"}},
       {"gravity of two numbers", {{"model.osim", oneBodyModel("<mass>1</mass>", "<gravity>0 -9.8</gravity>")}}, inspect, 1, {"model.osim:12", "gravity"}},
+      {"an OpenSim 3 joint whose parent body does not exist", {{"model.osim", opensim3Model("<PinJoint name=\"pin\"><parent_body>femur</parent_body>" + kPin3)}},
+       inspect, 1, {"model.osim:5", "/bodyset/femur"}},
+      {"an OpenSim 3 joint without a parent body", {{"model.osim", opensim3Model("<PinJoint name=\"pin\">" + kPin3)}}, inspect, 1,
+       {"model.osim:5", "no <parent_body>"}},
+      {"an OpenSim 3 body with two joints",
+       {{"model.osim", opensim3Model("<PinJoint name=\"a\"><parent_body>ground</parent_body>" + kPin3 +
+                                     "\n<PinJoint name=\"c\"><parent_body>ground</parent_body></PinJoint>")}},
+       inspect, 1, {"model.osim:6", "2 joints"}},
+      {"an OpenSim 3 location_in_parent of two numbers",
+       {{"model.osim", opensim3Model("<PinJoint name=\"pin\"><parent_body>ground</parent_body>\n<location_in_parent>0 1</location_in_parent>" + kPin3)}},
+       inspect, 1, {"model.osim:6", "translation"}},
+      {"two coincident path points (a zero-length segment: a warning)",
+       {{"model.osim", oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                                    "<ForceSet name=\"forceset\"><objects><Blankevoort1991Ligament name=\"lig\"><GeometryPath name=\"geometrypath\">"
+                                    "<PathPointSet><objects><PathPoint name=\"p1\"><socket_parent_frame>/ground</socket_parent_frame><location>0 0.1 0</location></PathPoint>"
+                                    "<PathPoint name=\"p1b\"><socket_parent_frame>/ground</socket_parent_frame><location>0 0.1 0</location></PathPoint>"
+                                    "<PathPoint name=\"p2\"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0 0 0</location></PathPoint>"
+                                    "</objects></PathPointSet></GeometryPath><linear_stiffness>100</linear_stiffness><slack_length>0.1</slack_length>"
+                                    "</Blankevoort1991Ligament></objects></ForceSet>")}},
+       inspect, 0, {"model.osim:12", "'p1b'", "zero length", "delete one of the two points"}},
       {"a body that no joint moves",
        {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}, {"setup.xml", forwardSetup("model.osim", "")}},
        "run setup.xml", 1, {"loose"}},
@@ -185,6 +215,17 @@ std::string binaryStlHeaderClaiming(std::uint32_t triangles) {
   return s;
 }
 
+// Two flat patches in contact, for the outputs of a contact (its VTP pressure-map folder).
+std::string twoPatchContactModel() {
+  return oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                      "<ContactGeometrySet name=\"contactgeometryset\"><objects>"
+                      "<Smith2018ContactMesh name=\"lower\"><socket_frame>/ground</socket_frame><mesh_file>patch.obj</mesh_file><thickness>0.003</thickness></Smith2018ContactMesh>"
+                      "<Smith2018ContactMesh name=\"upper\"><socket_frame>/bodyset/b</socket_frame><mesh_file>patch.obj</mesh_file><thickness>0.003</thickness></Smith2018ContactMesh>"
+                      "</objects></ContactGeometrySet><ForceSet name=\"forceset\"><objects><Smith2018ArticularContactForce name=\"contact\">"
+                      "<socket_casting_mesh>/contactgeometryset/lower</socket_casting_mesh><socket_target_mesh>/contactgeometryset/upper</socket_target_mesh>"
+                      "</Smith2018ArticularContactForce></objects></ForceSet>");
+}
+
 std::vector<BadInputCase> meshCases() {
   const std::string inspect = "inspect model.osim";
   auto with = [&](const std::string& name, const std::string& content) {
@@ -215,6 +256,19 @@ std::vector<BadInputCase> meshCases() {
       {"a mesh format kneesim does not read", with("insert.3ds", "MM"), inspect, 1, {"insert.3ds"}},
       {"a contact mesh in millimetres in a metre model (a warning, not silence)",
        with("insert.obj", "v 0 0 0\nv 40 0 0\nv 0 40 0\nv 40 40 0\nf 1 2 3\nf 2 4 3\n"), inspect, 0, {"model.osim:12", "insert.obj", "millimetres"}},
+  };
+}
+
+// Outputs that cannot be written: each names the path and the system's reason (exit 1, never a raw exception).
+std::vector<BadInputCase> outputCases() {
+  return {
+      {"a file where the contact's VTP pressure-map folder must go",
+       {{"model.osim", twoPatchContactModel()}, {"patch.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0.01 0.01 0\nf 1 2 3\nf 2 4 3\n"},
+        {"setup.xml", forwardSetup("model.osim", "<visualization_interval>1</visualization_interval>")}, {"out/run_contact_vtp", "in the way"}},
+       "run setup.xml", 1, {"out/run_contact_vtp", "VTP pressure maps of contact 'contact'", "in the way"}},
+      {"a folder where the forward log must go",
+       {{"model.osim", oneBodyModel()}, {"setup.xml", forwardSetup("model.osim", "")}, {"out/run_log.txt/keep", ""}},
+       "run setup.xml", 1, {"out/run_log.txt", "cannot create the file", "Is a directory"}},
   };
 }
 
@@ -280,6 +334,7 @@ TEST_CASE("BadStorageFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(sto
 TEST_CASE("BadMeshFilesAreReportedWithTheirFileAndNeverCrash") { checkAll(meshCases()); }
 TEST_CASE("BadCommandLinesAreUsageErrorsOrNameWhatIsMissing") { checkAll(commandLineCases()); }
 TEST_CASE("BadInverseDynamicsInputsNameTheFileLineAndFix") { checkAll(inverseDynamicsCases()); }
+TEST_CASE("OutputsThatCannotBeWrittenNameThePathAndTheReason") { checkAll(outputCases()); }
 
 namespace {
 
