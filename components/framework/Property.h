@@ -76,6 +76,9 @@ class Property : public ValuePropertyBase {
   const T& get() const { return value_; }
   const T& operator()() const { return value_; }
   void set(T v) { value_ = std::move(v); markSet(location()); }
+  // A derived component's own default for an inherited property (OpenSim muscles: min_control 0);
+  // from its constructor, before reading. Not marked set.
+  void setDefault(T v) { value_ = std::move(v); }
 
   std::string parseText(const std::string& text) override { return property_text::parse(text, value_); }
   std::string text() const override { return property_text::format(value_); }

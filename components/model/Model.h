@@ -1,6 +1,7 @@
 #pragma once
 // The model: bodies, joints, constraints, forces and markers, as in an OpenSim .osim file.
 // Immutable after build(): the Simbody system is built once; states carry all per-step data.
+#include "model/AuxiliaryStates.h"
 #include "model/Constraint.h"
 #include "model/Force.h"
 #include "model/Joint.h"
@@ -78,6 +79,13 @@ class Model : public ModelComponent {
   // build: actuators read it at each state.
   void setControlSource(std::shared_ptr<const ControlSource> source) { controls_ = std::move(source); }
   const ControlSource* controlSource() const { return controls_.get(); }
+
+  // Auxiliary (muscle) states of the built model, in force order (AuxiliaryStates.h); empty before build.
+  std::vector<AuxiliaryState> auxiliaryStates() const;
+  // Equilibrates every element with auxiliary states at `state` (OpenSim's equilibrateMuscles):
+  // realizes it to Velocity, then each element's equilibrate(). Throws InputError naming the force
+  // whose states have no equilibrium.
+  void equilibrateAuxiliaryStates(SimTK::State& state) const;
 
   // The element `component` made when this model was built (ModelElement.h); nullptr before
   // build or if it made none (e.g. a force that is not applied).

@@ -70,11 +70,13 @@ void ForwardTool::validate(DiagnosticList& out) const {
 
 namespace {
 
-// Column labels as OpenSim 4 writes states: /jointset/JOINT/COORD/value and /speed.
-std::vector<std::string> stateLabels(const Model& model) {
+// Column labels as OpenSim 4 writes states: /jointset/JOINT/COORD/value and /speed, then the
+// auxiliary (muscle) states, /forceset/MUSCLE/activation and /fiber_length.
+std::vector<std::string> stateLabels(const Model& model, const std::vector<AuxiliaryState>& auxiliary) {
   std::vector<std::string> labels{"time"};
   for (Coordinate* c : model.coordinates()) labels.push_back(c->path() + "/value");
   for (Coordinate* c : model.coordinates()) labels.push_back(c->path() + "/speed");
+  for (const AuxiliaryState& a : auxiliary) labels.push_back(a.label);
   return labels;
 }
 
@@ -100,6 +102,15 @@ void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::str
     for (const std::string& label : {c->path() + "/speed", c->name() + "_u"})
       if (int col = table.columnIndex(label); col >= 0) {
         model.setCoordinateSpeed(s, *c, table.rows[row][col]);
+        break;
+      }
+  }
+  // Auxiliary states: OpenSim 4 labels, or OpenSim 3's NAME.STATE (e.g. soleus_r.activation).
+  for (const AuxiliaryState& a : model.auxiliaryStates()) {
+    const std::string name = a.label.substr(a.label.find_last_of('/') + 1);
+    for (const std::string& label : {a.label, a.component->name() + "." + name})
+      if (int col = table.columnIndex(label); col >= 0) {
+        a.setValue(s, table.rows[row][col]);
         break;
       }
   }
@@ -157,14 +168,22 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
   // 1-2. Plugins, the model, and the forces, loads and controls the setup adds (ModelTool's prelude).
   const std::unique_ptr<Model> built = loadAndBuildModel(registry, plugins, options);
   Model& model = *built;
-  if (solveForEquilibrium())
-    say("solve_for_equilibrium_for_auxiliary_states: " + model.name() +
-        " has no auxiliary (muscle) states to equilibrate; starting from the initial state as it is");
+  const std::vector<AuxiliaryState> auxiliary = model.auxiliaryStates();
 
-  // 3. Initial state and integrator.
+  // 3. Initial state (defaults, the states file, then muscle equilibrium) and integrator.
   SimTK::State s0 = model.initialState();
   s0.setTime(initialTime());
   if (!statesFile().empty()) setInitialStateFromFile(model, s0, resolve(statesFile()), initialTime(), say);
+  if (solveForEquilibrium()) {
+    if (auxiliary.empty()) {
+      say("solve_for_equilibrium_for_auxiliary_states: " + model.name() +
+          " has no auxiliary (muscle) states to equilibrate; starting from the initial state as it is");
+    } else {
+      model.equilibrateAuxiliaryStates(s0);
+      say("solve_for_equilibrium_for_auxiliary_states: " + std::to_string(auxiliary.size()) +
+          " auxiliary (muscle) states equilibrated at t = " + std::to_string(initialTime()) + " s");
+    }
+  }
   simulation::IntegratorSettings settings;
   settings.accuracy = accuracy();
   settings.minStep = minStepSize();
@@ -179,7 +198,7 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
   io::StreamWriterOptions writerOptions;
   writerOptions.precision = outputPrecision();
   writerOptions.name = "states";
-  io::StorageStreamWriter states(result.statesFile, stateLabels(model), writerOptions);
+  io::StorageStreamWriter states(result.statesFile, stateLabels(model, auxiliary), writerOptions);
   const ForceOutputs forceOutputs(model);
   std::vector<std::string> forceLabels{"time"};
   forceLabels.insert(forceLabels.end(), forceOutputs.labels().begin(), forceOutputs.labels().end());
@@ -191,12 +210,13 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
       << integrator->name() << ", accuracy " << settings.accuracy << "\n";
 
   const auto coords = model.coordinates();
-  std::vector<double> stateRow(2 * coords.size()), forceRow;
+  std::vector<double> stateRow(2 * coords.size() + auxiliary.size()), forceRow;
   auto record = [&](const SimTK::State& s) {
     for (std::size_t i = 0; i < coords.size(); ++i) {
       stateRow[i] = model.coordinateValue(s, *coords[i]);
       stateRow[coords.size() + i] = model.coordinateSpeed(s, *coords[i]);
     }
+    for (std::size_t i = 0; i < auxiliary.size(); ++i) stateRow[2 * coords.size() + i] = auxiliary[i].value(s);
     states.appendRow(s.getTime(), stateRow);
     forceOutputs.compute(s, forceRow);
     forces.appendRow(s.getTime(), forceRow);

@@ -42,8 +42,8 @@ class ForwardTool : public ModelTool {
   Property<double> initialTime{this, "initial_time", 0.0, "s", "Start time"};
   Property<double> finalTime{this, "final_time", Required{}, "s", "End time"};
   Property<bool> solveForEquilibrium{this, "solve_for_equilibrium_for_auxiliary_states", false, "",
-                                     "Equilibrate auxiliary (muscle) states first; KneeSim models have none yet, so true is "
-                                     "accepted and says so in one line"};
+                                     "Equilibrate the auxiliary (muscle) states at initial_time, after the states file (OpenSim's "
+                                     "equilibrateMuscles: tendon force = fibre force x cos(pennation))"};
   Property<int> maxSteps{this, "maximum_number_of_integrator_steps", 100000, "", "Integrator step limit per reporting interval"};
   Property<double> maxStepSize{this, "maximum_integrator_step_size", 1.0, "s", "Largest step"};
   Property<double> minStepSize{this, "minimum_integrator_step_size", 1e-8, "s", "Smallest step"};
@@ -54,7 +54,7 @@ class ForwardTool : public ModelTool {
   Property<std::string> externalLoadsFile{this, "external_loads_file", "", "", "ExternalLoads XML, relative to the setup file"};
   Property<std::string> controlsFile{this, "controls_file", "", "", "Controls (.sto) for the actuators"};
   ObjectProperty<ControllerSet> controllerSet{this, "controllerset", "Controllers (ControlSetController)"};
-  Property<std::string> statesFile{this, "states_file", "", "", "Initial coordinates and speeds at initial_time (.sto)"};
+  Property<std::string> statesFile{this, "states_file", "", "", "Initial coordinates, speeds and muscle states at initial_time (.sto)"};
   Property<bool> useSpecifiedDt{this, "use_specified_dt", false, "", "Not used (OpenSim option)"};
   Property<int> visualizationInterval{this, "visualization_interval", 1, "", "Write visual frames (e.g. contact VTP) every n-th report; 0: none"};
   IgnoredProperty analysisSet{this, "AnalysisSet", "KneeSim always writes states and force outputs"};

@@ -1,0 +1,222 @@
+#include "PathMuscle.h"
+
+#include "model/ActuatorForceElement.h"
+#include "model/Model.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace kneesim::muscles {
+
+namespace {
+
+const SourceLocation& at(const PropertyBase& p, const Component& c) {
+  return p.location().known() ? p.location() : c.location();
+}
+
+constexpr const char* kActivationName = "activation";     // OpenSim's state names
+constexpr const char* kFiberLengthName = "fiber_length";
+
+// The Simbody element of a muscle: its path and its law as built, the indices of its Z variables
+// and of its cache entry (set once at topology time; Simbody's realizeTopology is const).
+class MuscleForceElement : public ActuatorForceElement, public ModelElement, public AuxiliaryStateElement {
+ public:
+  MuscleForceElement(const PathMuscle& muscle, ActuatorControl control, std::unique_ptr<paths::BuiltPath> path,
+                     std::unique_ptr<MuscleLaw> law, const SimTK::GeneralForceSubsystem& forces)
+      : ActuatorForceElement(control), muscle_(muscle), path_(std::move(path)), law_(std::move(law)), forces_(forces),
+        activationSlot_(law_->hasActivationState() ? 0 : -1),
+        fiberLengthSlot_(law_->hasFiberLengthState() ? (law_->hasActivationState() ? 1 : 0) : -1) {}
+
+  const paths::BuiltPath& path() const { return *path_; }
+  paths::BuiltPath& updPath() { return *path_; }
+  const MuscleLaw& law() const { return *law_; }
+
+  // Topology: the path's cache, the Z variables (activation, then fibre length, those the law has)
+  // at their defaults, and the cache entry of MuscleDynamics.
+  void realizeTopology(SimTK::State& s) const override {
+    path_->allocateCache(s);
+    const int n = numAuxiliaryStates();
+    if (n > 0) {
+      SimTK::Vector z(n);
+      if (activationSlot_ >= 0) z[activationSlot_] = muscle_.defaultActivation();
+      if (fiberLengthSlot_ >= 0) z[fiberLengthSlot_] = muscle_.defaultFiberLength();
+      firstZ_ = forces_.allocateZ(s, z);
+    }
+    // Depends on Dynamics, the stage a change of z invalidates: recomputed whenever q, u, t or z change.
+    cacheIndex_ = forces_.allocateLazyCacheEntry(s, SimTK::Stage::Dynamics, new SimTK::Value<MuscleDynamics>());
+  }
+
+  MuscleInputs inputs(const SimTK::State& s) const {
+    MuscleInputs in;
+    in.excitation = control_(s);
+    in.muscleTendonLength = path_->length(s);
+    in.muscleTendonSpeed = path_->lengtheningSpeed(s);
+    in.activation = activationSlot_ >= 0 ? z(s, activationSlot_) : in.excitation;
+    in.fiberLength = fiberLengthSlot_ >= 0 ? z(s, fiberLengthSlot_) : std::numeric_limits<double>::quiet_NaN();
+    return in;
+  }
+
+  // Everything at this state, once per state (the state realized to Velocity at least).
+  const MuscleDynamics& dynamics(const SimTK::State& s) const {
+    const SimTK::SubsystemIndex sub = forces_.getMySubsystemIndex();
+    if (s.isCacheValueRealized(sub, cacheIndex_))
+      return SimTK::Value<MuscleDynamics>::downcast(s.getCacheEntry(sub, cacheIndex_)).get();
+    MuscleDynamics& d = SimTK::Value<MuscleDynamics>::updDowncast(s.updCacheEntry(sub, cacheIndex_)).upd();
+    law_->evaluate(inputs(s), d);
+    s.markCacheValueRealized(sub, cacheIndex_);
+    return d;
+  }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobilityForces) const override {
+    const double t = dynamics(s).tendonForce;
+    if (t > 0) path_->applyTension(s, t, bodyForces, mobilityForces);
+  }
+
+  // Stored elastic energy (OpenSim Muscle::computePotentialEnergy: fibre + tendon).
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
+    const MuscleDynamics& d = dynamics(s);
+    return d.fiberPotentialEnergy + d.tendonPotentialEnergy;
+  }
+
+  // The state derivatives: da/dt, dl_M/dt.
+  void realizeAcceleration(const SimTK::State& s) const override {
+    if (numAuxiliaryStates() == 0) return;
+    const MuscleDynamics& d = dynamics(s);
+    SimTK::Vector& zdot = forces_.updZDot(s);
+    if (activationSlot_ >= 0) zdot[firstZ_ + activationSlot_] = d.activationRate;
+    if (fiberLengthSlot_ >= 0) zdot[firstZ_ + fiberLengthSlot_] = d.fiberVelocity;
+  }
+
+  // AuxiliaryStateElement
+  int numAuxiliaryStates() const override { return (activationSlot_ >= 0) + (fiberLengthSlot_ >= 0); }
+  std::string auxiliaryStateName(int i) const override { return i == activationSlot_ ? kActivationName : kFiberLengthName; }
+  double auxiliaryStateValue(const SimTK::State& s, int i) const override { return z(s, i); }
+  void setAuxiliaryStateValue(SimTK::State& s, int i, double value) const override { forces_.updZ(s)[firstZ_ + i] = value; }
+  void equilibrate(SimTK::State& s) const override {
+    if (fiberLengthSlot_ < 0) return;  // rigid tendon: the fibre length follows the path
+    const double l = law_->equilibriumFiberLength(inputs(s));
+    setAuxiliaryStateValue(s, fiberLengthSlot_, l);
+  }
+
+  int activationSlot() const { return activationSlot_; }
+  int fiberLengthSlot() const { return fiberLengthSlot_; }
+
+ private:
+  double z(const SimTK::State& s, int slot) const { return forces_.getZ(s)[firstZ_ + slot]; }
+
+  const PathMuscle& muscle_;  // its declared parameters (defaults of the states)
+  const std::unique_ptr<paths::BuiltPath> path_;
+  const std::unique_ptr<MuscleLaw> law_;
+  const SimTK::GeneralForceSubsystem& forces_;
+  const int activationSlot_, fiberLengthSlot_;  // position among this element's Z variables; -1: none
+  mutable SimTK::ZIndex firstZ_;                // set at topology
+  mutable SimTK::CacheEntryIndex cacheIndex_;   // set at topology
+};
+
+const MuscleForceElement& elementOfMuscle(const PathMuscle& m) { return elementOf<MuscleForceElement>(m); }
+
+}  // namespace
+
+PathMuscle::PathMuscle() {
+  // OpenSim Muscle: excitations are in [0, 1].
+  minControl.setDefault(0.0);
+  maxControl.setDefault(1.0);
+}
+
+MuscleParameters PathMuscle::parameters() const {
+  return {maxIsometricForce(), optimalFiberLength(), tendonSlackLength(), pennationAngleAtOptimal(), maxContractionVelocity()};
+}
+
+void PathMuscle::validate(DiagnosticList& out) const {
+  if (!path)
+    out.error(location(), describe() + " has no <GeometryPath>", "add the path of the muscle: <GeometryPath> with a <PathPointSet> of two or more points");
+  if (!(maxIsometricForce() >= 0) || !std::isfinite(maxIsometricForce()))
+    out.error(at(maxIsometricForce, *this), describe() + ": max_isometric_force must be >= 0 N, got " + maxIsometricForce.text(),
+              "give the force of the fibres at optimal length in newtons (e.g. 1000)");
+  if (!(optimalFiberLength() > 0) || !std::isfinite(optimalFiberLength()))
+    out.error(at(optimalFiberLength, *this), describe() + ": optimal_fiber_length must be > 0 m, got " + optimalFiberLength.text(),
+              "give the fibre length of peak active force in metres (e.g. 0.1); every normalized length divides by it");
+  if (!(tendonSlackLength() > 0) || !std::isfinite(tendonSlackLength()))
+    out.error(at(tendonSlackLength, *this), describe() + ": tendon_slack_length must be > 0 m, got " + tendonSlackLength.text(),
+              "give the tendon's slack length in metres (e.g. 0.2); the tendon strain divides by it");
+  const double halfPi = SimTK::Pi / 2;
+  if (!(pennationAngleAtOptimal() >= 0 && pennationAngleAtOptimal() < halfPi))
+    out.error(at(pennationAngleAtOptimal, *this),
+              describe() + ": pennation_angle_at_optimal must be in [0, 90 deg), got " + pennationAngleAtOptimal.text() + " rad",
+              "give the angle in radians (OpenSim's unit), below pi/2 = 1.5708; at 90 deg the fibres pull across the tendon");
+  if (!(maxContractionVelocity() > 0) || !std::isfinite(maxContractionVelocity()))
+    out.error(at(maxContractionVelocity, *this), describe() + ": max_contraction_velocity must be > 0, got " + maxContractionVelocity.text(),
+              "give it in optimal fibre lengths per second (OpenSim's default 10)");
+  if (!(defaultActivation() >= 0 && defaultActivation() <= 1))
+    out.error(at(defaultActivation, *this), describe() + ": default_activation must be in [0, 1], got " + defaultActivation.text(),
+              "e.g. 0.05 (OpenSim's default)");
+  if (!(defaultFiberLength() > 0) || !std::isfinite(defaultFiberLength()))
+    out.error(at(defaultFiberLength, *this), describe() + ": default_fiber_length must be > 0 m, got " + defaultFiberLength.text(),
+              "e.g. the optimal fibre length; equilibration replaces it");
+}
+
+void PathMuscle::addToSystem(ModelBuildContext& ctx) const {
+  std::unique_ptr<MuscleLaw> law;
+  try {
+    law = makeLaw();
+  } catch (const std::invalid_argument& e) {  // the curve libraries' own checks
+    throw InputError(location().str() + ": " + describe() + ": " + e.what());
+  }
+  auto* element = new MuscleForceElement(*this, controlReader(ctx), path.get()->build(ctx), std::move(law), ctx.forces);
+  ctx.addElement(*this, *element);
+  ctx.addElement(*path.get(), element->updPath());
+  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+}
+
+std::vector<std::string> PathMuscle::outputNames() const {
+  return {"excitation",         "activation",          "fiber_length",        "fiber_velocity",
+          "pennation_angle",    "tendon_length",       "tendon_force",        "active_fiber_force",
+          "passive_fiber_force", "normalized_fiber_length", "normalized_fiber_velocity"};
+}
+
+void PathMuscle::computeOutputs(const SimTK::State& s, double* values) const {
+  const MuscleForceElement* element = findElementOf<MuscleForceElement>(*this);
+  if (!element) {  // not applied: not part of the system
+    for (std::size_t i = 0; i < outputNames().size(); ++i) values[i] = SimTK::NaN;
+    return;
+  }
+  const MuscleDynamics& d = element->dynamics(s);
+  const double out[] = {d.excitation,    d.activation,       d.fiberLength,       d.fiberVelocity,
+                        d.pennationAngle, d.tendonLength,     d.tendonForce,       d.activeFiberForce,
+                        d.passiveFiberForce, d.normalizedFiberLength, d.normalizedFiberVelocity};
+  for (std::size_t i = 0; i < sizeof(out) / sizeof(out[0]); ++i) values[i] = out[i];
+}
+
+const MuscleDynamics& PathMuscle::dynamics(const SimTK::State& s) const { return elementOfMuscle(*this).dynamics(s); }
+double PathMuscle::length(const SimTK::State& s) const { return elementOfMuscle(*this).path().length(s); }
+double PathMuscle::lengtheningSpeed(const SimTK::State& s) const { return elementOfMuscle(*this).path().lengtheningSpeed(s); }
+
+void PathMuscle::setActivation(SimTK::State& s, double activation) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  if (e.activationSlot() >= 0) e.setAuxiliaryStateValue(s, e.activationSlot(), activation);
+}
+void PathMuscle::setFiberLength(SimTK::State& s, double fiberLength) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  if (e.fiberLengthSlot() >= 0) e.setAuxiliaryStateValue(s, e.fiberLengthSlot(), fiberLength);
+}
+void PathMuscle::equilibrate(SimTK::State& s) const { elementOfMuscle(*this).equilibrate(s); }
+
+double PathMuscle::momentArm(const SimTK::State& s, const Coordinate& coordinate) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  const auto& model = dynamic_cast<const Model&>(root());
+  const SimTK::SimbodyMatterSubsystem& matter = model.matter();
+  // A unit tension along the path does power -dl_MT/dt = f . u, so its generalized force is -dl_MT/du.
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  e.path().applyTension(s, 1.0, bodyForces, mobilityForces);
+  SimTK::Vector generalized;
+  matter.multiplyBySystemJacobianTranspose(s, bodyForces, generalized);
+  generalized += mobilityForces;
+  const CoordinateAddress a = model.buildContext().address(coordinate);
+  const SimTK::UIndex u(matter.getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u);
+  return generalized[u];
+}
+
+}  // namespace kneesim::muscles
