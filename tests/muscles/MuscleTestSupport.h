@@ -1,0 +1,38 @@
+#pragma once
+// The test registry with the ligaments plugin (GeometryPath and its points) and the muscles plugin
+// loaded, as the host loads them; inline muscle models; a constant control source.
+#include "TestSupport.h"
+#include "model/Force.h"
+
+#include <memory>
+#include <string>
+
+namespace kneesim::test {
+
+inline Registry& muscleRegistry() {
+  static const bool loaded = [] {
+    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
+    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
+    return true;
+  }();
+  (void)loaded;
+  return registry();
+}
+
+// test::modelFromXml, after loading the plugins.
+inline std::unique_ptr<Model> muscleModelFromXml(const std::string& xml, const std::string& file = "inline.osim") {
+  muscleRegistry();
+  return modelFromXml(xml, file);
+}
+
+// The same excitation for every actuator at every time.
+class ConstantControls : public ControlSource {
+ public:
+  explicit ConstantControls(double value) : value_(value) {}
+  double control(int, const SimTK::State&) const override { return value_; }
+
+ private:
+  double value_;
+};
+
+}  // namespace kneesim::test
