@@ -43,8 +43,10 @@ class MuscleForceElement : public ActuatorForceElement, public ModelElement, pub
       if (fiberLengthSlot_ >= 0) z[fiberLengthSlot_] = muscle_.defaultFiberLength();
       firstZ_ = forces_.allocateZ(s, z);
     }
-    // Depends on Dynamics, the stage a change of z invalidates: recomputed whenever q, u, t or z change.
-    cacheIndex_ = forces_.allocateLazyCacheEntry(s, SimTK::Stage::Dynamics, new SimTK::Value<MuscleDynamics>());
+    // Valid from Velocity (the path's length and speed) and invalidated by any change of q, u, t or z: a
+    // z change invalidates only Dynamics, so z is named as a prerequisite (Simbody's way for such entries).
+    cacheIndex_ = s.allocateCacheEntryWithPrerequisites(forces_.getMySubsystemIndex(), SimTK::Stage::Velocity, SimTK::Stage::Infinity,
+                                                        false, false, true, {}, {}, new SimTK::Value<MuscleDynamics>());
   }
 
   MuscleInputs inputs(const SimTK::State& s) const {

@@ -11,7 +11,7 @@
 //            default_activation and default_fiber_length; named "activation" and "fiber_length".
 //   per state  MuscleInputs (u, a, l_M, l_MT = path length, dl_MT/dt = path lengthening speed)
 //            -> MuscleLaw::evaluate -> MuscleDynamics, kept in a lazy cache entry of the force
-//            subsystem (depends on Dynamics, as the states do), computed once per state;
+//            subsystem (valid from Velocity, invalidated by q, u, t and z), computed once per state;
 //   force    tension tendon_force along the path (BuiltPath::applyTension);
 //   rates    da/dt and dl_M/dt (the MuscleDynamics' activationRate and fiberVelocity) as the Z
 //            derivatives, in realizeAcceleration;
