@@ -119,7 +119,8 @@ void Thelen2003Law::evaluate(const MuscleInputs& in, MuscleDynamics& d) const {
     d.tendonForce = Fmax * curves_.tendonForceLength(d.tendonLength / lTs);
     d.fiberForce = d.tendonForce / cosA;
     d.activeFiberForce = d.fiberForce - d.passiveFiberForce;
-    const double fV = d.activeFiberForce / (a * fL * Fmax);
+    const double isometric = a * fL * Fmax;  // 0 only for F_max = 0: no force, and the fibre at rest
+    const double fV = isometric > 0 ? d.activeFiberForce / isometric : 1.0;
     d.normalizedFiberVelocity = curves_.fiberVelocity(a, fV);
     if (in.fiberLength <= lMin && d.normalizedFiberVelocity < 0) d.normalizedFiberVelocity = 0;  // held at l_min
     d.fiberVelocity = d.normalizedFiberVelocity * vMax;

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 using namespace kneesim;
@@ -48,12 +49,13 @@ TEST_CASE("ForwardToolEquilibratesMusclesAndWritesTheirStatesWithOpenSimLabels")
   REQUIRE(activation > 0);
   REQUIRE(fiber > 0);
   CHECK(states.rows.front()[activation] == Approx(0.025));
-  // Equilibrated: not the file's default 0.253 m (which is 1 mm off), and the block's weight 9.8 N hangs
-  // on the tendon: l_M = l_MT - l_T with l_T just past slack.
-  CHECK(states.rows.front()[fiber] != Approx(0.253).epsilon(1e-6));
+  // Equilibrated: at t0 the fibre is at rest (|v~| < 1e-6, the equilibrium solve's 1e-10 F_max and more)
+  // and the tendon carries force.
   const io::StorageTable forces = io::readStorage(r.forcesFile);
   REQUIRE(forces.columnIndex("muscle.tendon_force") > 0);
+  REQUIRE(forces.columnIndex("muscle.normalized_fiber_velocity") > 0);
   CHECK(forces.rows.front()[forces.columnIndex("muscle.tendon_force")] > 0);
+  CHECK(std::abs(forces.rows.front()[forces.columnIndex("muscle.normalized_fiber_velocity")]) < 1e-6);
 }
 
 TEST_CASE("ForwardToolStartsFromTheMuscleStatesOfAStatesFile") {

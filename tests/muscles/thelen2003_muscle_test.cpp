@@ -170,9 +170,10 @@ TEST_CASE("RigidTendonIsometricHoldDoesNoWorkWhileActivationRises") {
     b.model->system().realize(sk, SimTK::Stage::Dynamics);
     const auto& d = b.muscle->dynamics(sk);
     forceSeen = d.tendonForce;
-    CHECK(d.fiberVelocity == 0);                                       // exactly: l_MT is constant
-    CHECK(std::abs(d.tendonForce * b.muscle->lengtheningSpeed(sk)) < 1e-12);  // W: 1e-12 (rounding of q' = 0)
-    CHECK(d.fiberPotentialEnergy + d.tendonPotentialEnergy == Approx(energy0).margin(1e-15));
+    // l_MT is constant up to the rounding of the locked speed (q' ~ 1e-16 m/s): 1e-12 m/s and W, 1e-12 J.
+    CHECK(std::abs(d.fiberVelocity) < 1e-12);
+    CHECK(std::abs(d.tendonForce * b.muscle->lengtheningSpeed(sk)) < 1e-12);
+    CHECK(d.fiberPotentialEnergy + d.tendonPotentialEnergy == Approx(energy0).margin(1e-12));
   }
   CHECK(forceSeen > 10);  // the hold is active: activation rose towards 1
 }
