@@ -102,6 +102,9 @@ class MuscleForceElement : public ActuatorForceElement, public ModelElement, pub
     setAuxiliaryStateValue(s, fiberLengthSlot_, l);
   }
 
+  // The coordinates of moment_arm_coordinates, resolved at build.
+  std::vector<const Coordinate*> momentArmCoordinates;
+
   int activationSlot() const { return activationSlot_; }
   int fiberLengthSlot() const { return fiberLengthSlot_; }
 
@@ -154,6 +157,11 @@ void PathMuscle::validate(DiagnosticList& out) const {
   if (!(defaultActivation() >= 0 && defaultActivation() <= 1))
     out.error(at(defaultActivation, *this), describe() + ": default_activation must be in [0, 1], got " + defaultActivation.text(),
               "e.g. 0.05 (OpenSim's default)");
+  if (const auto* model = dynamic_cast<const Model*>(&root()))
+    for (const std::string& name : momentArmCoordinates())
+      if (!model->findCoordinate(name))
+        out.error(at(momentArmCoordinates, *this), describe() + ": moment_arm_coordinates names '" + name + "', which is not a coordinate of the model",
+                  "give coordinate names as in the model's <Coordinate name=...>");
   if (!(defaultFiberLength() > 0) || !std::isfinite(defaultFiberLength()))
     out.error(at(defaultFiberLength, *this), describe() + ": default_fiber_length must be > 0 m, got " + defaultFiberLength.text(),
               "e.g. the optimal fibre length; equilibration replaces it");
@@ -167,15 +175,23 @@ void PathMuscle::addToSystem(ModelBuildContext& ctx) const {
     throw InputError(location().str() + ": " + describe() + ": " + e.what());
   }
   auto* element = new MuscleForceElement(*this, controlReader(ctx), path.get()->build(ctx), std::move(law), ctx.forces);
+  for (const std::string& name : momentArmCoordinates()) {
+    const Coordinate* c = ctx.model.findCoordinate(name);
+    if (!c) throw InputError(at(momentArmCoordinates, *this).str() + ": " + describe() + ": moment_arm_coordinates names '" + name +
+                             "', which is not a coordinate of the model");
+    element->momentArmCoordinates.push_back(c);
+  }
   ctx.addElement(*this, *element);
   ctx.addElement(*path.get(), element->updPath());
   SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
 }
 
 std::vector<std::string> PathMuscle::outputNames() const {
-  return {"excitation",         "activation",          "fiber_length",        "fiber_velocity",
-          "pennation_angle",    "tendon_length",       "tendon_force",        "active_fiber_force",
-          "passive_fiber_force", "normalized_fiber_length", "normalized_fiber_velocity"};
+  std::vector<std::string> names{"excitation",         "activation",          "fiber_length",        "fiber_velocity",
+                                 "pennation_angle",    "tendon_length",       "tendon_force",        "active_fiber_force",
+                                 "passive_fiber_force", "normalized_fiber_length", "normalized_fiber_velocity"};
+  for (const std::string& c : momentArmCoordinates()) names.push_back("moment_arm_" + c);
+  return names;
 }
 
 void PathMuscle::computeOutputs(const SimTK::State& s, double* values) const {
@@ -188,7 +204,9 @@ void PathMuscle::computeOutputs(const SimTK::State& s, double* values) const {
   const double out[] = {d.excitation,    d.activation,       d.fiberLength,       d.fiberVelocity,
                         d.pennationAngle, d.tendonLength,     d.tendonForce,       d.activeFiberForce,
                         d.passiveFiberForce, d.normalizedFiberLength, d.normalizedFiberVelocity};
-  for (std::size_t i = 0; i < sizeof(out) / sizeof(out[0]); ++i) values[i] = out[i];
+  constexpr std::size_t n = sizeof(out) / sizeof(out[0]);
+  for (std::size_t i = 0; i < n; ++i) values[i] = out[i];
+  for (std::size_t i = 0; i < element->momentArmCoordinates.size(); ++i) values[n + i] = momentArm(s, *element->momentArmCoordinates[i]);
 }
 
 const MuscleDynamics& PathMuscle::dynamics(const SimTK::State& s) const { return elementOfMuscle(*this).dynamics(s); }

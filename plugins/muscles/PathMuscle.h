@@ -107,9 +107,13 @@ class PathMuscle : public Actuator {
                                           "Activation equals excitation: no activation state (OpenSim)"};
   Property<double> defaultActivation{this, "default_activation", 0.05, "", "Initial activation (OpenSim default)"};
   Property<double> defaultFiberLength{this, "default_fiber_length", 0.1, "m", "Initial fibre length before equilibration (OpenSim default)"};
+  Property<std::vector<std::string>> momentArmCoordinates{
+      this, "moment_arm_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: coordinates whose moment arms are outputs moment_arm_COORD (m, or m/m for a translation); none by default"};
 
   // Checks of the common properties: l_M0 > 0, l_Ts > 0, F_max >= 0, 0 <= alpha_0 < 90 deg, v_max > 0,
-  // a path. A muscle type calls it from its own validate().
+  // a path, moment_arm_coordinates that name coordinates of the model. A muscle type calls it from its
+  // own validate().
   void validate(DiagnosticList& out) const override;
   void addToSystem(ModelBuildContext& context) const override;
 
@@ -119,7 +123,8 @@ class PathMuscle : public Actuator {
 
   // Outputs: excitation, activation, fiber_length, fiber_velocity, pennation_angle, tendon_length,
   // tendon_force, active_fiber_force, passive_fiber_force, normalized_fiber_length,
-  // normalized_fiber_velocity (OpenSim's output names).
+  // normalized_fiber_velocity (OpenSim's output names), then moment_arm_COORD for each of
+  // moment_arm_coordinates.
   std::vector<std::string> outputNames() const override;
   void computeOutputs(const SimTK::State& s, double* values) const override;
 

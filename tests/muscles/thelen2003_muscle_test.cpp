@@ -241,3 +241,14 @@ TEST_CASE("MuscleOutputsAreOpenSimsNamesAndAgreeWithTheDynamics") {
   CHECK(value("active_fiber_force") + value("passive_fiber_force") == Approx(d.tendonForce).epsilon(1e-12));  // no pennation
   CHECK(value("pennation_angle") == 0);
 }
+
+TEST_CASE("MomentArmsAreOutputsForTheCoordinatesAskedFor") {
+  Block b = block("<moment_arm_coordinates>block_ty</moment_arm_coordinates>");
+  const auto names = b.muscle->outputNames();
+  REQUIRE(names.back() == "moment_arm_block_ty");
+  SimTK::State s = b.model->initialState();
+  b.model->system().realize(s, SimTK::Stage::Velocity);
+  std::vector<double> values(names.size());
+  b.muscle->computeOutputs(s, values.data());
+  CHECK(values.back() == Approx(1.0).epsilon(1e-12));  // l_MT = -(q + 0.1)
+}
