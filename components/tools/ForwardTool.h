@@ -1,7 +1,8 @@
 #pragma once
 // A forward simulation set up as in OpenSim's ForwardTool XML, plus KneeSim's choices:
 // <integrator> (RungeKuttaMerson, CPodes or CVODE), <reporting_interval>, and ModelTool's <plugins>, <skip_types>.
-// Outputs in results_directory: NAME_states.sto, NAME_forces.sto (each force's outputs),
+// Outputs in results_directory: NAME_states.sto (coordinates, speeds and the auxiliary muscle states,
+// with OpenSim 4's labels), NAME_forces.sto (each force's outputs),
 // NAME_controls.sto (if there are actuators) and NAME_log.txt. Rows are written as the
 // simulation goes, so a failure keeps everything computed up to it.
 #include "framework/EnumProperty.h"
