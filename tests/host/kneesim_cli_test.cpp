@@ -47,9 +47,10 @@ TEST_CASE("InspectGait2354PrintsTotalMassAndCoordinateCount") {
   if (path.empty()) return;
   const auto r = runKneesim("inspect '" + path + "'");
   CHECK_THAT(r.text, Contains("total mass: 75.16") && Contains("23 coordinates") && Contains("12 bodies"));
-  // Without the muscle plugin, the muscles are listed as unknown with their lines.
-  CHECK_THAT(r.text, Contains("Thelen2003Muscle x54 at ") && Contains("gait2354_simbody.osim:"));
-  CHECK(r.exitCode == 1);
+  // With the muscles plugin (issue 15) every type is known: the 54 muscles load, none is unknown.
+  CHECK_THAT(r.text, Contains("54 forces: 54 Thelen2003Muscle"));
+  CHECK_THAT(r.text, !Contains("unknown"));
+  CHECK(r.exitCode == 0);
   const auto skipped = runKneesim("inspect '" + path + "' --skip-type Thelen2003Muscle");
   CHECK(skipped.exitCode == 0);
   CHECK_THAT(skipped.text, Contains("Thelen2003Muscle x54") && Contains("skipped types"));
