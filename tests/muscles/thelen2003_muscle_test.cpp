@@ -252,3 +252,24 @@ TEST_CASE("MomentArmsAreOutputsForTheCoordinatesAskedFor") {
   b.muscle->computeOutputs(s, values.data());
   CHECK(values.back() == Approx(1.0).epsilon(1e-12));  // l_MT = -(q + 0.1)
 }
+
+TEST_CASE("EquilibriumOfAMovingPathSplitsItsSpeedBetweenTendonAndFibreAsSeriesSprings") {
+  // The block falling at 0.1 m/s (the path lengthens at 0.1 m/s): OpenSim's initial fibre velocity is the
+  // path speed's share of the fibre, k_T / (k_T + k_M), springs in series (no pennation, so along = fibre).
+  Block b = block();
+  SimTK::State s = b.model->initialState();
+  b.model->setCoordinateSpeed(s, *b.q, -0.1);
+  b.model->equilibrateAuxiliaryStates(s);
+  b.model->system().realize(s, SimTK::Stage::Dynamics);
+  const auto& d = b.muscle->dynamics(s);
+  REQUIRE(b.muscle->lengtheningSpeed(s) == Approx(0.1).epsilon(1e-12));
+  const muscles::Thelen2003Curves curves(b.muscle->curveParameters());
+  const double lN = d.normalizedFiberLength, a = d.activation;
+  const double kT = 100 / 0.1 * curves.tendonForceLengthDerivative(d.tendonLength / 0.1);
+  const double kM = 100 / 0.2 * (a * curves.activeForceLengthDerivative(lN) + curves.passiveForceLengthDerivative(lN));
+  INFO("k_T " << kT << " N/m, k_M " << kM << " N/m, fibre velocity " << d.fiberVelocity << " m/s");
+  CHECK(d.fiberVelocity > 0);
+  // The tendon is far stiffer than the weakly active fibre: nearly all of the speed is the fibre's. Relative
+  // 1e-6: the solve leaves 1e-10 F_max = 1e-8 N, and at a = 0.025 the fibre velocity moves ~1.6 m/s per newton.
+  CHECK(d.fiberVelocity == Approx(0.1 * kT / (kT + kM)).epsilon(1e-6));
+}
