@@ -2,7 +2,7 @@
 // The base of every muscle along a GeometryPath (OpenSim's Muscle): a muscle-tendon unit whose
 // tendon force pulls the path's points together (moment arms from the path, wrapping included).
 // Its excitation u is the actuator's control, clamped to [min_control, max_control] = [0, 1] by
-// default (OpenSim Muscle). The muscle type (Thelen2003Muscle, Millard2012EquilibriumMuscle) gives
+// default (OpenSim Muscle; a muscle type may lower min_control, as Thelen2003Muscle does to 0.01). The muscle type (Thelen2003Muscle, Millard2012EquilibriumMuscle) gives
 // its equations as a MuscleLaw, made once at build from its properties; this base does the rest:
 //
 //   states   activation a       (unless the law says it has no activation dynamics: a = u)
@@ -106,7 +106,7 @@ class PathMuscle : public Actuator {
   Property<bool> ignoreActivationDynamics{this, "ignore_activation_dynamics", false, "",
                                           "Activation equals excitation: no activation state (OpenSim)"};
   Property<double> defaultActivation{this, "default_activation", 0.05, "", "Initial activation (OpenSim default)"};
-  Property<double> defaultFiberLength{this, "default_fiber_length", 0.1, "m", "Initial fibre length before equilibration (OpenSim default)"};
+  Property<double> defaultFiberLength{this, "default_fiber_length", 0.1, "m", "Initial fibre length before equilibration (OpenSim: optimal_fiber_length's default, 0.1)"};
   Property<std::vector<std::string>> momentArmCoordinates{
       this, "moment_arm_coordinates", std::vector<std::string>{}, "",
       "KneeSim: coordinates whose moment arms are outputs moment_arm_COORD (m, or m/m for a translation); none by default"};

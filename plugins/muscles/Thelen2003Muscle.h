@@ -34,6 +34,9 @@ namespace kneesim::muscles {
 class Thelen2003Muscle : public PathMuscle {
   KNEESIM_COMPONENT(Thelen2003Muscle)
  public:
+  // OpenSim 4's Thelen2003Muscle: min_control defaults to minimum_activation's default, 0.01.
+  Thelen2003Muscle() { minControl.setDefault(0.01); }
+
   Property<double> activationTimeConstant{this, "activation_time_constant", 0.015, "s", "ta: activation time constant (OpenSim default; Thelen 2003)"};
   Property<double> deactivationTimeConstant{this, "deactivation_time_constant", 0.050, "s", "td: deactivation time constant (OpenSim default; Thelen 2003)"};
   Property<double> FmaxTendonStrain{this, "FmaxTendonStrain", 0.04, "", "e0: tendon strain at max isometric force (OpenSim 4 default; paper 0.033)"};
