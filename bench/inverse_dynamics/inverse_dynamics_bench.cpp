@@ -50,7 +50,6 @@ int main(int argc, char** argv) {
   ToolOptions options;
   options.quiet = true;
   options.resultsDirectoryOverride = out;
-  options.extraSkipTypes = {"Thelen2003Muscle"};  // TODO(merge): muscles (excluded by the setup's forces_to_exclude anyway)
   std::vector<double> solveFps, wholeFps;
   std::size_t frames = 0;
   for (int r = 0; r < runs; ++r) {

@@ -53,6 +53,9 @@ class Actuator : public Force {
   double control(const SimTK::State& state) const;
   // For the actuator's element, from addToSystem().
   ActuatorControl controlReader(const ModelBuildContext& context) const;
+  // Whether this actuator is a muscle (OpenSim's Muscle class): tools select forces by it, e.g. the
+  // "Muscles" group of inverse dynamics' forces_to_exclude.
+  virtual bool isMuscle() const { return false; }
 };
 
 // Supplies actuator controls: prescribed from a file, or computed by a controller.

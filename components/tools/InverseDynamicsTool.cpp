@@ -29,9 +29,11 @@ std::string upper(std::string s) {
   return s;
 }
 
-// OpenSim's muscles are the force classes named ...Muscle... (Thelen2003Muscle, Millard2012EquilibriumMuscle,
-// RigidTendonMuscle, ...). TODO(merge): muscles — test for the muscle base class once it is merged.
-bool isMuscle(const Force& f) { return f.typeName().find("Muscle") != std::string::npos; }
+// OpenSim's "Muscles" group: the forces of its Muscle class (ours: the actuators that say so).
+bool isMuscle(const Force& f) {
+  const auto* actuator = dynamic_cast<const Actuator*>(&f);
+  return actuator && actuator->isMuscle();
+}
 
 std::string numberText(double v) {
   std::ostringstream s;

@@ -90,6 +90,7 @@ class PathMuscle : public Actuator {
  public:
   static constexpr const char* ClassTypeName = "PathMuscle";
   PathMuscle();
+  bool isMuscle() const override { return true; }
 
   ObjectProperty<paths::GeometryPath> path{this, "geometrypath", "The path of the muscle-tendon unit (OpenSim's <GeometryPath>)", true};
   Property<double> optimalForce{this, "optimal_force", 1.0, "N",

@@ -72,13 +72,13 @@ TEST_CASE("InspectReadsTheOpenSim3And2ModelsOfOpenSimsTests") {
     const char* skip;  // what KneeSim does not provide
     const char* joint;
   };
-  for (const OldModel& m : {OldModel{"block_hanging_from_muscle.osim", "Thelen2003Muscle", "SliderJoint"},  // TODO(merge): muscles
+  for (const OldModel& m : {OldModel{"block_hanging_from_muscle.osim", "", "SliderJoint"},
                             OldModel{"pendulum.osim", "BodyDragForce", "CustomJoint"},
                             OldModel{"BouncingBallModelEF.osim",
                                      "ElasticFoundationForce --skip-type ContactHalfSpace --skip-type ContactMesh", "FreeJoint"}}) {
     const std::string path = kneesim::test::realData(std::string("opensim-core-tests/") + m.file);
     if (path.empty()) return;
-    const auto r = runKneesim("inspect '" + path + "' --skip-type " + m.skip);
+    const auto r = runKneesim("inspect '" + path + "'" + (*m.skip ? std::string(" --skip-type ") + m.skip : std::string()));
     INFO(r.text);
     CHECK(r.exitCode == 0);
     CHECK_THAT(r.text, Contains("1 bodies") && Contains(m.joint) && Contains("converted on read to the OpenSim 4.0 layout"));

@@ -34,7 +34,6 @@ TEST_CASE("TheOpenSim3BlockModelReadsAsItsBodiesJointFramesAndCoordinate") {
   const std::string path = test::realData("opensim-core-tests/block_hanging_from_muscle.osim");
   if (path.empty()) return;
   ModelLoadOptions options;
-  options.skipTypes = {"Thelen2003Muscle"};  // TODO(merge): muscles
   LoadedModel loaded = loadModel(path, test::registry(), options);
   Model& model = *loaded.model;
 

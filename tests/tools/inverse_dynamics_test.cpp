@@ -201,7 +201,6 @@ TEST_CASE("Gait2354GeneralizedForcesReproduceTheFilteredKinematicsForward") {
   ToolOptions options;
   options.quiet = true;
   options.resultsDirectoryOverride = dir + "/id";
-  options.extraSkipTypes = {"Thelen2003Muscle"};  // TODO(merge): muscles (forces_to_exclude Muscles leaves them out anyway)
   ReadResult read = XmlComponentReader(test::registry()).readFile(setup, "InverseDynamicsTool");
   REQUIRE_FALSE(read.diagnostics.hasErrors());
   auto& tool = static_cast<InverseDynamicsTool&>(*read.root);
