@@ -6,6 +6,7 @@
 #include "model/Model.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/ForceOutputs.h"
+#include "tools/InverseKinematicsTool.h"
 #include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
@@ -269,6 +270,7 @@ ForwardRunResult ForwardTool::simulate(Registry& registry, PluginLoader& plugins
 void registerToolTypes(Registry& registry) {
   registry.add<ForwardTool>("Forward simulation setup (OpenSim ForwardTool)");
   registry.add<ControlSetController>("Controls from a .sto file");
+  registerInverseKinematicsTypes(registry);
 }
 
 }  // namespace kneesim

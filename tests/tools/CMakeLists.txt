@@ -1,1 +1,2 @@
-kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp LIBS kneesim_test_support)
+kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support)
+kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_test.cpp LIBS kneesim_test_support)

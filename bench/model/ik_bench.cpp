@@ -1,0 +1,82 @@
+// Inverse kinematics speed: frames solved per second by the InverseKinematicsTool (the Assembler's solves,
+// the marker errors and the rows written), for
+//   - gait2354 subject01 walk1 with OpenSim's setup (subject01_Setup_IK.xml), over the whole .trc and over the
+//     setup's time_range,
+//   - with --all, lenhart2015 overground_17 and DM og1 (examples/*_ik), whole trials.
+// Each case runs three times; the table gives the fastest run (the others are printed). Model loading is not
+// counted. Writes into a temporary folder.
+#include "framework/PluginLoader.h"
+#include "framework/XmlComponentReader.h"
+#include "model/ModelTypes.h"
+#include "tools/ForwardTool.h"
+#include "tools/InverseKinematicsTool.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace kneesim;
+
+namespace {
+
+struct Case {
+  std::string name, setup;
+  bool wholeTrial;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool all = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--all") all = true;
+  Registry registry;
+  registerModelTypes(registry);
+  registerToolTypes(registry);
+  PluginLoader plugins(registry);
+  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
+  const std::string data = KNEESIM_SHARED_DATA, source = KNEESIM_SOURCE_DIR;
+
+  std::vector<Case> cases{{"gait2354 subject01 walk1, whole .trc", data + "/gait2354/pipeline/subject01_Setup_IK.xml", true},
+                          {"gait2354 subject01 walk1, setup's 0.4-1.6 s", data + "/gait2354/pipeline/subject01_Setup_IK.xml", false}};
+  if (all) {
+    cases.push_back({"lenhart2015 overground_17, whole trial", source + "/examples/lenhart2015_ik/overground_17_Setup_IK.xml", true});
+    cases.push_back({"DM og1, whole trial", source + "/examples/dm_ik/DM_og1_Setup_IK.xml", true});
+  }
+  const std::string dir = (std::filesystem::temp_directory_path() / "kneesim_ik_bench").string();
+  ToolOptions options;
+  options.quiet = true;
+  options.resultsDirectoryOverride = dir;
+  // Forces play no part in IK (the muscles load once merged; ligaments and contact are plugins).
+  options.extraSkipTypes = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle", "Blankevoort1991Ligament",
+                            "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
+
+  std::printf("%-48s %8s %10s %12s %14s\n", "case", "frames", "trial [s]", "frames/s", "marker RMS mm");
+  for (const Case& c : cases) {
+    double best = 0, trial = 0, rms = 0;
+    long frames = 0;
+    std::vector<double> rates;
+    for (int pass = 0; pass < 3; ++pass) {
+      ReadResult read = XmlComponentReader(registry).readFile(c.setup, "InverseKinematicsTool");
+      if (read.diagnostics.hasErrors()) {
+        std::fprintf(stderr, "%s: setup has errors\n", c.setup.c_str());
+        return 1;
+      }
+      auto& tool = static_cast<InverseKinematicsTool&>(*read.root);
+      if (c.wholeTrial) tool.timeRange.set({});
+      const InverseKinematicsResult r = tool.solve(registry, plugins, options);
+      rates.push_back(r.frames / r.solveSeconds);
+      best = std::max(best, rates.back());
+      frames = r.frames;
+      trial = r.lastTime - r.firstTime;
+      rms = 1000 * r.meanRms;
+    }
+    std::printf("%-48s %8ld %10.3f %12.1f %14.2f   (runs:", c.name.c_str(), frames, trial, best, rms);
+    for (double r : rates) std::printf(" %.1f", r);
+    std::printf(")\n");
+  }
+  std::filesystem::remove_all(dir);
+  return 0;
+}
