@@ -10,7 +10,8 @@ std::string usage() {
 usage: kneesim COMMAND [ARGUMENTS] [OPTIONS]
 
 commands:
-  run SETUP.xml        run a forward simulation (OpenSim ForwardTool setup)
+  run SETUP.xml        run a tool setup: ForwardTool, InverseKinematicsTool (OpenSim's XML),
+                       JointMechanicsTool, ... (the setup's root element names the tool)
   inspect MODEL.osim   list bodies, joints, coordinates, total mass, forces, and
                        skipped or unknown types
   tool TYPE KEY=VALUE  run a tool set up on the command line (properties as in its XML)
@@ -28,7 +29,8 @@ options:
   --skip-type TAG      leave out components of this XML type (repeatable)
   --integrator NAME    override the setup's integrator (run and tool): RungeKuttaMerson,
                        CPodes or CVODE
-  --results-dir DIR    override the setup's results_directory
+  --results-dir DIR    write every output there instead of the setup's results_directory
+                       (and, for inverse kinematics, its output_motion_file)
   --broadphase KIND    contact ray queries on cpu, gpu or auto (overrides the models' <broadphase>)
   --no-default-plugins do not load the plugins shipped with kneesim
   --quiet              print errors only

@@ -280,3 +280,83 @@ TEST_CASE("BadMarkerFilesAreErrorsNamingTheFileAndLine") {
     CHECK_THROWS_WITH(io::readTrc(dir + "/m.trc"), Catch::Contains(c.mustSay));
   }
 }
+
+namespace {
+
+// Inverse kinematics: the one-body model with markers RKNE, LKNE and THGH on its body; a .trc (mm) of RKNE, LKNE
+// and RASI; a setup whose tasks RKNE and LKNE are on lines 8 and 9, `task` on line 10 and `extra` on line 12.
+std::string ikModel() {
+  auto marker = [](const std::string& name, const std::string& p) {
+    return "<Marker name=\"" + name + "\"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>" + p + "</location></Marker>";
+  };
+  return oneBodyModel("<mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia>",
+                      "<MarkerSet name=\"markerset\"><objects>" + marker("RKNE", "0.5 0 0") + marker("LKNE", "0 0.5 0.1") +
+                          marker("THGH", "0.2 0.2 0") + "</objects></MarkerSet>");
+}
+
+std::string ikTrc(const std::string& rows = "1\t0\t497.5\t49.9\t0\t-49.9\t497.5\t100\t1\t2\t3\n"
+                                            "2\t0.01\t497.5\t49.9\t0\t-49.9\t497.5\t100\t1\t2\t3\n") {
+  return "PathFileType\t4\t(X/Y/Z)\tm.trc\n"
+         "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+         "100\t100\t2\t3\tmm\t100\t1\t2\n"
+         "Frame#\tTime\tRKNE\t\t\tLKNE\t\t\tRASI\t\t\n"
+         "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\tX3\tY3\tZ3\n\n" + rows;
+}
+
+std::string ikSetup(const std::string& task, const std::string& extra = "") {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSimDocument Version=\"30000\">\n<InverseKinematicsTool name=\"ik\">\n"
+         "<model_file>model.osim</model_file>\n<marker_file>m.trc</marker_file>\n<results_directory>out</results_directory>\n"
+         "<IKTaskSet name=\"tasks\"><objects>\n<IKMarkerTask name=\"RKNE\"><apply>true</apply></IKMarkerTask>\n"
+         "<IKMarkerTask name=\"LKNE\"><apply>true</apply></IKMarkerTask>\n" + task + "\n</objects></IKTaskSet>\n" + extra +
+         "\n</InverseKinematicsTool>\n</OpenSimDocument>\n";
+}
+
+std::vector<BadInputCase> inverseKinematicsCases() {
+  const std::string run = "run setup.xml";
+  auto files = [](const std::string& setup, const std::string& trcText = ikTrc()) {
+    return std::vector<std::pair<std::string, std::string>>{{"model.osim", ikModel()}, {"m.trc", trcText}, {"setup.xml", setup}};
+  };
+  return {
+      {"an IK task marker the model lacks", files(ikSetup("<IKMarkerTask name=\"RASI\"><apply>true</apply></IKMarkerTask>")), run, 1,
+       {"setup.xml:10", "marker task 'RASI'", "the model m has no such marker", "<marker_set_file>", "apply>false"}, {"m.trc has no such marker"}},
+      {"an IK task marker the .trc lacks", files(ikSetup("<IKMarkerTask name=\"THGH\"><apply>true</apply></IKMarkerTask>")), run, 1,
+       {"setup.xml:10", "marker task 'THGH'", "m.trc has no such marker", "line 4"}, {"model m has no such marker"}},
+      {"an IK task marker in neither, not applied", files(ikSetup("<IKMarkerTask name=\"XYZ\"><apply>false</apply></IKMarkerTask>")), run, 0,
+       {"done: 2 frames"}},
+      {"an IK coordinate task naming no coordinate",
+       files(ikSetup("<IKCoordinateTask name=\"knee\"><apply>true</apply><weight>1</weight></IKCoordinateTask>")), run, 1,
+       {"setup.xml:10", "coordinate task 'knee'", "no such coordinate"}},
+      {"a .trc frame with blank cells (a marker not seen) is solved with the rest",
+       files(ikSetup(""), ikTrc("1\t0\t497.5\t49.9\t0\t-49.9\t497.5\t100\t1\t2\t3\n2\t0.01\t\t\t\t-49.9\t497.5\t100\t1\t2\t3\n")), run, 0,
+       {"done: 2 frames"}},
+      {"a .trc with times out of order",
+       files(ikSetup(""), ikTrc("1\t0.01\t497.5\t49.9\t0\t-49.9\t497.5\t100\t1\t2\t3\n2\t0\t497.5\t49.9\t0\t-49.9\t497.5\t100\t1\t2\t3\n")), run, 1,
+       {"m.trc:8"}},
+      {"an IK constraint_weight that is a word", files(ikSetup("", "<constraint_weight>strong</constraint_weight>")), run, 1,
+       {"setup.xml:12", "constraint_weight", "Infinity"}},
+      {"an IK time_range outside the marker data", files(ikSetup("", "<time_range>5 6</time_range>")), run, 1,
+       {"setup.xml:12", "time_range", "holds no frame of", "m.trc"}},
+      {"an unknown IK setup option", files(ikSetup("", "<report_marker_errors>true</report_marker_errors>")), run, 1,
+       {"setup.xml:12", "unknown property <report_marker_errors>"}},
+      {"IK locked_coordinates naming no coordinate", files(ikSetup("", "<locked_coordinates>q qq</locked_coordinates>")), run, 1,
+       {"setup.xml:12", "locked_coordinates names 'qq'"}},
+      {"a marker set file with a body the model lacks",
+       [&] {
+         auto f = files(ikSetup("", "<marker_set_file>markers.xml</marker_set_file>"));
+         f.push_back({"markers.xml", "<MarkerSet>\n<objects>\n<Marker name=\"RKNE\"><body>tibia</body><location>0 0 0</location></Marker>\n</objects>\n</MarkerSet>\n"});
+         return f;
+       }(),
+       run, 1, {"markers.xml:3", "/bodyset/tibia"}},
+      {"a marker set file marker without a location",
+       [&] {
+         auto f = files(ikSetup("", "<marker_set_file>markers.xml</marker_set_file>"));
+         f.push_back({"markers.xml", "<MarkerSet>\n<objects>\n<Marker name=\"RKNE\"><body>b</body></Marker>\n</objects>\n</MarkerSet>\n"});
+         return f;
+       }(),
+       run, 1, {"markers.xml:3", "has no <location>"}},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("BadInverseKinematicsInputsAreErrorsNamingTheFileAndLine") { checkAll(inverseKinematicsCases()); }
