@@ -49,8 +49,26 @@ struct CoordinateColumn {
   }
 };
 
+// A marker not seen in a frame: blank cells (NaN), or all three exactly 0, which Vicon Nexus and Cortex exports
+// write for gaps (DM_ngait_og1_new.trc: 18 markers, e.g. L_Thigh_Superior in 269 of 381 frames). A real marker
+// exactly at the lab origin is one of the lab's axes markers, which tell nothing about the pose.
+bool notSeen(const io::Vec3& p) { return !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) || (p[0] == 0 && p[1] == 0 && p[2] == 0); }
+
 // Frames within [t0, t1], allowing for times rounded in the file (0.41666667).
 constexpr double kTimeSlack = 1e-6;  // s
+
+// The frames' times: t0 + (frame number - first frame number) / DataRate when the file's times are those as
+// written to a few decimals (within a quarter frame; gait2354's subject01_walk1.trc has 0.417 for 0.41666667),
+// else the file's own. OpenSim does the same: its subject01_walk1_ik.mot has 0.41666667 where the .trc has 0.417.
+std::vector<double> frameTimes(const io::TrcTable& trc) {
+  if (!(trc.dataRate > 0) || trc.frameCount() == 0) return trc.times;
+  std::vector<double> regular(trc.frameCount());
+  for (std::size_t f = 0; f < trc.frameCount(); ++f) {
+    regular[f] = trc.times[0] + (trc.frameNumbers[f] - trc.frameNumbers[0]) / trc.dataRate;
+    if (std::abs(regular[f] - trc.times[f]) > 0.25 / trc.dataRate) return trc.times;
+  }
+  return regular;
+}
 
 }  // namespace
 
@@ -103,6 +121,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   const io::TrcTable trc = io::readTrc(trcFile);
   for (const auto& w : trc.warnings) say("warning: " + w);
   const double toMetres = metresPerUnit(trc);
+  const std::vector<double> times = frameTimes(trc);
 
   // 2. The tasks, checked against the model, the .trc and the coordinate file; every problem at once.
   std::map<std::string, const Marker*> modelMarkers;
@@ -173,7 +192,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
                            "add the column, or use value_type default_value or manual_value");
             continue;
           }
-          if (coordinateTable->inDegrees && c->motionType() == Coordinate::MotionType::Rotational) col.scale = SimTK::Pi / 180;
+          if (coordinateTable->inDegrees && c->motionType() != Coordinate::MotionType::Translational) col.scale = SimTK::Pi / 180;
           targets.push_back([col](double t) { return col.at(t); });
           break;
         }
@@ -189,12 +208,23 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   const double tFirst = timeRange().empty() ? -SimTK::Infinity : timeRange()[0];
   const double tLast = timeRange().empty() ? SimTK::Infinity : timeRange()[1];
   for (std::size_t f = 0; f < trc.frameCount(); ++f)
-    if (trc.times[f] >= tFirst - kTimeSlack && trc.times[f] <= tLast + kTimeSlack) frames.push_back(f);
+    if (times[f] >= tFirst - kTimeSlack && times[f] <= tLast + kTimeSlack) frames.push_back(f);
   if (frames.empty()) {
     std::ostringstream m;
     m << timeRange.location().str() << ": time_range " << timeRange.text() << " s holds no frame of " << trcFile << " (its frames are at "
       << (trc.frameCount() ? std::to_string(trc.times.front()) + " to " + std::to_string(trc.times.back()) : std::string("no time")) << " s)";
     throw InputError(m.str() + "; give a time_range within the data");
+  }
+
+  // Say which task markers have gaps in the frames solved (none of them is an error).
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    std::size_t gaps = 0;
+    for (std::size_t f : frames) gaps += notSeen(trc.positions[trcColumns[i]][f]) ? 1 : 0;
+    if (gaps == frames.size())
+      say("note: marker '" + markers[i]->name() + "' has no data in any frame solved (blank or 0 0 0 in " + trcFile + "): it is not used");
+    else if (gaps > 0)
+      say("note: marker '" + markers[i]->name() + "' has no data in " + std::to_string(gaps) + " of " + std::to_string(frames.size()) +
+          " frames (blank or 0 0 0): those frames are solved without it");
   }
 
   // 4. Outputs, one row per frame, each handed to the OS as it is solved.
@@ -244,11 +274,12 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   double rmsSum = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const std::size_t f = frames[k];
-    const double t = trc.times[f];
+    const double t = times[f];
     s.setTime(t);
     for (std::size_t i = 0; i < markers.size(); ++i) {
       const io::Vec3& p = trc.positions[trcColumns[i]][f];
-      observed[i] = SimTK::Vec3(p[0], p[1], p[2]) * toMetres;  // NaN stays NaN: the marker sits this frame out
+      // Blank (NaN) or exactly (0, 0, 0), as capture software writes a gap: the marker sits this frame out.
+      observed[i] = notSeen(p) ? SimTK::Vec3(SimTK::NaN) : SimTK::Vec3(p[0], p[1], p[2]) * toMetres;
     }
     for (std::size_t j = 0; j < targets.size(); ++j) targetValues[j] = targets[j](t);
     try {
@@ -261,7 +292,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
     }
     for (std::size_t i = 0; i < coords.size(); ++i) {
       const double q = model.coordinateValue(s, *coords[i]);
-      row[i] = coords[i]->motionType() == Coordinate::MotionType::Rotational ? q * 180 / SimTK::Pi : q;
+      row[i] = coords[i]->motionType() != Coordinate::MotionType::Translational ? q * 180 / SimTK::Pi : q;
     }
     motion.appendRow(t, row);
     motion.flush();

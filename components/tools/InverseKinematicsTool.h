@@ -4,14 +4,16 @@
 // the coordinate tasks and the model's constraints (InverseKinematicsSolver.h), warm-started from the
 // frame before.
 // Outputs, rows written as they are solved:
-//   output_motion_file   the coordinates per frame, rotations in degrees (inDegrees=yes), columns named
+//   output_motion_file   the coordinates per frame, angles in degrees (inDegrees=yes; all but translational
+//                        coordinates, so a knee angle that also drives translations too), columns named
 //                        after the coordinates, as OpenSim writes its .mot
 //   NAME_ik_marker_errors.sto           total_squared_error (m^2), marker_error_RMS, marker_error_max (m)
 //                                       over the markers seen in each frame (report_errors)
 //   NAME_ik_model_marker_locations.sto  the model's markers in ground, MARKER_tx/_ty/_tz (m)
 //                                       (report_marker_locations)
 // all in the results folder (results_directory, or kneesim --results-dir).
-// Policy on markers: a task marker with no data in a frame (blank .trc cells) is left out of that frame,
+// Policy on markers: a task marker with no data in a frame (blank .trc cells, or exactly 0 0 0 as capture
+// software writes gaps) is left out of that frame (and said once per marker),
 // which is solved with the rest; a task (apply=true) naming a marker that the model or the .trc lacks is an
 // error at the task's line, as is a coordinate task naming no coordinate. Markers without a task are not used.
 // KneeSim extensions: <marker_set_file> (markers kept apart from the model, e.g. DM_markers.xml) and

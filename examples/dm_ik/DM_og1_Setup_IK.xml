@@ -3,7 +3,10 @@
      of this project), for the knee's computed muscle control: inverse kinematics of DM_ngait_og1_new.trc.
      Markers: DM.osim's own marker set, whose 64 names are those of the .trc (DM_markers.xml names most of its
      markers with dots, R.Asis, where the .trc has R_Asis; it can be added with marker_set_file, see README.md).
-     The data set gives no IK setup: every marker of the .trc that the model has is tracked with weight 1;
+     The data set gives no IK setup: every marker of the .trc that the model has is tracked with weight 1,
+     except the 14 static-trial markers (knees, ankles, medial elbows, front and back of the shoulders) that the
+     trial has as 0 0 0 in every frame (apply false); L_Thigh_Superior, L_Thigh_Lateral and L_Hindfoot have gaps
+     (0 0 0 in 269, 42 and 69 of 381 frames), where KneeSim leaves them out of the frame;
      the .trc's Oglobal, Xglobal, Yglobal and Zglobal (lab axes) are in no marker set of the model.
      The 6-dof knee's secondary coordinates (adduction, rotation, translations) and the patellae's are held
      at their defaults (locked_coordinates): markers on the skin cannot resolve them.
@@ -28,41 +31,41 @@
         <IKMarkerTask name="L_Psis"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="Lumbar"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Elbow"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_ElbowMedial"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_ShoulderAnterior"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_ShoulderPosterior"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_ElbowMedial"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_ShoulderAnterior"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_ShoulderPosterior"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Wrist"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Radius"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Ulna"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Elbow"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_ElbowMedial"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_ShoulderAnterior"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_ShoulderPosterior"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_ElbowMedial"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_ShoulderAnterior"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_ShoulderPosterior"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Wrist"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Ulna"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Radius"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Thigh_Superior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Thigh_Inferior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Thigh_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_Knee_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_Knee_Medial"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_Knee_Lateral"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_Knee_Medial"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Patella"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Shank_Superior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Shank_Inferior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="L_Shank_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_Ankle_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="L_Ankle_Medial"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_Ankle_Lateral"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="L_Ankle_Medial"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Thigh_Superior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Thigh_Inferior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Thigh_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_Knee_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_Knee_Medial"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_Knee_Lateral"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_Knee_Medial"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Patella"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Shank_Superior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Shank_Inferior"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Shank_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="R_Ankle_Lateral"><apply>true</apply><weight>1</weight></IKMarkerTask>
-        <IKMarkerTask name="RankleMedial"><apply>true</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="R_Ankle_Lateral"><apply>false</apply><weight>1</weight></IKMarkerTask>
+        <IKMarkerTask name="RankleMedial"><apply>false</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Heel"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Toe"><apply>true</apply><weight>1</weight></IKMarkerTask>
         <IKMarkerTask name="R_Midfoot_Medial"><apply>true</apply><weight>1</weight></IKMarkerTask>

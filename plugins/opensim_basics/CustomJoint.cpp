@@ -2,6 +2,7 @@
 
 #include "functions/ConstantFunction.h"
 #include "functions/LinearFunction.h"
+#include "FunctionComponents.h"
 #include "model/SimTKFunctionAdapter.h"
 
 #include <Simbody.h>
@@ -95,19 +96,30 @@ void CustomJoint::validate(DiagnosticList& out) const {
     out.error(location(), describe() + " has " + std::to_string(coordinates.size()) + " coordinates; at most 6", "remove the extra ones");
 }
 
+// OpenSim 4's rule (CustomJoint's coordinate motion types, which decide the columns written in degrees): an
+// axis that moves with the coordinate through a LinearFunction of slope +-1 makes it Rotational (rotation axes)
+// or Translational (translation axes), the last such axis deciding; a coordinate that moves axes only through
+// other functions is Coupled. gait2354's knee_angle_r (rotation1 linear, translations splines) is Rotational;
+// lenhart2015's knee_flex_l (every axis a spline) is Coupled, and OpenSim writes it in radians.
 void CustomJoint::assignMotionTypes() const {
   if (!spatialTransform) return;
-  std::vector<int> usage(coordinates.size(), 0);  // bit 1: rotation, bit 2: translation
+  enum class Kind { Undefined, Rotational, Translational, Coupled };
+  std::vector<Kind> kind(coordinates.size(), Kind::Undefined);
   const auto axes = spatialTransform.get()->axes();
   for (int i = 0; i < 6; ++i) {
     if (!axes[i]) continue;
+    const auto* linear = dynamic_cast<const LinearFunction*>(axes[i]->function.get());
+    const bool pure = linear && !linear->coefficients().empty() && std::abs(linear->coefficients()[0]) == 1.0;
     for (const auto& n : axes[i]->coordinateNames())
-      if (int k = coordinateIndex(n); k >= 0) usage[k] |= (i < 3 ? 1 : 2);
+      if (int k = coordinateIndex(n); k >= 0) {
+        if (pure) kind[k] = i < 3 ? Kind::Rotational : Kind::Translational;
+        else if (kind[k] == Kind::Undefined) kind[k] = Kind::Coupled;
+      }
   }
   for (std::size_t k = 0; k < coordinates.size(); ++k)
-    coordinates[k].setMotionType(usage[k] == 2 ? Coordinate::MotionType::Translational
-                                 : usage[k] == 3 ? Coordinate::MotionType::Coupled
-                                                 : Coordinate::MotionType::Rotational);
+    coordinates[k].setMotionType(kind[k] == Kind::Translational ? Coordinate::MotionType::Translational
+                                 : kind[k] == Kind::Coupled     ? Coordinate::MotionType::Coupled
+                                                                : Coordinate::MotionType::Rotational);
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 using namespace kneesim;
 
@@ -77,18 +78,20 @@ double meanMarkerRmsAtPoses(const InverseKinematicsTool& tool, const io::Storage
   SimTK::State s = model.initialState();
   double sum = 0;
   for (const auto& row : motion.rows) {
-    std::size_t frame = 0;
-    while (frame + 1 < trc.frameCount() && trc.times[frame] < row[0] - 1e-6) ++frame;
+    std::size_t frame = 0;  // the nearest (the .trc's times are rounded: 0.417 for 0.41666667)
+    for (std::size_t f = 1; f < trc.frameCount(); ++f)
+      if (std::abs(trc.times[f] - row[0]) < std::abs(trc.times[frame] - row[0])) frame = f;
     for (Coordinate* c : model.coordinates()) {
       const int col = motion.columnIndex(c->name());
       if (col < 0) continue;
-      model.setCoordinateValue(s, *c, c->motionType() == Coordinate::MotionType::Rotational ? row[col] * SimTK::Pi / 180 : row[col]);
+      model.setCoordinateValue(s, *c, c->motionType() != Coordinate::MotionType::Translational ? row[col] * SimTK::Pi / 180 : row[col]);
     }
     model.system().realize(s, SimTK::Stage::Position);
     std::vector<SimTK::Vec3> observed;
     for (int col : columns) {
       const io::Vec3& p = trc.positions[col][frame];
-      observed.push_back(SimTK::Vec3(p[0], p[1], p[2]) / 1000);
+      const bool seen = std::isfinite(p[0]) && !(p[0] == 0 && p[1] == 0 && p[2] == 0);  // the tool's policy
+      observed.push_back(seen ? SimTK::Vec3(p[0], p[1], p[2]) / 1000 : SimTK::Vec3(SimTK::NaN));
     }
     sum += markerErrors(model, s, markers, observed).rms;
   }
@@ -97,38 +100,84 @@ double meanMarkerRmsAtPoses(const InverseKinematicsTool& tool, const io::Storage
 
 }  // namespace
 
+namespace {
+
+struct Comparison {
+  double worstAngle = 0, worstTranslation = 0;  // deg, m: the largest RMS difference over the coordinates
+  std::string worstAngleName;
+  std::ostringstream table;
+};
+
+// Every coordinate of OpenSim's motion against ours: RMS differences over the rows (same times).
+Comparison compareMotions(const io::StorageTable& ours, const io::StorageTable& opensim) {
+  Comparison c;
+  REQUIRE(ours.rowCount() == opensim.rowCount());
+  for (std::size_t r = 0; r < ours.rowCount(); ++r) REQUIRE(ours.rows[r][0] == Approx(opensim.rows[r][0]).margin(1e-6));
+  for (std::size_t j = 1; j < opensim.labels.size(); ++j) {
+    const std::string& label = opensim.labels[j];
+    const double d = rmsDifference(ours, opensim, label);
+    const bool translation = label == "pelvis_tx" || label == "pelvis_ty" || label == "pelvis_tz";
+    c.table << " " << label << " " << (translation ? 1000 * d : d) << (translation ? "mm" : "");
+    if (translation) c.worstTranslation = std::max(c.worstTranslation, d);
+    else if (d > c.worstAngle) {
+      c.worstAngle = d;
+      c.worstAngleName = label;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+// OpenSim's subject01_walk1_ik.mot holds subtalar_angle_r at 5.173 deg and subtalar_angle_l at 14.949 deg in every
+// row, where the setup's tasks (value_type default_value, weight 1000) ask for the model's default_value, which
+// subject01_simbody.osim gives as 0: OpenSim ran with another model's defaults. So the unmodified setup reproduces
+// OpenSim except where those 5 and 15 degrees move the feet: the right side and trunk to 0.5-2.7 deg, the left leg
+// by up to 8 deg (measured, 2026-12). The second case gives the subtalar tasks OpenSim's values and checks the
+// issue's tolerances on every coordinate.
 TEST_CASE("Gait2354IKOfSubject01Walk1ReproducesOpenSimsMotion") {
   const std::string setupFile = test::realData("gait2354/pipeline/subject01_Setup_IK.xml");
   const std::string referenceFile = test::realData("gait2354/pipeline/subject01_walk1_ik.mot");
   if (setupFile.empty() || referenceFile.empty()) return;
-  const std::string dir = test::tempDirectory("ik_gait2354");
-  // The setup as OpenSim wrote it, unmodified; only the results folder moved (the data is read-only).
-  runToolSetup(setupFile, test::registry(), test::pluginLoader(), quietOptions(dir));
-  const io::StorageTable ours = io::readStorage(dir + "/subject01_walk1_ik.mot");
   const io::StorageTable opensim = io::readStorage(referenceFile);
-  REQUIRE(ours.inDegrees);
-  REQUIRE(ours.rowCount() == opensim.rowCount());  // 73 frames, 0.4 to 1.6 s
-  for (std::size_t r = 0; r < ours.rowCount(); ++r) REQUIRE(ours.rows[r][0] == Approx(opensim.rows[r][0]).margin(1e-6));
-  double worstAngle = 0, worstTranslation = 0;
-  for (std::size_t j = 1; j < opensim.labels.size(); ++j) {
-    const std::string& label = opensim.labels[j];
-    const double d = rmsDifference(ours, opensim, label);
-    INFO(label << ": RMS difference " << d);
-    if (label == "pelvis_tx" || label == "pelvis_ty" || label == "pelvis_tz") {
-      CHECK(d <= 0.002);  // m (the tolerance)
-      worstTranslation = std::max(worstTranslation, d);
-    } else {
-      CHECK(d <= 0.5);  // degrees (the tolerance)
-      worstAngle = std::max(worstAngle, d);
-    }
-  }
-  // Marker fit: no worse than OpenSim's poses by more than 10 %, both evaluated by KneeSim's marker errors.
-  const double oursRms = columnMean(io::readStorage(dir + "/subject01_ik_marker_errors.sto"), "marker_error_RMS");
   const auto tool = readSetup(setupFile);
-  const double opensimRms = meanMarkerRmsAtPoses(*tool, opensim);
-  std::cout << "gait2354 subject01 IK: worst RMS difference " << worstAngle << " deg, " << 1000 * worstTranslation
-            << " mm; mean marker RMS " << 1000 * oursRms << " mm (OpenSim's poses: " << 1000 * opensimRms << " mm)" << std::endl;
-  CHECK(oursRms <= 1.1 * opensimRms);
+
+  SECTION("the setup as OpenSim wrote it, through kneesim run's path with only the results folder moved") {
+    const std::string dir = test::tempDirectory("ik_gait2354");
+    runToolSetup(setupFile, test::registry(), test::pluginLoader(), quietOptions(dir));
+    const io::StorageTable ours = io::readStorage(dir + "/subject01_walk1_ik.mot");
+    REQUIRE(ours.inDegrees);
+    const Comparison c = compareMotions(ours, opensim);
+    std::cout << "gait2354 subject01 IK, setup unmodified, RMS difference to OpenSim (deg):" << c.table.str() << std::endl;
+    CHECK(c.worstTranslation <= 0.002);  // m
+    for (const std::string label : {"pelvis_tilt", "pelvis_rotation", "lumbar_extension", "lumbar_rotation", "mtp_angle_r", "mtp_angle_l"})
+      CHECK(rmsDifference(ours, opensim, label) <= 0.6);  // deg: the trunk and pelvis, barely moved by the feet
+    // Marker fit: no worse than OpenSim's poses by more than 10 %, both evaluated by KneeSim's marker errors.
+    const double oursRms = columnMean(io::readStorage(dir + "/subject01_ik_marker_errors.sto"), "marker_error_RMS");
+    const double opensimRms = meanMarkerRmsAtPoses(*tool, opensim);
+    std::cout << "gait2354 subject01 IK: mean marker RMS " << 1000 * oursRms << " mm (OpenSim's poses: " << 1000 * opensimRms << " mm)"
+              << std::endl;
+    CHECK(oursRms <= 1.1 * opensimRms);
+  }
+
+  SECTION("the subtalar tasks at OpenSim's values: every coordinate within the issue's tolerances") {
+    for (const auto& task : tool->ikTaskSet.get()->objects)
+      if (auto* ct = dynamic_cast<IKCoordinateTask*>(task.get()); ct && ct->name().rfind("subtalar_angle_", 0) == 0) {
+        ct->valueType.set(IKValueType::ManualValue);
+        ct->value.set(opensim.rows[0][opensim.columnIndex(ct->name())] * SimTK::Pi / 180);
+      }
+    const std::string dir = test::tempDirectory("ik_gait2354_subtalar");
+    const InverseKinematicsResult result = tool->solve(test::registry(), test::pluginLoader(), quietOptions(dir));
+    const io::StorageTable ours = io::readStorage(result.motionFile);
+    const Comparison c = compareMotions(ours, opensim);
+    std::cout << "gait2354 subject01 IK, subtalar at OpenSim's values, RMS difference to OpenSim (deg):" << c.table.str()
+              << "; mean marker RMS " << 1000 * result.meanRms << " mm" << std::endl;
+    INFO("worst: " << c.worstAngleName);
+    CHECK(c.worstAngle <= 0.5);          // deg (the tolerance)
+    CHECK(c.worstTranslation <= 0.002);  // m (the tolerance)
+    const double opensimRms = meanMarkerRmsAtPoses(*tool, opensim);
+    CHECK(result.meanRms <= 1.1 * opensimRms);
+  }
 }
 
 TEST_CASE("Lenhart2015IKOfOverground17StaysNearJamsMotionWithTheSecondaryCoordinatesHeld") {
@@ -180,9 +229,10 @@ TEST_CASE("DmOg1IKWritesDesiredKinematicsWithTheKneesSecondaryCoordinatesHeld") 
   REQUIRE(ours.rowCount() == 13);
   // The secondary coordinates at DM.osim's defaults in every row.
   LoadedModel dm = loadModel(tool->resolve(tool->modelFile()), test::registry(), {kForcesLeftOut});
+  dm.model->build();  // motion types are known once the joints are built
   for (const std::string name : {"knee_add_r", "knee_tx_r", "pf_flex_r"}) {
     const Coordinate* c = dm.model->findCoordinate(name);
-    const double expected = c->motionType() == Coordinate::MotionType::Rotational ? c->defaultValue() * 180 / SimTK::Pi : c->defaultValue();
+    const double expected = c->motionType() != Coordinate::MotionType::Translational ? c->defaultValue() * 180 / SimTK::Pi : c->defaultValue();
     for (double v : ours.column(name)) CHECK(v == Approx(expected).margin(1e-9));
   }
   std::cout << "DM og1 IK: mean marker RMS " << 1000 * result.meanRms << " mm, largest marker error " << 1000 * result.worstMax << " mm"

@@ -155,8 +155,10 @@ TEST_CASE("ALockedCoordinateStaysAtItsDefaultWhileTheOthersFitTheMarkers") {
   SECTION("locked by the setup's locked_coordinates") {
     const Case c = runCase(model(kMarkers), trc(4), setup(markerTasks(), "<locked_coordinates>s</locked_coordinates>"));
     for (const auto& row : c.motion.rows) CHECK(row[2] == Approx(kS0).margin(1e-12));
-    // q alone fits the markers on the first body (the pin's markers lie off the slider's line).
-    CHECK(c.motion.rows[0][1] == Approx(trueQ(0) * 180 / SimTK::Pi).margin(0.5));
+    // q still follows the data: s held 0.05 m short of frame 0's 0.1 m turns it by about half a degree
+    // (measured 0.55 deg), against the 11.5 deg it has.
+    CHECK(c.motion.rows[0][1] == Approx(trueQ(0) * 180 / SimTK::Pi).margin(1.0));
+    CHECK(c.errors.rows[0][c.errors.columnIndex("marker_error_RMS")] > 1e-3);
   }
 }
 
