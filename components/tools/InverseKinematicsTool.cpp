@@ -192,7 +192,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
                            "add the column, or use value_type default_value or manual_value");
             continue;
           }
-          if (coordinateTable->inDegrees && c->motionType() != Coordinate::MotionType::Translational) col.scale = SimTK::Pi / 180;
+          if (coordinateTable->inDegrees && c->motionType() == Coordinate::MotionType::Rotational) col.scale = SimTK::Pi / 180;
           targets.push_back([col](double t) { return col.at(t); });
           break;
         }
@@ -292,7 +292,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
     }
     for (std::size_t i = 0; i < coords.size(); ++i) {
       const double q = model.coordinateValue(s, *coords[i]);
-      row[i] = coords[i]->motionType() != Coordinate::MotionType::Translational ? q * 180 / SimTK::Pi : q;
+      row[i] = coords[i]->motionType() == Coordinate::MotionType::Rotational ? q * 180 / SimTK::Pi : q;
     }
     motion.appendRow(t, row);
     motion.flush();

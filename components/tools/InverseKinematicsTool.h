@@ -4,8 +4,8 @@
 // the coordinate tasks and the model's constraints (InverseKinematicsSolver.h), warm-started from the
 // frame before.
 // Outputs, rows written as they are solved:
-//   output_motion_file   the coordinates per frame, angles in degrees (inDegrees=yes; all but translational
-//                        coordinates, so a knee angle that also drives translations too), columns named
+//   output_motion_file   the coordinates per frame, Rotational ones in degrees (inDegrees=yes; Coupled ones, e.g.
+//                        lenhart2015's knee_flex_l, stay in radians as OpenSim 4 writes them), columns named
 //                        after the coordinates, as OpenSim writes its .mot
 //   NAME_ik_marker_errors.sto           total_squared_error (m^2), marker_error_RMS, marker_error_max (m)
 //                                       over the markers seen in each frame (report_errors)
