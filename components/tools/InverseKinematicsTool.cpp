@@ -8,6 +8,7 @@
 #include "tools/MarkerSetFile.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -71,6 +72,11 @@ std::vector<double> frameTimes(const io::TrcTable& trc) {
 }
 
 }  // namespace
+
+const Choices<IKMethod>& ikMethodChoices() {
+  static const Choices<IKMethod> choices{{{IKMethod::Auto, "Auto", {}}, {IKMethod::Assembler, "Assembler", {}}, {IKMethod::GaussNewton, "GaussNewton", {}}}};
+  return choices;
+}
 
 double InverseKinematicsTool::constraintWeightValue() const {
   const std::string t = property_text::trim(constraintWeight());
@@ -262,14 +268,17 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   }
 
   // 5. The frames, in time order, each from the pose of the one before.
-  InverseKinematicsSolver solver(model, markerGoals, coordinateGoals, {locked.begin(), locked.end()}, constraintWeightValue(), accuracy());
+  InverseKinematicsSolver solver(model, markerGoals, coordinateGoals, {locked.begin(), locked.end()}, constraintWeightValue(), accuracy(),
+                                 method());
+  result.method = solver.method();
   say("inverse kinematics of " + model.name() + ": " + std::to_string(frames.size()) + " frames of " + trcFile + ", " +
       std::to_string(markerGoals.size()) + " markers, " + std::to_string(coordinateGoals.size()) + " coordinate tasks, " +
-      std::to_string(solver.freeCoordinateCount()) + " free coordinates");
+      std::to_string(solver.freeCoordinateCount()) + " free coordinates, method " + ikMethodChoices().name(solver.method()));
   SimTK::State s = model.initialState();
   std::vector<SimTK::Vec3> observed(markers.size());
   std::vector<double> targetValues(targets.size()), row(coords.size()), locationRow(3 * markers.size());
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   auto lastProgress = start;
   double rmsSum = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -325,6 +334,7 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   if (errors) errors->close();
   if (locations) locations->close();
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.solveCpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   result.meanRms = rmsSum / static_cast<double>(result.frames);
   std::ostringstream done;
   done << "done: " << result.frames << " frames in " << result.solveSeconds << " s (" << result.frames / std::max(result.solveSeconds, 1e-9)
