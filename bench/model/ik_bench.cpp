@@ -3,8 +3,7 @@
 //   - gait2354 subject01 walk1 with OpenSim's setup (subject01_Setup_IK.xml), over the whole .trc and over the
 //     setup's time_range,
 //   - with --all, lenhart2015 overground_17 and DM og1 (examples/*_ik), whole trials.
-// each with both methods (InverseKinematicsSolver.h: the Assembler, as OpenSim, and Gauss-Newton). Each case
-// runs three times; the table gives the fastest run by wall time and by the process's CPU time (the figure to
+// Each case runs three times; the table gives the fastest run by wall time and by the process's CPU time (the figure to
 // trust on a shared machine). Model loading is not counted. Writes into a temporary folder.
 #include "framework/PluginLoader.h"
 #include "framework/XmlComponentReader.h"
@@ -54,32 +53,30 @@ int main(int argc, char** argv) {
   options.extraSkipTypes = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle", "Blankevoort1991Ligament",
                             "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
 
-  std::printf("%-44s %-12s %7s %10s %13s %13s %9s\n", "case", "method", "frames", "trial [s]", "frames/s wall", "frames/s CPU",
+  std::printf("%-44s %7s %10s %13s %13s %9s\n", "case", "frames", "trial [s]", "frames/s wall", "frames/s CPU",
               "RMS mm");
-  for (const Case& c : cases)
-    for (const IKMethod method : {IKMethod::Assembler, IKMethod::GaussNewton}) {
-      double bestWall = 0, bestCpu = 0, trial = 0, rms = 0;
-      long frames = 0;
-      for (int pass = 0; pass < 3; ++pass) {
-        ReadResult read = XmlComponentReader(registry).readFile(c.setup, "InverseKinematicsTool");
-        if (read.diagnostics.hasErrors()) {
-          std::fprintf(stderr, "%s: setup has errors\n", c.setup.c_str());
-          return 1;
-        }
-        auto& tool = static_cast<InverseKinematicsTool&>(*read.root);
-        if (c.wholeTrial) tool.timeRange.set({});
-        tool.method.set(method);
-        const InverseKinematicsResult r = tool.solve(registry, plugins, options);
-        bestWall = std::max(bestWall, r.frames / r.solveSeconds);
-        bestCpu = std::max(bestCpu, r.frames / std::max(r.solveCpuSeconds, 1e-9));
-        frames = r.frames;
-        trial = r.lastTime - r.firstTime;
-        rms = 1000 * r.meanRms;
+  for (const Case& c : cases) {
+    double bestWall = 0, bestCpu = 0, trial = 0, rms = 0;
+    long frames = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+      ReadResult read = XmlComponentReader(registry).readFile(c.setup, "InverseKinematicsTool");
+      if (read.diagnostics.hasErrors()) {
+        std::fprintf(stderr, "%s: setup has errors\n", c.setup.c_str());
+        return 1;
       }
-      std::printf("%-44s %-12s %7ld %10.3f %13.1f %13.1f %9.3f\n", c.name.c_str(), ikMethodChoices().name(method).c_str(), frames, trial,
-                  bestWall, bestCpu, rms);
-      std::fflush(stdout);
+      auto& tool = static_cast<InverseKinematicsTool&>(*read.root);
+      if (c.wholeTrial) tool.timeRange.set({});
+      const InverseKinematicsResult r = tool.solve(registry, plugins, options);
+      bestWall = std::max(bestWall, r.frames / r.solveSeconds);
+      bestCpu = std::max(bestCpu, r.frames / std::max(r.solveCpuSeconds, 1e-9));
+      frames = r.frames;
+      trial = r.lastTime - r.firstTime;
+      rms = 1000 * r.meanRms;
     }
+    std::printf("%-44s %7ld %10.3f %13.1f %13.1f %9.3f\n", c.name.c_str(), frames, trial,
+                bestWall, bestCpu, rms);
+    std::fflush(stdout);
+  }
   std::filesystem::remove_all(dir);
   return 0;
 }

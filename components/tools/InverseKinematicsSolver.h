@@ -6,14 +6,8 @@
 // + sum_c w_c (q_c - v_c)^2                     one QValue goal per coordinate task
 // + W |constraint errors|^2                     the model's constraints; W = Infinity makes them hard
 // over the free coordinates: locked ones are held where the state has them (their default), clamped
-// ones kept within their range. The first frame starts from the state given, each later one from the frame
-// before it. Two methods minimise it:
-//   Assembler    SimTK::Assembler to `accuracy` (Assembler::track), as OpenSim does; any model.
-//   GaussNewton  Levenberg-Marquardt on the same residuals with the station Jacobians (bounds by an active
-//                set), a few iterations per frame from the frame before; the first frame, which starts from
-//                the default pose, by the Assembler. For models whose only constraints are the held
-//                coordinates and whose q' is u (pins, sliders, CustomJoints). bench/README.md has its speed.
-//   Auto         GaussNewton where it applies, else Assembler.
+// ones kept within their range. SimTK::Assembler solves it to `accuracy`; the first frame starts from
+// the state given, each later one from the frame before it (Assembler::track).
 // p_m(q) is marker m's position in ground (m); w are the task weights of the setup.
 #include "model/Model.h"
 
@@ -23,8 +17,6 @@
 #include <vector>
 
 namespace kneesim {
-
-enum class IKMethod { Auto, Assembler, GaussNewton };
 
 struct IKMarkerGoal {
   const Marker* marker;
@@ -40,8 +32,7 @@ class InverseKinematicsSolver {
   // `extraLocked`: coordinates to hold at their value in the first state solved, besides the model's
   // locked ones. The model must be built. Throws InputError for a goal on a coordinate that is held.
   InverseKinematicsSolver(const Model& model, const std::vector<IKMarkerGoal>& markers, const std::vector<IKCoordinateGoal>& coordinates,
-                          const std::vector<const Coordinate*>& extraLocked, double constraintWeight, double accuracy,
-                          IKMethod method = IKMethod::Auto);
+                          const std::vector<const Coordinate*>& extraLocked, double constraintWeight, double accuracy);
   ~InverseKinematicsSolver();
   InverseKinematicsSolver(const InverseKinematicsSolver&) = delete;
   InverseKinematicsSolver& operator=(const InverseKinematicsSolver&) = delete;
@@ -51,29 +42,8 @@ class InverseKinematicsSolver {
   // first frame and receives the solution. Throws std::runtime_error when the Assembler fails.
   void solve(SimTK::State& s, const std::vector<SimTK::Vec3>& observed_G, const std::vector<double>& targets);
 
-  int freeCoordinateCount() const { return static_cast<int>(freeU_.size()); }
-  IKMethod method() const { return method_; }  // the one in use (never Auto)
-
  private:
-  void solveGaussNewton(SimTK::State& s, const std::vector<SimTK::Vec3>& observed_G, const std::vector<double>& targets) const;
-  // The objective at s (realized to Position), and with J its residuals' Jacobian over the free u's (GaussNewton).
-  double residuals(const SimTK::State& s, const std::vector<SimTK::Vec3>& observed_G, const std::vector<double>& targets,
-                   SimTK::Vector& r, SimTK::Matrix* J) const;
-
   const Model& model_;
-  IKMethod method_;
-  double accuracy_;
-  std::vector<IKMarkerGoal> markerGoals_;
-  std::vector<SimTK::MobilizedBodyIndex> markerBodies_;
-  std::vector<SimTK::Vec3> markerStations_;  // in their bodies
-  std::vector<IKCoordinateGoal> coordinateGoals_;
-  std::vector<SimTK::QIndex> goalQ_;
-  std::vector<SimTK::UIndex> freeU_;  // the u's (= q's) the solve moves
-  struct Bound {
-    SimTK::QIndex q;
-    double lower, upper;
-  };
-  std::vector<Bound> bounds_;  // clamped free coordinates
   std::unique_ptr<SimTK::Assembler> assembler_;
   SimTK::Markers* markers_ = nullptr;    // owned by assembler_
   std::vector<SimTK::QValue*> qGoals_;   // owned by assembler_

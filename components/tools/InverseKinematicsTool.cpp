@@ -73,11 +73,6 @@ std::vector<double> frameTimes(const io::TrcTable& trc) {
 
 }  // namespace
 
-const Choices<IKMethod>& ikMethodChoices() {
-  static const Choices<IKMethod> choices{{{IKMethod::Auto, "Auto", {}}, {IKMethod::Assembler, "Assembler", {}}, {IKMethod::GaussNewton, "GaussNewton", {}}}};
-  return choices;
-}
-
 double InverseKinematicsTool::constraintWeightValue() const {
   const std::string t = property_text::trim(constraintWeight());
   for (const char* inf : {"Infinity", "Inf", "+Infinity", "+Inf"})
@@ -139,10 +134,14 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
     for (const auto& w : coordinateTable->warnings) say("warning: " + w);
     if (coordinateTable->rows.empty()) throw InputError(resolve(coordinateFile()) + ": the coordinate file has no rows; give one with data or drop <coordinate_file>");
   }
-  std::set<const Coordinate*> locked;
+  std::set<const Coordinate*> locked;  // by the setup, besides the model's own
+  std::size_t lockedInModel = 0;
+  for (const Coordinate* c : model.coordinates()) lockedInModel += c->locked() ? 1 : 0;
   DiagnosticList problems;
   for (const std::string& name : lockedCoordinates()) {
-    if (const Coordinate* c = model.findCoordinate(name)) locked.insert(c);
+    if (const Coordinate* c = model.findCoordinate(name)) {
+      if (!c->locked()) locked.insert(c);
+    }
     else
       problems.error(lockedCoordinates.location(), describe() + ": locked_coordinates names '" + name + "', which is no coordinate of " + model.name(),
                      "give coordinate names of the model (kneesim inspect lists them)");
@@ -268,12 +267,10 @@ InverseKinematicsResult InverseKinematicsTool::solve(Registry& registry, PluginL
   }
 
   // 5. The frames, in time order, each from the pose of the one before.
-  InverseKinematicsSolver solver(model, markerGoals, coordinateGoals, {locked.begin(), locked.end()}, constraintWeightValue(), accuracy(),
-                                 method());
-  result.method = solver.method();
+  InverseKinematicsSolver solver(model, markerGoals, coordinateGoals, {locked.begin(), locked.end()}, constraintWeightValue(), accuracy());
   say("inverse kinematics of " + model.name() + ": " + std::to_string(frames.size()) + " frames of " + trcFile + ", " +
       std::to_string(markerGoals.size()) + " markers, " + std::to_string(coordinateGoals.size()) + " coordinate tasks, " +
-      std::to_string(solver.freeCoordinateCount()) + " free coordinates, method " + ikMethodChoices().name(solver.method()));
+      std::to_string(model.coordinates().size() - locked.size() - lockedInModel) + " free coordinates");
   SimTK::State s = model.initialState();
   std::vector<SimTK::Vec3> observed(markers.size());
   std::vector<double> targetValues(targets.size()), row(coords.size()), locationRow(3 * markers.size());

@@ -16,15 +16,12 @@
 // software writes gaps) is left out of that frame (and said once per marker),
 // which is solved with the rest; a task (apply=true) naming a marker that the model or the .trc lacks is an
 // error at the task's line, as is a coordinate task naming no coordinate. Markers without a task are not used.
-// KneeSim extensions: <marker_set_file> (markers kept apart from the model, e.g. DM_markers.xml),
-// <locked_coordinates> (held at their default values, e.g. a 6-dof knee's secondary coordinates) and <ik_method>.
+// KneeSim extensions: <marker_set_file> (markers kept apart from the model, e.g. DM_markers.xml) and
+// <locked_coordinates> (held at their default values, e.g. a 6-dof knee's secondary coordinates).
 #include "tools/IKTasks.h"
-#include "tools/InverseKinematicsSolver.h"
 #include "tools/ModelTool.h"
 
 namespace kneesim {
-
-const Choices<IKMethod>& ikMethodChoices();
 
 struct InverseKinematicsResult {
   std::string motionFile, errorsFile, markerLocationsFile;  // "" when not written
@@ -33,7 +30,6 @@ struct InverseKinematicsResult {
   double meanRms = 0, worstMax = 0;  // m, over the frames solved
   double solveSeconds = 0;           // wall time of the frames' solves and rows
   double solveCpuSeconds = 0;        // the process's CPU time over the same (robust on a shared machine)
-  IKMethod method = IKMethod::Auto;  // the one used
 };
 
 class InverseKinematicsTool : public ModelTool {
@@ -54,8 +50,6 @@ class InverseKinematicsTool : public ModelTool {
                                       "KneeSim: a <MarkerSet> file whose markers replace or add to the model's, relative to the setup file"};
   Property<std::vector<std::string>> lockedCoordinates{this, "locked_coordinates", std::vector<std::string>{}, "",
                                                        "KneeSim: coordinates held at their default values, besides the model's locked ones"};
-  EnumProperty<IKMethod> method{this, "ik_method", IKMethod::Auto, ikMethodChoices(),
-                                "KneeSim: Assembler (OpenSim's), GaussNewton (faster; models without constraints), Auto (GaussNewton where it applies)"};
   IgnoredProperty inputDirectory{this, "input_directory", "not used: files are relative to the setup file"};
 
   void validate(DiagnosticList& out) const override;

@@ -261,25 +261,3 @@ TEST_CASE("DmMarkersXmlInOpenSim3LayoutLoadsIntoDm") {
   for (const auto& m : dm.model->markerSet.get()->objects) CHECK(m->parentFrame.isConnected());
 }
 
-TEST_CASE("GaussNewtonAndTheAssemblerFindTheSamePosesForGait2354Subject01") {
-  const std::string setupFile = test::realData("gait2354/pipeline/subject01_Setup_IK.xml");
-  if (setupFile.empty()) return;
-  std::map<IKMethod, io::StorageTable> motions;
-  std::map<IKMethod, double> rms;
-  for (const IKMethod method : {IKMethod::Assembler, IKMethod::GaussNewton}) {
-    auto tool = readSetup(setupFile);
-    tool->timeRange.set({0.4, 0.7});  // 19 frames
-    tool->method.set(method);
-    const InverseKinematicsResult result = tool->solve(test::registry(), test::pluginLoader(), quietOptions(test::tempDirectory("ik_method")));
-    CHECK(result.method == method);
-    motions[method] = io::readStorage(result.motionFile);
-    rms[method] = result.meanRms;
-  }
-  const io::StorageTable& a = motions[IKMethod::Assembler];
-  for (std::size_t j = 1; j < a.labels.size(); ++j) {
-    INFO(a.labels[j]);
-    // deg or m: both minimise the same objective to the setup's accuracy 1e-5 (measured: within 0.02 deg)
-    CHECK(rmsDifference(a, motions[IKMethod::GaussNewton], a.labels[j]) < 0.05);
-  }
-  CHECK(rms[IKMethod::GaussNewton] <= rms[IKMethod::Assembler] * (1 + 1e-3));  // as good a fit, or better
-}
