@@ -184,6 +184,16 @@ TEST_CASE("MarkersFromAMarkerSetFileInOpenSim3LayoutAreTracked") {
   for (int k = 0; k < 3; ++k) CHECK(c.motion.rows[k][2] == Approx(trueS(k)).margin(1e-7));
 }
 
+TEST_CASE("ReportedMarkerLocationsAreTheModelsMarkersAtTheSolvedPoses") {
+  const Case c = runCase(model(kMarkers), trc(3), setup(markerTasks(), "<report_marker_locations>true</report_marker_locations>"));
+  const io::StorageTable locations = io::readStorage(c.result.markerLocationsFile);
+  REQUIRE(locations.rowCount() == 3);
+  // m1 = R_z(q) (1, 0, 0): (cos q, sin q, 0) at the data's q.
+  CHECK(locations.rows[2][locations.columnIndex("m1_tx")] == Approx(std::cos(trueQ(2))).margin(1e-7));
+  CHECK(locations.rows[2][locations.columnIndex("m1_ty")] == Approx(std::sin(trueQ(2))).margin(1e-7));
+  CHECK(locations.columnIndex("m4_tz") > 0);
+}
+
 TEST_CASE("TimeRangeSelectsTheFramesSolved") {
   const Case c = runCase(model(kMarkers), trc(11), setup(markerTasks(), "<time_range> 0.02 0.05</time_range>"));
   REQUIRE(c.motion.rowCount() == 4);
