@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   ToolOptions options;
   options.quiet = true;
   options.resultsDirectoryOverride = dir;
-  // Forces play no part in IK (the muscles load once merged; ligaments and contact are plugins).
+  // Forces play no part in IK (the muscles load once merged; ligaments and contact are plugins). TODO(merge): muscles
   options.extraSkipTypes = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle", "Blankevoort1991Ligament",
                             "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
 

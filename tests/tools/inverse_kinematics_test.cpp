@@ -169,6 +169,18 @@ TEST_CASE("ACoordinateTaskHoldsItsCoordinateAtItsValueAgainstTheMarkers") {
   CHECK(c.motion.rows[0][1] == Approx(0.7 * 180 / SimTK::Pi).margin(0.01));
 }
 
+TEST_CASE("ACoordinateTaskFromFileFollowsTheFilesDegreesInterpolatedInTime") {
+  // q from the file: 30 deg at t = 0 and 40 deg at t = 0.02 s, so 35 deg at the frame t = 0.01 s; the heavy task
+  // outweighs the markers, which say ~11.5-17 deg.
+  const std::string mot = "Coordinates\nversion=1\nnRows=2\nnColumns=2\ninDegrees=yes\nendheader\ntime\tq\n0\t30\n0.02\t40\n";
+  const std::string task =
+      "<IKCoordinateTask name=\"q\"><apply>true</apply><weight>1e6</weight><value_type>from_file</value_type></IKCoordinateTask>";
+  const Case c = runCase(model(kMarkers), trc(3), setup(markerTasks() + task, "<coordinate_file>q.mot</coordinate_file>"), {{"q.mot", mot}});
+  CHECK(c.motion.rows[0][1] == Approx(30).margin(0.01));
+  CHECK(c.motion.rows[1][1] == Approx(35).margin(0.01));
+  CHECK(c.motion.rows[2][1] == Approx(40).margin(0.01));
+}
+
 TEST_CASE("MarkersFromAMarkerSetFileInOpenSim3LayoutAreTracked") {
   const std::string markerSet = R"(<?xml version="1.0" encoding="UTF-8"?>
 <MarkerSet><objects>
