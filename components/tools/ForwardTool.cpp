@@ -9,6 +9,7 @@
 #include "simulation/StepIntegrator.h"
 #include "tools/ForceOutputs.h"
 #include "tools/InverseDynamicsTool.h"
+#include "tools/InverseKinematicsTool.h"
 #include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
@@ -304,6 +305,7 @@ void registerToolTypes(Registry& registry) {
   registry.add<ForwardTool>("Forward simulation setup (OpenSim ForwardTool)");
   registry.add<ControlSetController>("Controls from a .sto file");
   registry.add<InverseDynamicsTool>("Inverse dynamics setup (OpenSim InverseDynamicsTool)");
+  registerInverseKinematicsTypes(registry);
 }
 
 }  // namespace kneesim

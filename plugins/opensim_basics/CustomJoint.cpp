@@ -3,6 +3,7 @@
 
 #include "functions/ConstantFunction.h"
 #include "functions/LinearFunction.h"
+#include "FunctionComponents.h"
 #include "model/SimTKFunctionAdapter.h"
 
 #include <Simbody.h>
@@ -96,6 +97,11 @@ void CustomJoint::validate(DiagnosticList& out) const {
     out.error(location(), describe() + " has " + std::to_string(coordinates.size()) + " coordinates; at most 6", "remove the extra ones");
 }
 
+// OpenSim 4's rule (CustomJoint's coordinate motion types, which decide the columns written in degrees): an
+// axis that moves with the coordinate through a LinearFunction of slope +-1 makes it Rotational (rotation axes)
+// or Translational (translation axes), the last such axis deciding; a coordinate that moves axes only through
+// other functions is Coupled. gait2354's knee_angle_r (rotation1 linear, translations splines) is Rotational;
+// lenhart2015's knee_flex_l (every axis a spline) is Coupled, and OpenSim writes it in radians.
 void CustomJoint::assignMotionTypes() const {
   // OpenSim's rule (CustomJoint::constructCoordinates): an axis whose function is the coordinate itself
   // (a LinearFunction of slope +-1) makes it Rotational (rotation axes) or Translational (translation axes),
