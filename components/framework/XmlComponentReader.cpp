@@ -18,6 +18,14 @@ struct XmlComponentReader::Context {
   std::set<const PropertyBase*> unreadable;
   // Line of the first component of each (list, type, name), to report a second one with the same name.
   std::map<std::tuple<const ComponentHolderBase*, std::string, std::string>, int> firstSibling;
+  // The model's <defaults>: the default object of each type, by tag (OpenSim 4: every object of that type
+  // starts from its values). The elements live in the parsed document, which outlives the read.
+  std::map<std::string, const tinyxml2::XMLElement*> defaults;
+  // Types whose default is being applied now: a default holding an object of its own type stops there.
+  std::set<std::string> applyingDefault;
+  // The scratch objects the defaults were checked on, kept to the end so that no later holder shares an address
+  // with one of theirs (firstSibling is keyed by holder).
+  std::vector<std::unique_ptr<Component>> checkedDefaults;
   SourceLocation at(const tinyxml2::XMLElement& e) const { return {file, e.GetLineNum()}; }
 };
 
@@ -62,7 +70,7 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
                              "fix the XML syntax at this line (unclosed or mismatched tag?)");
     return result;
   }
-  Context ctx{path, &result, {}, {}};
+  Context ctx{path, &result, {}, {}, {}, {}, {}};
   const tinyxml2::XMLElement* top = doc.RootElement();
   if (!top) {
     result.diagnostics.error({path, 0}, "no root element (the file holds only a declaration or comments)",
@@ -100,6 +108,7 @@ ReadResult XmlComponentReader::readDocument(const std::string& xml, const std::s
                              "is this the right file?");
     return result;
   }
+  if (const tinyxml2::XMLElement* defaults = top->FirstChildElement("defaults")) registerDefaults(*defaults, ctx);
   result.root = createFrom(*top, ctx);
   if (!result.root) return result;
   connectSockets(*result.root, result.diagnostics);
@@ -135,8 +144,82 @@ std::unique_ptr<Component> XmlComponentReader::createFrom(const tinyxml2::XMLEle
   if (!component) return nullptr;
   component->setLocation(ctx.at(element));
   if (const char* n = element.Attribute("name")) component->setName(n);
+  const auto byDefault = ctx.defaults.find(element.Name());
+  if (byDefault != ctx.defaults.end() && !ctx.applyingDefault.count(byDefault->first))
+    applyDefault(*byDefault->second, element, *component, ctx);
   readInto(element, *component, ctx);
   return component;
+}
+
+void XmlComponentReader::registerDefaults(const tinyxml2::XMLElement& defaults, Context& ctx) const {
+  for (const auto* d = defaults.FirstChildElement(); d; d = d->NextSiblingElement()) {
+    const std::string tag = d->Name();
+    if (options_.skipTypes.count(tag)) continue;  // its objects are skipped and listed where they are
+    if (!registry_.has(tag)) {
+      // OpenSim keeps a default of every type it knows; one we lack matters only where the type is used, and
+      // each such object is reported at its own line.
+      ctx.result->diagnostics.warning(ctx.at(*d), "<defaults> holds a default <" + tag + ">, a type not known here: ignored",
+                                      "load the plugin that provides " + tag + " if the model uses it");
+      continue;
+    }
+    const auto [first, inserted] = ctx.defaults.emplace(tag, d);
+    if (!inserted) {
+      ctx.result->diagnostics.error(ctx.at(*d),
+                                    "<defaults> holds two default <" + tag + "> (first at line " +
+                                        std::to_string(first->second->GetLineNum()) + ")",
+                                    "keep one of them: each type has one default object");
+      continue;
+    }
+    // Its values are checked once, here, on a scratch object: a wrong value is reported at its line in
+    // <defaults>, not again for every object that takes it.
+    auto scratch = registry_.create(tag);
+    ctx.applyingDefault.insert(tag);
+    readInto(*d, *scratch, ctx);
+    ctx.applyingDefault.erase(tag);
+    ctx.checkedDefaults.push_back(std::move(scratch));
+  }
+}
+
+void XmlComponentReader::applyDefault(const tinyxml2::XMLElement& defaultElement, const tinyxml2::XMLElement& element,
+                                      Component& component, Context& ctx) const {
+  // What the object gives itself wins: the default's children that set the same property or socket are left out.
+  std::set<const void*> ownTargets;
+  for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement())
+    if (const void* target = targetOf(*child, component)) ownTargets.insert(target);
+  // The default's problems were reported when it was registered: here they go to a scratch list.
+  ReadResult scratch;
+  ReadResult* const result = ctx.result;
+  std::set<const PropertyBase*> unreadable;
+  std::swap(unreadable, ctx.unreadable);
+  ctx.result = &scratch;
+  ctx.applyingDefault.insert(defaultElement.Name());
+  readInto(defaultElement, component, ctx, &ownTargets);
+  ctx.applyingDefault.erase(defaultElement.Name());
+  ctx.result = result;
+  std::swap(unreadable, ctx.unreadable);
+}
+
+const void* XmlComponentReader::targetOf(const tinyxml2::XMLElement& child, const Component& component) const {
+  const std::string tag = child.Name();
+  if (tag.rfind("socket_", 0) == 0) return component.findSocket(tag.substr(7));
+  if (PropertyBase* property = component.findProperty(tag)) return property;
+  if (registry_.has(tag)) return objectPropertyFor(child, component);
+  return nullptr;
+}
+
+ComponentHolderBase* XmlComponentReader::objectPropertyFor(const tinyxml2::XMLElement& child,
+                                                           const Component& component) const {
+  // <Type name="property">: the object property named by the name attribute, or the single object property that
+  // accepts this type.
+  if (const char* nameAttribute = child.Attribute("name"))
+    if (auto* p = dynamic_cast<ComponentHolderBase*>(component.findProperty(nameAttribute)))
+      if (p->kind() == PropertyKind::Object) return p;
+  auto probe = registry_.create(child.Name());
+  if (!probe) return nullptr;
+  for (auto* p : component.properties())
+    if (auto* h = dynamic_cast<ComponentHolderBase*>(p))
+      if (h->kind() == PropertyKind::Object && h->accepts(*probe)) return h;
+  return nullptr;
 }
 
 bool XmlComponentReader::readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
@@ -177,7 +260,8 @@ bool XmlComponentReader::readChildComponent(const tinyxml2::XMLElement& element,
   return true;
 }
 
-void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx) const {
+void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx,
+                                  const std::set<const void*>* leaveOut) const {
   auto& diags = ctx.result->diagnostics;
   // The line where each property or socket of this element was first given: a second one is an error
   // (it would otherwise silently win).
@@ -193,6 +277,7 @@ void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component
   for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
     const std::string tag = child->Name();
     const SourceLocation where = ctx.at(*child);
+    if (leaveOut && leaveOut->count(targetOf(*child, component))) continue;
 
     if (tag.rfind("socket_", 0) == 0) {
       if (SocketBase* socket = component.findSocket(tag.substr(7))) {
@@ -248,16 +333,7 @@ void XmlComponentReader::readInto(const tinyxml2::XMLElement& element, Component
       // <Type name="property">: an object property named by the name attribute, or the
       // single object property that accepts this type.
       const char* nameAttribute = child->Attribute("name");
-      ComponentHolderBase* target = nullptr;
-      if (nameAttribute)
-        if (auto* p = dynamic_cast<ComponentHolderBase*>(component.findProperty(nameAttribute)))
-          if (p->kind() == PropertyKind::Object) target = p;
-      if (!target && !options_.skipTypes.count(tag)) {
-        auto probe = registry_.create(tag);
-        for (auto* p : component.properties())
-          if (auto* h = dynamic_cast<ComponentHolderBase*>(p))
-            if (h->kind() == PropertyKind::Object && h->accepts(*probe)) { target = h; break; }
-      }
+      ComponentHolderBase* target = options_.skipTypes.count(tag) ? nullptr : objectPropertyFor(*child, component);
       if (options_.skipTypes.count(tag)) {
         ctx.result->skipped.push_back({tag, nameAttribute ? nameAttribute : "", where});
       } else if (!target) {

@@ -48,7 +48,20 @@ class XmlComponentReader {
 
  private:
   struct Context;
-  void readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx) const;
+  // Reads the element's children into `component`; children that set a property or socket in `leaveOut` are
+  // passed over (a default's values the object gives itself).
+  void readInto(const tinyxml2::XMLElement& element, Component& component, Context& ctx,
+                const std::set<const void*>* leaveOut = nullptr) const;
+  // <defaults>: the default object of each type (OpenSim 4). Every object of that type read afterwards, at any
+  // depth, first takes the default's values, then its own (applyDefault). A default of a type we do not know is
+  // one warning; a default no object uses is fine, as in OpenSim.
+  void registerDefaults(const tinyxml2::XMLElement& defaults, Context& ctx) const;
+  void applyDefault(const tinyxml2::XMLElement& defaultElement, const tinyxml2::XMLElement& element,
+                    Component& component, Context& ctx) const;
+  // The property or socket a child element sets, nullptr if none.
+  const void* targetOf(const tinyxml2::XMLElement& child, const Component& component) const;
+  // The object property that a <Type ...> child element fills, nullptr if none.
+  ComponentHolderBase* objectPropertyFor(const tinyxml2::XMLElement& child, const Component& component) const;
   // False when an error was reported (unknown type, or a type the holder does not accept).
   bool readChildComponent(const tinyxml2::XMLElement& element, ComponentHolderBase& holder,
                           const Component& owner, Context& ctx) const;

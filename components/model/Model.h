@@ -45,7 +45,9 @@ class Model : public ModelComponent {
   Property<std::string> forceUnits{this, "force_units", "N", "", "Force unit of the model's numbers; must be N"};
   Property<std::string> credits{this, "credits", "", "", "Authors of the model"};
   Property<std::string> publications{this, "publications", "", "", "Publications to cite"};
-  IgnoredProperty defaults{this, "defaults", "OpenSim default objects; not used"};
+  // Read by the XML reader before the rest of the model: each default object's values go to every object of its
+  // type that does not give them itself (XmlComponentReader::registerDefaults).
+  IgnoredProperty defaults{this, "defaults", "OpenSim default objects, one per type, applied while reading"};
 
   void validate(DiagnosticList& out) const override;
 

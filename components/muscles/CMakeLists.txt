@@ -10,7 +10,8 @@ add_library(kneesim_muscle_curves SHARED
   TendonForceLengthCurve.cpp
   Thelen2003Curves.cpp
   FirstOrderActivation.cpp
-  FixedWidthPennation.cpp)
+  FixedWidthPennation.cpp
+  Millard2012Equilibrium.cpp)
 target_include_directories(kneesim_muscle_curves PUBLIC ${CMAKE_SOURCE_DIR}/components)
 target_compile_features(kneesim_muscle_curves PUBLIC cxx_std_17)
 kneesim_warnings(kneesim_muscle_curves)
