@@ -47,7 +47,7 @@ std::optional<ForceVelocityInverseCurve> inverseIfNeeded(const Millard2012Equili
 }
 
 const Millard2012EquilibriumParameters& checked(const Millard2012EquilibriumParameters& p) {
-  check(p.max_isometric_force > 0.0, "max_isometric_force must be > 0 N, got " + std::to_string(p.max_isometric_force));
+  check(p.max_isometric_force >= 0.0, "max_isometric_force must be >= 0 N, got " + std::to_string(p.max_isometric_force));
   check(p.tendon_slack_length > 0.0, "tendon_slack_length must be > 0 m, got " + std::to_string(p.tendon_slack_length));
   check(p.max_contraction_velocity > 0.0,
         "max_contraction_velocity must be > 0 optimal fibre lengths/s, got " + std::to_string(p.max_contraction_velocity));
@@ -162,11 +162,19 @@ double Millard2012Equilibrium::equilibriumFiberLength(double activation, double 
     MillardEvaluation e;
     e.activation = a;
     lengths(e, lM, pathLength);
-    const double v = e.cosPennation * pathSpeed * vScale;
     const CurvePoint fL = fL_.curve().evaluate(e.normFiberLength);
-    const CurvePoint fV = fV_.curve().evaluate(v);
     const CurvePoint fPE = fPE_.curve().evaluate(e.normFiberLength);
     const CurvePoint fT = fT_.curve().evaluate(e.normTendonLength);
+    double v = 0.0;
+    if (pathSpeed != 0.0) {
+      // The series springs' split of the path speed, stiffnesses per F_max: the fibre's at rest (f_V = 1).
+      const double c = e.cosPennation;
+      const double kT = fT.first / lTs;
+      const double kM = std::max(0.0, (a * fL.first + fPE.first) / lM0) * c * c;
+      const double share = kT + kM > 0.0 ? kT / (kT + kM) : 1.0;
+      v = c * pathSpeed * share * vScale;
+    }
+    const CurvePoint fV = fV_.curve().evaluate(v);
     const double fibre = a * fL.value * fV.value + fPE.value + beta * v;
     if (slope) {
       const double c = e.cosPennation, l = e.fiberLength;

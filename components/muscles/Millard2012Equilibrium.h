@@ -31,7 +31,7 @@ namespace kneesim::muscles {
 
 // Property names and defaults of OpenSim 4's Millard2012EquilibriumMuscle (constructProperties) and Muscle.
 struct Millard2012EquilibriumParameters {
-  double max_isometric_force = 1000.0;           // [N] F_max > 0 (OpenSim Muscle default)
+  double max_isometric_force = 1000.0;           // [N] F_max >= 0 (OpenSim Muscle default)
   double optimal_fiber_length = 0.1;             // [m] l_M0 > 0 (OpenSim Muscle default)
   double tendon_slack_length = 0.2;              // [m] l_Ts > 0 (OpenSim Muscle default)
   double pennation_angle_at_optimal = 0.0;       // [rad] alpha_0 in [0, maximum_pennation_angle) (OpenSim)
@@ -91,10 +91,11 @@ class Millard2012Equilibrium {
   }
 
   // The fibre length at which fibre and tendon are in equilibrium (OpenSim's computeInitialFiberEquilibrium): the
-  // root of (a f_L f_V(v~) + f_PE + beta v~) cos(alpha) - f_T(l~_T) in l_M, with v~ the rigid-tendon estimate
-  // cos(alpha) v_MT / (v_max l_M0) (zero at rest). Safeguarded Newton in [l_min, the length at tendon slack];
-  // l_min when even there the fibre pulls less than the tendon. `residual` (if given) receives the equation's
-  // value there, in N.
+  // root of (a f_L f_V(v~) + f_PE + beta v~) cos(alpha) - f_T(l~_T) in l_M, with the fibre velocity its share of
+  // the path speed as two springs in series share it: v_M = cos(alpha) v_MT k_T / (k_T + k_M cos^2(alpha)),
+  // k_T = dF_T/dl_T, k_M = max(0, d(a f_L f_V + f_PE)F_max/dl_M) (OpenSim's estimate; zero at rest). Safeguarded
+  // Newton in [l_min, the length at tendon slack]; l_min when even there the fibre pulls more than the tendon.
+  // `residual` (if given) receives the equation's value there, in N.
   double equilibriumFiberLength(double activation, double pathLength, double pathSpeed,
                                 double* residual = nullptr) const;
 
