@@ -19,6 +19,14 @@ using test::oneBodyModel;
 
 namespace {
 
+// A ForceSet of one Millard2012EquilibriumMuscle "mu" from ground to body "b", with `extra` properties (one line).
+std::string millardMuscle(const std::string& extra) {
+  return "<ForceSet name=\"forceset\"><objects><Millard2012EquilibriumMuscle name=\"mu\"><GeometryPath><PathPointSet><objects>"
+         "<PathPoint name=\"p0\"><socket_parent_frame>/ground</socket_parent_frame><location>0 0.3 0</location></PathPoint>"
+         "<PathPoint name=\"p1\"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0 0 0</location></PathPoint>"
+         "</objects></PathPointSet></GeometryPath>" + extra + "</Millard2012EquilibriumMuscle></objects></ForceSet>";
+}
+
 const std::string kKneesim = KNEESIM_BINARY;
 
 void checkAll(const std::vector<BadInputCase>& cases) {
@@ -58,6 +66,15 @@ std::vector<BadInputCase> modelCases() {
        {{"model.osim", oneBodyModel("<mass>1</mass>", "<MarkerSet name=\"markerset\"><objects><Marker name=\"m1\"><socket_parent_frame>/bodyset/nobody</socket_parent_frame></Marker></objects></MarkerSet>")}},
        inspect, 1, {"model.osim:12", "/bodyset/nobody"}},
       {"gravity of two numbers", {{"model.osim", oneBodyModel("<mass>1</mass>", "<gravity>0 -9.8</gravity>")}}, inspect, 1, {"model.osim:12", "gravity"}},
+      {"a wrong value in the <defaults> block (reported once, at its line)",
+       {{"model.osim", oneBodyModel("", "<defaults><Body name=\"default\"><mass>heavy</mass></Body></defaults>")}}, inspect, 1,
+       {"model.osim:12", "heavy"}},
+      {"a Millard muscle with negative fibre damping",
+       {{"model.osim", oneBodyModel("<mass>1</mass>", millardMuscle("<fiber_damping>-1</fiber_damping>"))}}, inspect, 1,
+       {"model.osim:12", "fiber_damping must be >= 0"}},
+      {"a Millard muscle without damping whose active force-length curve reaches zero",
+       {{"model.osim", oneBodyModel("<mass>1</mass>", millardMuscle("<fiber_damping>0</fiber_damping><ActiveForceLengthCurve name=\"c\"><minimum_value>0</minimum_value></ActiveForceLengthCurve>"))}},
+       inspect, 1, {"model.osim:12", "minimum_value > 0"}},
       {"a body that no joint moves",
        {{"model.osim", oneBodyModel("<mass>1</mass></Body><Body name=\"loose\"><mass>1</mass>")}, {"setup.xml", forwardSetup("model.osim", "")}},
        "run setup.xml", 1, {"loose"}},

@@ -199,6 +199,7 @@ void checkRealModelStartsInEquilibrium(const std::string& relative, std::size_t 
   model.equilibrateAuxiliaryStates(s);
   model.system().realize(s, SimTK::Stage::Velocity);
   int clamped = 0;
+  std::string clampedNames;
   for (const auto* m : muscles) {
     INFO(m->name());
     const auto& d = m->dynamics(s);
@@ -209,11 +210,12 @@ void checkRealModelStartsInEquilibrium(const std::string& relative, std::size_t 
       CHECK(std::abs(residual) <= 1e-6 * m->maxIsometricForce());
     } else {
       ++clamped;  // the shortest fibre still pulls more than the tendon: held there, as OpenSim holds it
+      clampedNames += " " + m->name();
       CHECK(residual >= -1e-6 * m->maxIsometricForce());
     }
     CHECK(std::isfinite(d.tendonForce));
   }
-  WARN(relative << ": " << muscles.size() << " muscles, " << clamped << " at their shortest fibre");
+  WARN(relative << ": " << muscles.size() << " muscles, " << clamped << " at their shortest fibre:" << clampedNames);
 }
 
 }  // namespace
