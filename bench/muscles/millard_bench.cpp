@@ -7,6 +7,7 @@
 #include "Millard2012EquilibriumMuscle.h"
 #include "framework/PluginLoader.h"
 #include "model/ModelTypes.h"
+#include "tools/ForwardTool.h"
 #include "tools/ModelLoading.h"
 
 #include <algorithm>

@@ -18,7 +18,7 @@ ReadResult readModel(const std::string& xml) {
   return XmlComponentReader(test::registry()).readString(xml, "defaults.osim", "Model");
 }
 
-// <defaults> on lines 3.., then two bodies "a" and "b" whose contents are given, then a PinJoint with two coordinates.
+// <defaults> on lines 3.., then two bodies "a" and "b" whose contents are given, then two PinJoints (coordinates q0, q1).
 std::string modelWith(const std::string& defaults, const std::string& bodyA, const std::string& bodyB,
                       const std::string& coordinateQ1 = "") {
   return "<OpenSimDocument Version=\"40000\"><Model name=\"m\">\n<defaults>\n" + defaults +
@@ -26,8 +26,10 @@ std::string modelWith(const std::string& defaults, const std::string& bodyA, con
          "</Body>\n<Body name=\"b\">" + bodyB +
          "</Body>\n</objects></BodySet>\n<JointSet name=\"jointset\"><objects><PinJoint name=\"hip\">\n"
          "<socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/a</socket_child_frame>\n"
-         "<coordinates><Coordinate name=\"q0\"/><Coordinate name=\"q1\">" + coordinateQ1 +
-         "</Coordinate></coordinates>\n</PinJoint></objects></JointSet>\n</Model></OpenSimDocument>";
+         "<coordinates><Coordinate name=\"q0\"/></coordinates></PinJoint>\n<PinJoint name=\"knee\">"
+         "<socket_parent_frame>/bodyset/a</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>\n"
+         "<coordinates><Coordinate name=\"q1\">" + coordinateQ1 +
+         "</Coordinate></coordinates></PinJoint>\n</objects></JointSet>\n</Model></OpenSimDocument>";
 }
 
 Body& body(const ReadResult& r, const std::string& name) {
