@@ -65,6 +65,22 @@ TEST_CASE("InspectDMListsTheTreeWithSkippedTypes") {
                          Contains("Blankevoort1991Ligament x149") && Contains("display mesh"));
 }
 
+TEST_CASE("InspectTheDmAndLenhartModelsWholeListsNoUnknownType") {
+  // With the shipped plugins (muscles included), nothing is unknown. DM loads clean; lenhart2015's femur cartilage
+  // mesh is not in the data: its one error says so, naming the file.
+  const std::string dm = kneesim::test::realData("tka-grand-challenge-DM/DM.osim");
+  const std::string lenhart = kneesim::test::realData("lenhart2015/lenhart2015.osim");
+  if (dm.empty() || lenhart.empty()) return;
+  const auto r = runKneesim("inspect '" + dm + "'");
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.text, Contains("44 Millard2012EquilibriumMuscle") && !Contains("unknown"));
+  const auto l = runKneesim("inspect '" + lenhart + "'");
+  CHECK(l.exitCode == 1);
+  CHECK_THAT(l.text, Contains("44 Millard2012EquilibriumMuscle") && !Contains("unknown") &&
+                         Contains("mesh_file 'lenhart2015-R-femur-cartilage.stl' not found"));
+  CHECK(l.text.find("error:") == l.text.rfind("error:"));  // that one error only
+}
+
 TEST_CASE("RunFailsOnAMissingSetupFileNamingIt") {
   const auto r = runKneesim("run /nonexistent/setup.xml");
   CHECK(r.exitCode == 1);
