@@ -70,7 +70,8 @@ Millard2012Equilibrium::Millard2012Equilibrium(const Millard2012EquilibriumParam
       fPE_(fiberForceLength),
       fT_(tendonForceLength),
       fVInverse_(inverseIfNeeded(parameters, activeForceLength, forceVelocity)),
-      pennation_(pennationOf(parameters, activeForceLength)) {}
+      pennation_(pennationOf(parameters, activeForceLength)),
+      tendonIntegralAtSlack_(fT_.integral(1.0)) {}
 
 double Millard2012Equilibrium::clampActivation(double a) const { return std::clamp(a, p_.minimum_activation, 1.0); }
 
@@ -84,11 +85,11 @@ void Millard2012Equilibrium::lengths(MillardEvaluation& e, double fiberLength, d
   e.activeForceLengthMultiplier = fL_.value(e.normFiberLength);
 }
 
-void Millard2012Equilibrium::forces(MillardEvaluation& e) const {
+void Millard2012Equilibrium::forces(MillardEvaluation& e, double forceVelocity, double passive) const {
   const double fMax = p_.max_isometric_force;
-  e.forceVelocityMultiplier = fV_.value(e.normFiberVelocity);
+  e.forceVelocityMultiplier = forceVelocity;
   e.activeFiberForce = fMax * e.activation * e.activeForceLengthMultiplier * e.forceVelocityMultiplier;
-  e.passiveFiberForce = fMax * fPE_.value(e.normFiberLength);
+  e.passiveFiberForce = fMax * passive;
   e.dampingForce = fMax * p_.fiber_damping * e.normFiberVelocity;
   e.fiberForce = e.activeFiberForce + e.passiveFiberForce + e.dampingForce;
 }
@@ -104,8 +105,10 @@ MillardEvaluation Millard2012Equilibrium::evaluate(double activation, double fib
   // The force the fibre must carry, along the fibre: f_T / cos(alpha) (cos >= 0.1 by the l_min guard).
   const double target = fT / e.cosPennation;
   double v = 0.0;
+  double fVAtV = 1.0;  // f_V(v), kept from the solve's last evaluation
   if (fVInverse_) {
-    v = fVInverse_->velocity((target - fPE) / aFL);
+    fVAtV = (target - fPE) / aFL;  // the inverse is built from fV_'s own parameters: the same curve
+    v = fVInverse_->velocity(fVAtV);
   } else {
     // g(v) = a f_L f_V(v) + f_PE + beta v - target, increasing (g' >= beta > 0): Newton from rest, kept inside the
     // bracket that the signs of g have shown; bisection when a step leaves it.
@@ -113,6 +116,7 @@ MillardEvaluation Millard2012Equilibrium::evaluate(double activation, double fib
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
     for (int k = 0; k < kMaxIterations; ++k) {
       const CurvePoint fV = fV_.curve().evaluate(v);
+      fVAtV = fV.value;
       const double g = aFL * fV.value + fPE + beta * v - target;
       e.iterations = k + 1;
       if (std::abs(g) <= kNormalizedForceTolerance) break;
@@ -125,11 +129,11 @@ MillardEvaluation Millard2012Equilibrium::evaluate(double activation, double fib
   }
   // At l_min a shortening fibre is held (OpenSim's clamped fibre state).
   e.clamped = e.fiberLength <= pennation_.minimumFiberLength() && v < 0.0;
-  if (e.clamped) v = 0.0;
+  if (e.clamped) v = 0.0, fVAtV = 1.0;  // f_V(0) = 1: the curve passes (0, 1)
   e.normFiberVelocity = v;
   e.fiberVelocity = v * p_.max_contraction_velocity * p_.optimal_fiber_length;
   e.tendonVelocity = pathSpeed - e.fiberVelocity / e.cosPennation;
-  forces(e);
+  forces(e, fVAtV, fPE);
   e.tendonForce = p_.max_isometric_force * fT;
   return e;
 }
@@ -146,7 +150,7 @@ MillardEvaluation Millard2012Equilibrium::evaluateRigidTendon(double activation,
   if (e.clamped) vM = 0.0;
   e.fiberVelocity = vM;
   e.normFiberVelocity = vM / (p_.max_contraction_velocity * p_.optimal_fiber_length);
-  forces(e);
+  forces(e, fV_.value(e.normFiberVelocity), fPE_.value(e.normFiberLength));
   e.tendonForce = e.fiberForce * e.cosPennation;
   return e;
 }
@@ -218,14 +222,14 @@ double Millard2012Equilibrium::tendonPotentialEnergy(double tendonLength) const 
   if (p_.ignore_tendon_compliance) return 0.0;
   const double x = tendonLength / p_.tendon_slack_length;
   if (x <= 1.0) return 0.0;
-  return p_.max_isometric_force * p_.tendon_slack_length * (fT_.integral(x) - fT_.integral(1.0));
+  return p_.max_isometric_force * p_.tendon_slack_length * (fT_.integral(x) - tendonIntegralAtSlack_);
 }
 
 double Millard2012Equilibrium::fiberPotentialEnergy(double fiberLength) const {
   const double x = fiberLength / p_.optimal_fiber_length;
   const double x0 = fPE_.curve().domainStart();
   if (x <= x0) return 0.0;
-  return p_.max_isometric_force * p_.optimal_fiber_length * (fPE_.integral(x) - fPE_.integral(x0));
+  return p_.max_isometric_force * p_.optimal_fiber_length * fPE_.integral(x);  // int from x0: 0 at x0
 }
 
 }  // namespace kneesim::muscles

@@ -111,8 +111,8 @@ class Millard2012Equilibrium {
  private:
   // Fills the length-level fields of `e` for fibre length l_M and path length l_MT.
   void lengths(MillardEvaluation& e, double fiberLength, double pathLength) const;
-  // Fills the forces of `e` for its lengths, activation and v~.
-  void forces(MillardEvaluation& e) const;
+  // Fills the forces of `e` for its lengths, activation and v~, given f_V(v~) and f_PE(l~).
+  void forces(MillardEvaluation& e, double forceVelocity, double passive) const;
 
   Millard2012EquilibriumParameters p_;
   ActiveForceLengthCurve fL_;
@@ -121,6 +121,7 @@ class Millard2012Equilibrium {
   TendonForceLengthCurve fT_;
   std::optional<ForceVelocityInverseCurve> fVInverse_;  // only for beta = 0 with an elastic tendon
   FixedWidthPennation pennation_;
+  double tendonIntegralAtSlack_;  // int f_T from the curve's start to l~_T = 1 (0 for OpenSim's curve)
 };
 
 }  // namespace kneesim::muscles

@@ -130,7 +130,7 @@ TEST_CASE("ARigidUndampedMuscleHeldIsometricMakesNoPower") {
   }
 }
 
-TEST_CASE("TendonStoredEnergyIsTheIntegralOfItsForce") {
+TEST_CASE("MillardTendonAndFibreStoredEnergiesAreTheIntegralsOfTheirForces") {
   // E_T(l_T) = int_{l_Ts}^{l_T} F_T dl against composite Simpson of the tendon force (20000 intervals: error
   // ~1e-13 relative for this smooth integrand); tolerance 1e-9 relative. Likewise the parallel element.
   const auto p = vastusLike();
