@@ -3,7 +3,7 @@
 // muscle of lenhart2015 and DM at states near their equilibria (fibre length 0.9..1.1 x equilibrium, path speed
 // -0.2..0.2 m/s, activation 0.05..1), so that the damped fibre-velocity Newton does its usual work rather than the
 // one iteration of a state at rest. The path (GeometryPath, wrapping) is the ligaments' and not timed here.
-// Prints a table; --json FILE writes the rows.
+// Wall time and this thread's CPU time, best of 5 passes. Prints a table; --json FILE writes the rows.
 #include "Millard2012EquilibriumMuscle.h"
 #include "framework/PluginLoader.h"
 #include "model/ModelTypes.h"
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -26,9 +27,17 @@ using kneesim::muscles::MuscleInputs;
 
 namespace {
 
+// This thread's CPU time [ns]: on a machine shared with other builds, less disturbed than the wall clock.
+double threadCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
+}
+
 struct Row {
   std::string what;
   double nsPerEvaluation;
+  double cpuNsPerEvaluation;
   double newtonIterations;  // mean per evaluation
   std::string note;
 };
@@ -70,10 +79,11 @@ Row measure(const std::string& label, const std::string& file, const Registry& r
 
   MuscleDynamics out;
   double sink = 0;
-  double best = 1e300;
+  double best = 1e300, bestCpu = 1e300;
   const int rounds = 200;
   for (int pass = 0; pass < 5; ++pass) {
     const auto t0 = Clock::now();
+    const double cpu0 = threadCpuNs();
     for (int r = 0; r < rounds; ++r)
       for (std::size_t i = 0; i < laws.size(); ++i)
         for (const auto& in : inputs[i]) {
@@ -81,10 +91,12 @@ Row measure(const std::string& label, const std::string& file, const Registry& r
           sink += out.tendonForce + out.fiberVelocity + out.activationRate;
         }
     const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
-    best = std::min(best, ns / (double(rounds) * laws.size() * kVariants));
+    const double evaluations = double(rounds) * laws.size() * kVariants;
+    best = std::min(best, ns / evaluations);
+    bestCpu = std::min(bestCpu, (threadCpuNs() - cpu0) / evaluations);
   }
   if (sink == 42.0) std::printf(" ");  // keeps the loop's results alive
-  return {label + " (" + std::to_string(laws.size()) + " Millard muscles)", best,
+  return {label + " (" + std::to_string(laws.size()) + " Millard muscles)", best, bestCpu,
           double(iterations) / double(laws.size() * kVariants), "best of 5 passes of 200 rounds x 27 states each"};
 }
 
@@ -105,15 +117,16 @@ int main(int argc, char** argv) {
   rows.push_back(measure("lenhart2015", data + "/lenhart2015/lenhart2015.osim", registry));
   rows.push_back(measure("DM", data + "/tka-grand-challenge-DM/DM.osim", registry));
 
-  std::printf("%-40s %14s %12s  %s\n", "muscle evaluation", "ns/muscle", "Newton its", "note");
+  std::printf("%-36s %12s %12s %12s  %s\n", "muscle evaluation", "ns/muscle", "CPU ns", "Newton its", "note");
   for (const auto& r : rows)
-    std::printf("%-40s %14.1f %12.2f  %s\n", r.what.c_str(), r.nsPerEvaluation, r.newtonIterations, r.note.c_str());
+    std::printf("%-36s %12.1f %12.1f %12.2f  %s\n", r.what.c_str(), r.nsPerEvaluation, r.cpuNsPerEvaluation,
+                r.newtonIterations, r.note.c_str());
   if (!json.empty()) {
     std::ofstream out(json);
     out << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i)
       out << "  {\"measurement\": \"" << rows[i].what << "\", \"ns_per_muscle\": " << rows[i].nsPerEvaluation
-          << ", \"newton_iterations\": " << rows[i].newtonIterations << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+          << ", \"cpu_ns_per_muscle\": " << rows[i].cpuNsPerEvaluation << ", \"newton_iterations\": " << rows[i].newtonIterations << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
     out << "]\n";
   }
   return 0;

@@ -110,9 +110,11 @@ MillardEvaluation Millard2012Equilibrium::evaluate(double activation, double fib
     fVAtV = (target - fPE) / aFL;  // the inverse is built from fV_'s own parameters: the same curve
     v = fVInverse_->velocity(fVAtV);
   } else {
-    // g(v) = a f_L f_V(v) + f_PE + beta v - target, increasing (g' >= beta > 0): Newton from rest, kept inside the
-    // bracket that the signs of g have shown; bisection when a step leaves it.
+    // g(v) = a f_L f_V(v) + f_PE + beta v - target, increasing (g' >= beta > 0): Newton from the root of g's tangent
+    // at rest (f_V(0) = 1, f_V'(0) = isometric_slope), kept inside [-1, 1] there and inside the bracket that the
+    // signs of g have shown; bisection when a step leaves it.
     const double beta = p_.fiber_damping;
+    v = std::clamp((target - aFL - fPE) / (aFL * fV_.parameters().isometric_slope + beta), -1.0, 1.0);
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
     for (int k = 0; k < kMaxIterations; ++k) {
       const CurvePoint fV = fV_.curve().evaluate(v);
