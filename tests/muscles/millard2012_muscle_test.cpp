@@ -2,6 +2,7 @@
 // curve objects), its states and switches (ignore_tendon_compliance, ignore_activation_dynamics), equilibrium at t0
 // for every muscle of the DM and Lenhart 2015 models.
 #include "Millard2012EquilibriumMuscle.h"
+#include "MuscleTestSupport.h"
 #include "TestSupport.h"
 #include "tools/ModelLoading.h"
 
@@ -14,31 +15,16 @@
 using namespace kneesim;
 using kneesim::muscles::Millard2012EquilibriumMuscle;
 using kneesim::muscles::Millard2012Law;
+using kneesim::test::ConstantControls;
+using kneesim::test::muscleRegistry;
 
 namespace {
 
-// The test registry with the plugins these models need: paths (ligaments plugin) and muscles.
-Registry& muscleRegistry() {
-  static const bool loaded = [] {
-    test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
-    test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
-    return true;
-  }();
-  (void)loaded;
-  return test::registry();
-}
-
-// Every actuator at one excitation.
-struct ConstantExcitation : ControlSource {
-  double u;
-  explicit ConstantExcitation(double u) : u(u) {}
-  double control(int, const SimTK::State&) const override { return u; }
-};
-
 // A block on a slider along ground's X, pulled back to the origin by one muscle "m" from ground's origin to the
 // block's: the path length is the slider coordinate x (default 0.31 m). `defaults` goes into <defaults>,
-// `muscle` into the muscle's element (after its path).
-std::string sliderModel(const std::string& muscle, const std::string& defaults = "", double x0 = 0.31) {
+// `muscle` into the muscle's element (after its path); `locked` holds the block (isometric).
+std::string sliderModel(const std::string& muscle, const std::string& defaults = "", bool locked = false) {
+  const double x0 = 0.31;
   std::ostringstream m;
   m.precision(17);
   m << R"(<OpenSimDocument Version="40000"><Model name="slider">
@@ -48,7 +34,8 @@ std::string sliderModel(const std::string& muscle, const std::string& defaults =
 <BodySet name="bodyset"><objects><Body name="block"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>
 <JointSet name="jointset"><objects><SliderJoint name="slide">
 <socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/block</socket_child_frame>
-<coordinates><Coordinate name="x"><default_value>)" << x0 << R"(</default_value><range>0 1</range></Coordinate></coordinates>
+<coordinates><Coordinate name="x"><default_value>)" << x0 << R"(</default_value><range>0 1</range>
+<locked>)" << (locked ? "true" : "false") << R"(</locked></Coordinate></coordinates>
 </SliderJoint></objects></JointSet>
 <ForceSet name="forceset"><objects><Millard2012EquilibriumMuscle name="m">
 <GeometryPath name="geometrypath"><PathPointSet><objects>
@@ -134,7 +121,7 @@ TEST_CASE("TheDefaultsBlockReachesAMillardMuscleAndItsCurveObjects") {
 TEST_CASE("WithIgnoreActivationDynamicsActivationEqualsExcitation") {
   auto model = readModel(sliderModel(kMuscle + "<ignore_activation_dynamics>true</ignore_activation_dynamics>"));
   model->build();
-  model->setControlSource(std::make_shared<ConstantExcitation>(0.37));
+  model->setControlSource(std::make_shared<ConstantControls>(0.37));
   const auto& m = theMuscle(*model);
   CHECK(model->auxiliaryStates().size() == 1);  // fibre length only
   SimTK::State s = model->initialState();
@@ -147,7 +134,7 @@ TEST_CASE("WithIgnoreActivationDynamicsActivationEqualsExcitation") {
 TEST_CASE("WithIgnoreTendonComplianceTheTendonStaysAtSlackAndTheFibreFollowsThePath") {
   auto model = readModel(sliderModel(kMuscle + "<ignore_tendon_compliance>true</ignore_tendon_compliance>"));
   model->build();
-  model->setControlSource(std::make_shared<ConstantExcitation>(0.5));
+  model->setControlSource(std::make_shared<ConstantControls>(0.5));
   const auto& m = theMuscle(*model);
   CHECK(model->auxiliaryStates().size() == 1);  // activation only
   for (double q : {0.26, 0.29, 0.31, 0.34}) {
@@ -166,7 +153,7 @@ TEST_CASE("AMillardMuscleStartsInEquilibrium") {
   // Tolerance 1e-6 F_max (issue 15).
   auto model = readModel(sliderModel(kMuscle));
   model->build();
-  model->setControlSource(std::make_shared<ConstantExcitation>(0.2));
+  model->setControlSource(std::make_shared<ConstantControls>(0.2));
   const auto& m = theMuscle(*model);
   SimTK::State s = model->initialState();
   model->system().realize(s, SimTK::Stage::Velocity);
@@ -175,6 +162,58 @@ TEST_CASE("AMillardMuscleStartsInEquilibrium") {
   model->system().realize(s, SimTK::Stage::Velocity);
   CHECK(std::abs(staticResidual(m, s)) <= 1e-6 * m.maxIsometricForce());
   CHECK(m.dynamics(s).tendonForce > 0.0);
+}
+
+TEST_CASE("InAnIsometricHoldTheStoredEnergyGainIsTheContractileWorkLessWhatDampingDissipates") {
+  // Locked block, excitation 1 from equilibrium at a = 0.05: the fibre shortens and stretches the tendon. With the
+  // path fixed, d(E_T + E_PE)/dt = -(F_A + F_D) v_M: the stored energy gained equals the contractile element's work
+  // plus the damping's, and the damping's power -F_D v_M is never positive. Trapezoid rule at 10 us over 50 ms
+  // (these dynamics take ~10 ms): tolerance 1e-4 relative.
+  auto model = readModel(sliderModel(kMuscle, "", true));
+  model->build();
+  model->setControlSource(std::make_shared<ConstantControls>(1.0));
+  const auto& m = theMuscle(*model);
+  const auto law = m.makeLaw();
+  const auto& millard = static_cast<const Millard2012Law&>(*law);
+  SimTK::State s = model->initialState();
+  model->equilibrateAuxiliaryStates(s);
+  SimTK::RungeKuttaMersonIntegrator integrator(model->system());
+  integrator.setAccuracy(1e-10);
+  SimTK::TimeStepper stepper(model->system(), integrator);
+  stepper.initialize(s);
+  struct Powers {
+    double stored, active, damping;
+  };
+  const auto at = [&](const SimTK::State& x) {
+    model->system().realize(x, SimTK::Stage::Dynamics);
+    const auto& d = m.dynamics(x);
+    muscles::MuscleInputs in;
+    in.excitation = 1.0;
+    in.activation = d.activation;
+    in.fiberLength = d.fiberLength;
+    in.muscleTendonLength = m.length(x);
+    in.muscleTendonSpeed = m.lengtheningSpeed(x);
+    const auto e = millard.evaluation(in);
+    return Powers{d.fiberPotentialEnergy + d.tendonPotentialEnergy, -e.activeFiberForce * e.fiberVelocity,
+                  -e.dampingForce * e.fiberVelocity};
+  };
+  const Powers p0 = at(integrator.getState());
+  double activeWork = 0, dampingWork = 0;
+  Powers previous = p0;
+  const double h = 1e-5;
+  for (int k = 1; k <= 5000; ++k) {
+    stepper.stepTo(h * k);
+    const Powers p = at(integrator.getState());
+    CHECK(p.damping <= 0.0);
+    activeWork += 0.5 * h * (previous.active + p.active);
+    dampingWork += 0.5 * h * (previous.damping + p.damping);
+    previous = p;
+  }
+  const double gained = previous.stored - p0.stored;
+  INFO("stored energy gained " << gained << " J, contractile work " << activeWork << " J, damping " << dampingWork);
+  CHECK(gained > 1e-3);
+  CHECK(dampingWork < 0.0);  // the fibre moved: damping took some
+  CHECK(gained == Approx(activeWork + dampingWork).epsilon(1e-4));
 }
 
 namespace {
