@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   registerToolTypes(registry);
   PluginLoader plugins(registry);
   plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
+  // The model loads whole; the setup's forces_to_exclude "Muscles" leaves the muscles out of the solution.
+  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
+  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
   const std::string setup = std::string(KNEESIM_SHARED_DATA) + "/gait2354/pipeline/subject01_Setup_InverseDynamics.xml";
   const std::string out = (std::filesystem::temp_directory_path() / "kneesim_id_bench").string();
 

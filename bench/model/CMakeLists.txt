@@ -11,5 +11,5 @@ add_executable(ik_bench ik_bench.cpp)
 target_link_libraries(ik_bench PRIVATE kneesim_tools)
 target_compile_definitions(ik_bench PRIVATE
   KNEESIM_SHARED_DATA="${KNEESIM_SHARED_DATA_DIR}" KNEESIM_PLUGIN_DIR="${KNEESIM_PLUGIN_OUTPUT_DIR}" KNEESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(ik_bench kneesim_opensim_basics)
+add_dependencies(ik_bench kneesim_opensim_basics kneesim_ligaments kneesim_muscles)
 kneesim_warnings(ik_bench)

@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   registerToolTypes(registry);
   PluginLoader plugins(registry);
   plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
+  // The models load whole, muscles included (GeometryPath comes with the ligaments plugin).
+  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
+  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
   const std::string data = KNEESIM_SHARED_DATA, source = KNEESIM_SOURCE_DIR;
 
   std::vector<Case> cases{{"gait2354 subject01 walk1, whole .trc", data + "/gait2354/pipeline/subject01_Setup_IK.xml", true},
@@ -49,9 +52,8 @@ int main(int argc, char** argv) {
   ToolOptions options;
   options.quiet = true;
   options.resultsDirectoryOverride = dir;
-  // Forces play no part in IK (the muscles load once merged; ligaments and contact are plugins). TODO(merge): muscles
-  options.extraSkipTypes = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle", "Blankevoort1991Ligament",
-                            "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
+  // Forces play no part in IK; model loading is not timed. Ligaments and contact are plugins this bench does not load.
+  options.extraSkipTypes = {"Blankevoort1991Ligament", "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
 
   std::printf("%-44s %7s %10s %13s %13s %9s\n", "case", "frames", "trial [s]", "frames/s wall", "frames/s CPU",
               "RMS mm");

@@ -10,12 +10,7 @@
 namespace kneesim::test {
 
 inline Registry& muscleRegistry() {
-  static const bool loaded = [] {
-    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
-    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
-    return true;
-  }();
-  (void)loaded;
+  loadMusclePlugins();
   return registry();
 }
 

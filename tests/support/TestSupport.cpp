@@ -34,6 +34,15 @@ Environment& environment() {
 Registry& registry() { return environment().registry; }
 PluginLoader& pluginLoader() { return environment().loader; }
 
+void loadMusclePlugins() {
+  static const bool loaded = [] {
+    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
+    pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
+    return true;
+  }();
+  (void)loaded;
+}
+
 std::vector<double> stateSnapshot(const Model& model, const SimTK::State& s) {
   model.system().realize(s, SimTK::Stage::Acceleration);
   std::vector<double> v;

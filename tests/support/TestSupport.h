@@ -14,6 +14,9 @@ namespace kneesim::test {
 // Builtin types plus the opensim_basics plugin, loaded the way the host loads it.
 Registry& registry();
 PluginLoader& pluginLoader();
+// Loads the ligaments plugin (GeometryPath and its points) and the muscles plugin into registry(), once, as the
+// host loads them: for tests that read whole real models. The test target must depend on both plugins.
+void loadMusclePlugins();
 
 // Reads a model from XML text; REQUIREs that it has no errors. `file` names it in messages.
 std::unique_ptr<Model> modelFromXml(const std::string& xml, const std::string& file = "inline.osim");

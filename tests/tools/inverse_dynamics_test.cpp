@@ -196,6 +196,7 @@ ReplayErrors replay(const std::string& dir, const std::string& pipeline, const M
 TEST_CASE("Gait2354GeneralizedForcesReproduceTheFilteredKinematicsForward") {
   const std::string setup = test::realData("gait2354/pipeline/subject01_Setup_InverseDynamics.xml");
   if (setup.empty()) return;
+  test::loadMusclePlugins();  // the model loads whole; forces_to_exclude "Muscles" leaves its muscles out
   const std::string pipeline = std::filesystem::path(setup).parent_path().string();
   const std::string dir = test::tempDirectory("id_gait2354");
   ToolOptions options;

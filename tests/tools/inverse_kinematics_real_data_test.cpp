@@ -20,12 +20,12 @@ using namespace kneesim;
 
 namespace {
 
-// Forces play no part in IK. The muscles load once their branches are merged; the ligament and contact
-// plugins are not in the tests' registry.
-const std::set<std::string> kForcesLeftOut = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle",  // TODO(merge): muscles
-                                              "Blankevoort1991Ligament", "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
+// Forces play no part in IK; the models load whole (muscles included) except the ligament and contact plugins,
+// which are not in the tests' registry.
+const std::set<std::string> kForcesLeftOut = {"Blankevoort1991Ligament", "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
 
 ToolOptions quietOptions(const std::string& dir) {
+  test::loadMusclePlugins();  // the models load whole, muscles included
   ToolOptions o;
   o.quiet = true;
   o.resultsDirectoryOverride = dir;
@@ -34,6 +34,7 @@ ToolOptions quietOptions(const std::string& dir) {
 }
 
 std::unique_ptr<InverseKinematicsTool> readSetup(const std::string& file) {
+  test::loadMusclePlugins();
   ReadResult read = XmlComponentReader(test::registry()).readFile(file, "InverseKinematicsTool");
   REQUIRE_FALSE(read.diagnostics.hasErrors());
   return std::unique_ptr<InverseKinematicsTool>(static_cast<InverseKinematicsTool*>(read.root.release()));
@@ -252,6 +253,7 @@ TEST_CASE("DmMarkersXmlInOpenSim3LayoutLoadsIntoDm") {
   const std::string markers = test::realData("tka-grand-challenge-DM/DM_markers.xml");
   const std::string model = test::realData("tka-grand-challenge-DM/DM.osim");
   if (markers.empty() || model.empty()) return;
+  test::loadMusclePlugins();
   LoadedModel dm = loadModel(model, test::registry(), {kForcesLeftOut});
   const std::size_t before = dm.model->markerSet.get()->objects.size();
   CHECK(addMarkerSetFile(*dm.model, markers) == 72);
