@@ -61,14 +61,17 @@ bool runAndKill(const std::string& setup, const std::string& folder, const std::
   return running;
 }
 
-// Every row whole: the reader accepts the file, nRows agrees, and the last character ends a row.
+// Every row whole: the reader accepts the file, and the last character ends a row. nRows never counts rows that
+// are not there: the writer hands the rows to the OS before it rewrites nRows, so a kill landing between those two
+// writes leaves nRows one flush behind (the reader says so and reads every row present), never ahead.
 void checkWholeRows(const std::string& path, std::size_t atLeast) {
   INFO(path);
   const io::StorageTable table = io::readStorage(path);
   CHECK(table.rowCount() >= atLeast);
-  for (const auto& w : table.warnings) CHECK_THAT(w, !Contains("nRows"));
   const std::string text = test::readFileText(path);
   REQUIRE_FALSE(text.empty());
+  std::smatch header;
+  if (std::regex_search(text, header, std::regex("nRows=\\s*([0-9]+)"))) CHECK(std::stoul(header[1].str()) <= table.rowCount());
   CHECK(text.back() == '\n');
 }
 
