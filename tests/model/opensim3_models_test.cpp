@@ -33,6 +33,7 @@ constexpr double kQuarterTurn = 1.57079632679;  // orientation_in_parent and ori
 TEST_CASE("TheOpenSim3BlockModelReadsAsItsBodiesJointFramesAndCoordinate") {
   const std::string path = test::realData("opensim-core-tests/block_hanging_from_muscle.osim");
   if (path.empty()) return;
+  test::loadMusclePlugins();  // its Thelen2003Muscle
   ModelLoadOptions options;
   LoadedModel loaded = loadModel(path, test::registry(), options);
   Model& model = *loaded.model;
