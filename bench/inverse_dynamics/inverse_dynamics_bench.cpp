@@ -4,6 +4,7 @@
 // filtered and splined, the frames, the .sto written row by row, the report). Best and median of the runs.
 // Usage: inverse_dynamics_bench [--runs N]
 #include "framework/PluginLoader.h"
+#include "../support/BenchModelRegistry.h"
 #include "model/ModelTypes.h"
 #include "tools/ForwardTool.h"
 #include "tools/InverseDynamicsTool.h"
@@ -39,14 +40,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--runs") runs = std::max(1, std::stoi(argv[i + 1]));
 
-  Registry registry;
-  registerModelTypes(registry);
-  registerToolTypes(registry);
-  PluginLoader plugins(registry);
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
   // The model loads whole; the setup's forces_to_exclude "Muscles" leaves the muscles out of the solution.
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
+  bench::ModelRegistry loaded({"opensim_basics", "ligaments", "muscles"});
+  Registry& registry = loaded.registry;
+  PluginLoader& plugins = loaded.plugins;
   const std::string setup = std::string(KNEESIM_SHARED_DATA) + "/gait2354/pipeline/subject01_Setup_InverseDynamics.xml";
   const std::string out = (std::filesystem::temp_directory_path() / "kneesim_id_bench").string();
 

@@ -6,6 +6,7 @@
 // Each case runs three times; the table gives the fastest run by wall time and by the process's CPU time (the figure to
 // trust on a shared machine). Model loading is not counted. Writes into a temporary folder.
 #include "framework/PluginLoader.h"
+#include "../support/BenchModelRegistry.h"
 #include "framework/XmlComponentReader.h"
 #include "model/ModelTypes.h"
 #include "tools/ForwardTool.h"
@@ -32,14 +33,10 @@ int main(int argc, char** argv) {
   bool all = false;
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--all") all = true;
-  Registry registry;
-  registerModelTypes(registry);
-  registerToolTypes(registry);
-  PluginLoader plugins(registry);
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
   // The models load whole, muscles included (GeometryPath comes with the ligaments plugin).
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_ligaments.so");
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_muscles.so");
+  bench::ModelRegistry loaded({"opensim_basics", "ligaments", "muscles"});
+  Registry& registry = loaded.registry;
+  PluginLoader& plugins = loaded.plugins;
   const std::string data = KNEESIM_SHARED_DATA, source = KNEESIM_SOURCE_DIR;
 
   std::vector<Case> cases{{"gait2354 subject01 walk1, whole .trc", data + "/gait2354/pipeline/subject01_Setup_IK.xml", true},
@@ -52,7 +49,7 @@ int main(int argc, char** argv) {
   ToolOptions options;
   options.quiet = true;
   options.resultsDirectoryOverride = dir;
-  // Forces play no part in IK; model loading is not timed. Ligaments and contact are plugins this bench does not load.
+  // Forces play no part in IK and model loading is not timed: the ligaments and contact are left out.
   options.extraSkipTypes = {"Blankevoort1991Ligament", "Smith2018ArticularContactForce", "Smith2018ContactMesh"};
 
   std::printf("%-44s %7s %10s %13s %13s %9s\n", "case", "frames", "trial [s]", "frames/s wall", "frames/s CPU",

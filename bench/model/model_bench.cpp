@@ -5,6 +5,7 @@
 //   - loading a 25k-triangle contact mesh (read + validate + finalize; was the test Loading25kTriangleStlTakesMilliseconds).
 // Prints a table; --json FILE writes the rows.
 #include "framework/PluginLoader.h"
+#include "../support/BenchModelRegistry.h"
 #include "geometry/MeshLoader.h"
 #include "model/ModelTypes.h"
 #include "simulation/StepIntegrator.h"
@@ -38,11 +39,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--json") json = argv[i + 1];
 
-  Registry registry;
-  registerModelTypes(registry);
-  registerToolTypes(registry);
-  PluginLoader plugins(registry);
-  plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_opensim_basics.so");
+  bench::ModelRegistry loaded({"opensim_basics"});
+  const Registry& registry = loaded.registry;
   std::vector<Row> rows;
   const std::string data = KNEESIM_SHARED_DATA;
 

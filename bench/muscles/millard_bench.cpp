@@ -5,6 +5,7 @@
 // one iteration of a state at rest. The path (GeometryPath, wrapping) is the ligaments' and not timed here.
 // Wall time and this thread's CPU time, best of 5 passes. Prints a table; --json FILE writes the rows.
 #include "Millard2012EquilibriumMuscle.h"
+#include "../support/BenchModelRegistry.h"
 #include "framework/PluginLoader.h"
 #include "model/ModelTypes.h"
 #include "tools/ForwardTool.h"
@@ -106,12 +107,8 @@ int main(int argc, char** argv) {
   std::string json;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--json") json = argv[i + 1];
-  Registry registry;
-  registerModelTypes(registry);
-  registerToolTypes(registry);
-  PluginLoader plugins(registry);
-  for (const char* p : {"opensim_basics", "ligaments", "muscles"})
-    plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_" + p + ".so");
+  bench::ModelRegistry loaded({"opensim_basics", "ligaments", "muscles"});
+  const Registry& registry = loaded.registry;
   const std::string data = KNEESIM_SHARED_DATA;
   std::vector<Row> rows;
   rows.push_back(measure("lenhart2015", data + "/lenhart2015/lenhart2015.osim", registry));

@@ -5,6 +5,7 @@
 //     equilibrated at t0, with CVODE and RK-Merson (accuracy 1e-5), against the same model without muscles.
 // Prints a table; --json FILE writes the rows.
 #include "PathMuscle.h"
+#include "../support/BenchModelRegistry.h"
 #include "framework/PluginLoader.h"
 #include "model/ModelTypes.h"
 #include "simulation/StepIntegrator.h"
@@ -53,11 +54,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--json") json = argv[i + 1];
 
-  Registry registry;
-  registerModelTypes(registry);
-  registerToolTypes(registry);
-  PluginLoader plugins(registry);
-  for (const char* p : {"opensim_basics", "ligaments", "muscles"}) plugins.load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_" + p + ".so");
+  bench::ModelRegistry loaded({"opensim_basics", "ligaments", "muscles"});
+  const Registry& registry = loaded.registry;
   const std::string gaitFile = std::string(KNEESIM_SHARED_DATA) + "/gait2354/gait2354_simbody.osim";
   std::vector<Row> rows;
   constexpr double kExcitation = 0.2;  // a moderate constant drive: every muscle active, none saturated

@@ -7,10 +7,6 @@
 namespace kneesim::muscles {
 namespace {
 
-const SourceLocation& at(const PropertyBase& p, const Component& c) {
-  return p.location().known() ? p.location() : c.location();
-}
-
 // Each curve's parameters: its object's, or (absent) the documented defaults.
 template <class Parameters, class Object>
 Parameters curveParameters(const ObjectProperty<Object>& curve) {
@@ -53,33 +49,20 @@ TendonForceLengthCurveParameters Millard2012EquilibriumMuscle::tendonForceLength
 void Millard2012EquilibriumMuscle::validate(DiagnosticList& out) const {
   const std::size_t before = out.count(Severity::Error);
   PathMuscle::validate(out);
-  const auto positive = [&](const Property<double>& p, const char* fix) {
-    if (!(p() > 0) || !std::isfinite(p())) out.error(at(p, *this), describe() + ": " + p.name() + " must be > 0, got " + p.text(), fix);
-  };
+  const auto positive = [&](const Property<double>& p, const char* fix) { requirePositive(p, fix, out); };
   positive(activationTimeConstant, "give it in seconds; OpenSim Millard's default is 0.010");
   positive(deactivationTimeConstant, "give it in seconds; OpenSim Millard's default is 0.040");
   if (!(fiberDamping() >= 0) || !std::isfinite(fiberDamping()))
-    out.error(at(fiberDamping, *this), describe() + ": fiber_damping must be >= 0, got " + fiberDamping.text(),
+    out.error(locationOf(fiberDamping), describe() + ": fiber_damping must be >= 0, got " + fiberDamping.text(),
               "OpenSim's default is 0.1; 0 turns damping off (then the force-velocity curve is inverted)");
-  if (!(minimumActivation() >= 0 && minimumActivation() < 1))
-    out.error(at(minimumActivation, *this), describe() + ": minimum_activation must be in [0, 1), got " + minimumActivation.text(),
-              "OpenSim's default is 0.01");
-  if (!(maximumPennationAngle() > 0 && maximumPennationAngle() <= SimTK::Pi / 2))
-    out.error(at(maximumPennationAngle, *this),
-              describe() + ": maximum_pennation_angle must be in (0, pi/2] rad, got " + maximumPennationAngle.text(),
-              "OpenSim's default is acos(0.1) = 1.4706 rad");
-  else if (pennationAngleAtOptimal() >= maximumPennationAngle() && pennationAngleAtOptimal() < SimTK::Pi / 2)
-    out.error(at(pennationAngleAtOptimal, *this),
-              describe() + ": pennation_angle_at_optimal " + pennationAngleAtOptimal.text() +
-                  " rad is not below maximum_pennation_angle " + maximumPennationAngle.text() + " rad",
-              "lower pennation_angle_at_optimal or raise maximum_pennation_angle (at most pi/2)");
+  validateActivationFloorAndPennationLimit(minimumActivation, maximumPennationAngle, out);
   if (out.count(Severity::Error) > before) return;
   // The whole muscle once: what only the combination rules out (no damping needs an invertible force-velocity
   // curve, a positive active floor and minimum activation). The curves' own checks ran on their objects.
   try {
     makeLaw();
   } catch (const std::invalid_argument& e) {
-    out.error(at(fiberDamping, *this), describe() + ": " + e.what(),
+    out.error(locationOf(fiberDamping), describe() + ": " + e.what(),
               "give fiber_damping > 0 (OpenSim's default 0.1), or the values it names");
   }
 }

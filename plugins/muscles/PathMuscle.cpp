@@ -11,10 +11,6 @@ namespace kneesim::muscles {
 
 namespace {
 
-const SourceLocation& at(const PropertyBase& p, const Component& c) {
-  return p.location().known() ? p.location() : c.location();
-}
-
 constexpr const char* kActivationName = "activation";     // OpenSim's state names
 constexpr const char* kFiberLengthName = "fiber_length";
 
@@ -134,36 +130,61 @@ MuscleParameters PathMuscle::parameters() const {
   return {maxIsometricForce(), optimalFiberLength(), tendonSlackLength(), pennationAngleAtOptimal(), maxContractionVelocity()};
 }
 
+const SourceLocation& PathMuscle::locationOf(const PropertyBase& p) const {
+  return p.location().known() ? p.location() : location();
+}
+
+void PathMuscle::requirePositive(const Property<double>& p, const char* fix, DiagnosticList& out) const {
+  if (!(p() > 0) || !std::isfinite(p())) out.error(locationOf(p), describe() + ": " + p.name() + " must be > 0, got " + p.text(), fix);
+}
+
+void PathMuscle::validateActivationFloorAndPennationLimit(const Property<double>& minimumActivation,
+                                                          const Property<double>& maximumPennationAngle,
+                                                          DiagnosticList& out) const {
+  if (!(minimumActivation() >= 0 && minimumActivation() < 1))
+    out.error(locationOf(minimumActivation), describe() + ": minimum_activation must be in [0, 1), got " + minimumActivation.text(),
+              "OpenSim's default is 0.01");
+  if (!(maximumPennationAngle() > 0 && maximumPennationAngle() <= SimTK::Pi / 2))
+    out.error(locationOf(maximumPennationAngle),
+              describe() + ": maximum_pennation_angle must be in (0, pi/2] rad, got " + maximumPennationAngle.text(),
+              "OpenSim's default is acos(0.1) = 1.4706 rad");
+  else if (pennationAngleAtOptimal() >= maximumPennationAngle() && pennationAngleAtOptimal() < SimTK::Pi / 2)
+    out.error(locationOf(pennationAngleAtOptimal),
+              describe() + ": pennation_angle_at_optimal " + pennationAngleAtOptimal.text() +
+                  " rad is not below maximum_pennation_angle " + maximumPennationAngle.text() + " rad",
+              "lower pennation_angle_at_optimal or raise maximum_pennation_angle (at most pi/2)");
+}
+
 void PathMuscle::validate(DiagnosticList& out) const {
   if (!path)
     out.error(location(), describe() + " has no <GeometryPath>", "add the path of the muscle: <GeometryPath> with a <PathPointSet> of two or more points");
   if (!(maxIsometricForce() >= 0) || !std::isfinite(maxIsometricForce()))
-    out.error(at(maxIsometricForce, *this), describe() + ": max_isometric_force must be >= 0 N, got " + maxIsometricForce.text(),
+    out.error(locationOf(maxIsometricForce), describe() + ": max_isometric_force must be >= 0 N, got " + maxIsometricForce.text(),
               "give the force of the fibres at optimal length in newtons (e.g. 1000)");
   if (!(optimalFiberLength() > 0) || !std::isfinite(optimalFiberLength()))
-    out.error(at(optimalFiberLength, *this), describe() + ": optimal_fiber_length must be > 0 m, got " + optimalFiberLength.text(),
+    out.error(locationOf(optimalFiberLength), describe() + ": optimal_fiber_length must be > 0 m, got " + optimalFiberLength.text(),
               "give the fibre length of peak active force in metres (e.g. 0.1); every normalized length divides by it");
   if (!(tendonSlackLength() > 0) || !std::isfinite(tendonSlackLength()))
-    out.error(at(tendonSlackLength, *this), describe() + ": tendon_slack_length must be > 0 m, got " + tendonSlackLength.text(),
+    out.error(locationOf(tendonSlackLength), describe() + ": tendon_slack_length must be > 0 m, got " + tendonSlackLength.text(),
               "give the tendon's slack length in metres (e.g. 0.2); the tendon strain divides by it");
   const double halfPi = SimTK::Pi / 2;
   if (!(pennationAngleAtOptimal() >= 0 && pennationAngleAtOptimal() < halfPi))
-    out.error(at(pennationAngleAtOptimal, *this),
+    out.error(locationOf(pennationAngleAtOptimal),
               describe() + ": pennation_angle_at_optimal must be in [0, 90 deg), got " + pennationAngleAtOptimal.text() + " rad",
               "give the angle in radians (OpenSim's unit), below pi/2 = 1.5708; at 90 deg the fibres pull across the tendon");
   if (!(maxContractionVelocity() > 0) || !std::isfinite(maxContractionVelocity()))
-    out.error(at(maxContractionVelocity, *this), describe() + ": max_contraction_velocity must be > 0, got " + maxContractionVelocity.text(),
+    out.error(locationOf(maxContractionVelocity), describe() + ": max_contraction_velocity must be > 0, got " + maxContractionVelocity.text(),
               "give it in optimal fibre lengths per second (OpenSim's default 10)");
   if (!(defaultActivation() >= 0 && defaultActivation() <= 1))
-    out.error(at(defaultActivation, *this), describe() + ": default_activation must be in [0, 1], got " + defaultActivation.text(),
+    out.error(locationOf(defaultActivation), describe() + ": default_activation must be in [0, 1], got " + defaultActivation.text(),
               "e.g. 0.05 (OpenSim's default)");
   if (const auto* model = dynamic_cast<const Model*>(&root()))
     for (const std::string& name : momentArmCoordinates())
       if (!model->findCoordinate(name))
-        out.error(at(momentArmCoordinates, *this), describe() + ": moment_arm_coordinates names '" + name + "', which is not a coordinate of the model",
+        out.error(locationOf(momentArmCoordinates), describe() + ": moment_arm_coordinates names '" + name + "', which is not a coordinate of the model",
                   "give coordinate names as in the model's <Coordinate name=...>");
   if (!(defaultFiberLength() > 0) || !std::isfinite(defaultFiberLength()))
-    out.error(at(defaultFiberLength, *this), describe() + ": default_fiber_length must be > 0 m, got " + defaultFiberLength.text(),
+    out.error(locationOf(defaultFiberLength), describe() + ": default_fiber_length must be > 0 m, got " + defaultFiberLength.text(),
               "e.g. the optimal fibre length; equilibration replaces it");
 }
 
@@ -177,7 +198,7 @@ void PathMuscle::addToSystem(ModelBuildContext& ctx) const {
   auto* element = new MuscleForceElement(*this, controlReader(ctx), path.get()->build(ctx), std::move(law), ctx.forces);
   for (const std::string& name : momentArmCoordinates()) {
     const Coordinate* c = ctx.model.findCoordinate(name);
-    if (!c) throw InputError(at(momentArmCoordinates, *this).str() + ": " + describe() + ": moment_arm_coordinates names '" + name +
+    if (!c) throw InputError(locationOf(momentArmCoordinates).str() + ": " + describe() + ": moment_arm_coordinates names '" + name +
                              "', which is not a coordinate of the model");
     element->momentArmCoordinates.push_back(c);
   }

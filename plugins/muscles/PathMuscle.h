@@ -119,6 +119,17 @@ class PathMuscle : public Actuator {
   void addToSystem(ModelBuildContext& context) const override;
 
   MuscleParameters parameters() const;
+
+ protected:
+  // For the muscle types' validate(): where an error about `p` points (its line, or the muscle's when the value is
+  // a default); p > 0 and finite; and the checks every fixed-width-pennation, first-order-activation muscle shares:
+  // minimum_activation in [0, 1), maximum_pennation_angle in (0, pi/2] and above pennation_angle_at_optimal.
+  const SourceLocation& locationOf(const PropertyBase& p) const;
+  void requirePositive(const Property<double>& p, const char* fix, DiagnosticList& out) const;
+  void validateActivationFloorAndPennationLimit(const Property<double>& minimumActivation,
+                                                const Property<double>& maximumPennationAngle, DiagnosticList& out) const;
+
+ public:
   // The muscle type's equations (called once per build; properties already validated).
   virtual std::unique_ptr<MuscleLaw> makeLaw() const = 0;
 

@@ -9,10 +9,6 @@ namespace kneesim::muscles {
 
 namespace {
 
-const SourceLocation& at(const PropertyBase& p, const Component& c) {
-  return p.location().known() ? p.location() : c.location();
-}
-
 // OpenSim Thelen2003Muscle: the fibre is never shorter than 1 % of its optimal length.
 constexpr double kMinimumFiberLengthFraction = 0.01;
 // Equilibrium solve: residual below 1e-10 F_max (the tests ask 1e-6 F_max), or a bracket of 1e-15 m.
@@ -33,9 +29,7 @@ FixedWidthPennationParameters Thelen2003Muscle::pennationParameters() const {
 
 void Thelen2003Muscle::validate(DiagnosticList& out) const {
   PathMuscle::validate(out);
-  const auto positive = [&](const Property<double>& p, const char* fix) {
-    if (!(p() > 0) || !std::isfinite(p())) out.error(at(p, *this), describe() + ": " + p.name() + " must be > 0, got " + p.text(), fix);
-  };
+  const auto positive = [&](const Property<double>& p, const char* fix) { requirePositive(p, fix, out); };
   positive(activationTimeConstant, "give it in seconds; OpenSim's default is 0.015");
   positive(deactivationTimeConstant, "give it in seconds; OpenSim's default is 0.050");
   positive(FmaxTendonStrain, "the tendon strain at max isometric force; OpenSim's default is 0.04 (Thelen 2003: 0.033)");
@@ -44,24 +38,13 @@ void Thelen2003Muscle::validate(DiagnosticList& out) const {
   positive(KshapePassive, "OpenSim's default is 5");
   positive(Af, "OpenSim's default is 0.25");
   if (!(Flen() > 1) || !std::isfinite(Flen()))
-    out.error(at(Flen, *this), describe() + ": Flen must be > 1, got " + Flen.text(),
+    out.error(locationOf(Flen), describe() + ": Flen must be > 1, got " + Flen.text(),
               "the lengthening force limit is above the isometric force; OpenSim's default is 1.4 (Thelen 2003: 1.8)");
   if (!(fvLinearExtrapThreshold() < 1 && fvLinearExtrapThreshold() * Flen() > 1))
-    out.error(at(fvLinearExtrapThreshold, *this),
+    out.error(locationOf(fvLinearExtrapThreshold),
               describe() + ": fv_linear_extrap_threshold must be in (1/Flen, 1), got " + fvLinearExtrapThreshold.text(),
               "OpenSim's default is 0.95");
-  if (!(maximumPennationAngle() > 0 && maximumPennationAngle() <= SimTK::Pi / 2))
-    out.error(at(maximumPennationAngle, *this),
-              describe() + ": maximum_pennation_angle must be in (0, pi/2] rad, got " + maximumPennationAngle.text(),
-              "OpenSim's default is acos(0.1) = 1.4706 rad");
-  else if (pennationAngleAtOptimal() >= maximumPennationAngle() && pennationAngleAtOptimal() < SimTK::Pi / 2)
-    out.error(at(pennationAngleAtOptimal, *this),
-              describe() + ": pennation_angle_at_optimal " + pennationAngleAtOptimal.text() + " rad is not below maximum_pennation_angle " +
-                  maximumPennationAngle.text() + " rad",
-              "lower pennation_angle_at_optimal or raise maximum_pennation_angle (at most pi/2)");
-  if (!(minimumActivation() >= 0 && minimumActivation() < 1))
-    out.error(at(minimumActivation, *this), describe() + ": minimum_activation must be in [0, 1), got " + minimumActivation.text(),
-              "OpenSim's default is 0.01");
+  validateActivationFloorAndPennationLimit(minimumActivation, maximumPennationAngle, out);
 }
 
 std::unique_ptr<MuscleLaw> Thelen2003Muscle::makeLaw() const {
