@@ -2,6 +2,8 @@
 
 #include "model/Model.h"
 
+#include "framework/Diagnostics.h"
+
 #include <algorithm>
 
 namespace kneesim {
@@ -21,5 +23,16 @@ double Actuator::control(const SimTK::State& state) const {
   if (!model || !model->isBuilt()) return 0.0;
   return controlReader(model->buildContext())(state);
 }
+
+namespace {
+[[noreturn]] void cmcUnsupported(const Actuator& a) {
+  throw InputError(a.location().str() + ": " + a.describe() + ": computed muscle control does not drive a " + a.typeName() +
+                   " yet (it drives muscles); exclude it with <actuators_to_exclude> or remove it from the model");
+}
+}  // namespace
+
+Actuator::ForceLine Actuator::forceLine(const SimTK::State&) const { cmcUnsupported(*this); }
+void Actuator::addUnitGeneralizedForces(const SimTK::State&, SimTK::Vector&) const { cmcUnsupported(*this); }
+double Actuator::actuation(const SimTK::State&) const { cmcUnsupported(*this); }
 
 }  // namespace kneesim

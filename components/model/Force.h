@@ -56,6 +56,26 @@ class Actuator : public Force {
   // Whether this actuator is a muscle (OpenSim's Muscle class): tools select forces by it, e.g. the
   // "Muscles" group of inverse dynamics' forces_to_exclude.
   virtual bool isMuscle() const { return false; }
+
+  // What computed muscle control (tools/KneeCMCController.h) asks of an actuator, at a state realized to
+  // Velocity. Its force f along its line of action [N] is modelled at the state as
+  //   f = gain * level + bias,
+  // level the activation of a muscle (its fibre length and speed held) or the control of an ideal actuator.
+  // The defaults throw InputError: an actuator type must say how CMC drives it.
+  struct ForceLine {
+    double gain = 0, bias = 0;  // [N per unit level], [N]
+    double volume = 0;          // muscles: F_max l_M0 [N m], proportional to the muscle's volume; 0 otherwise
+  };
+  virtual ForceLine forceLine(const SimTK::State& state) const;
+  // Adds the generalized forces of a unit force f = 1 N (one unit of control) to `tau` (size nu).
+  virtual void addUnitGeneralizedForces(const SimTK::State& state, SimTK::Vector& tau) const;
+  // The force f it applies now [N].
+  virtual double actuation(const SimTK::State& state) const;
+  // Activation dynamics: whether it has them, its activation now, and da/dt [1/s] at excitation u and
+  // activation a (the other inputs from the state).
+  virtual bool hasActivationDynamics() const { return false; }
+  virtual double activationLevel(const SimTK::State& state) const { return control(state); }
+  virtual double activationRate(const SimTK::State& state, double excitation, double activation) const { return 0; }
 };
 
 // Supplies actuator controls: prescribed from a file, or computed by a controller.

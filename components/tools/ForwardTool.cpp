@@ -7,6 +7,7 @@
 #include "io/TextStreamWriter.h"
 #include "model/Model.h"
 #include "simulation/StepIntegrator.h"
+#include "tools/CMCTool.h"
 #include "tools/ForceOutputs.h"
 #include "tools/InverseDynamicsTool.h"
 #include "tools/InverseKinematicsTool.h"
@@ -71,10 +72,6 @@ void ForwardTool::validate(DiagnosticList& out) const {
     out.warning(analysisSet.location(), "<AnalysisSet> is not run: KneeSim writes states and all force outputs itself");
 }
 
-namespace {
-
-// Column labels as OpenSim 4 writes states: /jointset/JOINT/COORD/value and /speed, then the
-// auxiliary (muscle) states, /forceset/MUSCLE/activation and /fiber_length.
 std::vector<std::string> stateLabels(const Model& model, const std::vector<AuxiliaryState>& auxiliary) {
   std::vector<std::string> labels{"time"};
   for (Coordinate* c : model.coordinates()) labels.push_back(c->path() + "/value");
@@ -82,6 +79,8 @@ std::vector<std::string> stateLabels(const Model& model, const std::vector<Auxil
   for (const AuxiliaryState& a : auxiliary) labels.push_back(a.label);
   return labels;
 }
+
+namespace {
 
 void setInitialStateFromFile(const Model& model, SimTK::State& s, const std::string& file, double t0,
                              const std::function<void(const std::string&)>& say) {
@@ -306,6 +305,7 @@ void registerToolTypes(Registry& registry) {
   registry.add<ControlSetController>("Controls from a .sto file");
   registry.add<InverseDynamicsTool>("Inverse dynamics setup (OpenSim InverseDynamicsTool)");
   registerInverseKinematicsTypes(registry);
+  registerCMCTypes(registry);
 }
 
 }  // namespace kneesim

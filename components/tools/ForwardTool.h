@@ -80,6 +80,10 @@ ForwardRunResult runForwardTool(const std::string& setupFile, Registry& registry
 // The same for a ForwardTool already read.
 ForwardRunResult runForward(ForwardTool& tool, Registry& registry, PluginLoader& plugins, const ToolOptions& options);
 
+// Column labels as OpenSim 4 writes states: time, /jointset/JOINT/COORD/value and /speed, then the
+// auxiliary (muscle) states, /forceset/MUSCLE/activation and /fiber_length (the forward and CMC tools).
+std::vector<std::string> stateLabels(const Model& model, const std::vector<AuxiliaryState>& auxiliary);
+
 void registerToolTypes(Registry& registry);
 
 }  // namespace kneesim

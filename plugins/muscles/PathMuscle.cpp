@@ -223,6 +223,42 @@ void PathMuscle::setFiberLength(SimTK::State& s, double fiberLength) const {
 }
 void PathMuscle::equilibrate(SimTK::State& s) const { elementOfMuscle(*this).equilibrate(s); }
 
+void PathMuscle::addUnitGeneralizedForces(const SimTK::State& s, SimTK::Vector& tau) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  const SimTK::SimbodyMatterSubsystem& matter = dynamic_cast<const Model&>(root()).matter();
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  e.path().applyTension(s, 1.0, bodyForces, mobilityForces);
+  SimTK::Vector generalized;
+  matter.multiplyBySystemJacobianTranspose(s, bodyForces, generalized);
+  tau += generalized;
+  tau += mobilityForces;
+}
+
+Actuator::ForceLine PathMuscle::forceLine(const SimTK::State& s) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  MuscleInputs in = e.inputs(s);
+  MuscleDynamics full, none;
+  in.activation = 1;
+  e.law().evaluate(in, full);
+  in.activation = 0;
+  e.law().evaluate(in, none);
+  const double f1 = full.fiberForce * full.cosPennation, f0 = none.fiberForce * none.cosPennation;
+  return {f1 - f0, f0, maxIsometricForce() * optimalFiberLength()};
+}
+
+bool PathMuscle::hasActivationDynamics() const { return elementOfMuscle(*this).law().hasActivationState(); }
+
+double PathMuscle::activationRate(const SimTK::State& s, double excitation, double activation) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  MuscleInputs in = e.inputs(s);
+  in.excitation = excitation;
+  in.activation = activation;
+  MuscleDynamics d;
+  e.law().evaluate(in, d);
+  return d.activationRate;
+}
+
 double PathMuscle::momentArm(const SimTK::State& s, const Coordinate& coordinate) const {
   const MuscleForceElement& e = elementOfMuscle(*this);
   const auto& model = dynamic_cast<const Model&>(root());

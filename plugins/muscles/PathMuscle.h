@@ -144,6 +144,16 @@ class PathMuscle : public Actuator {
   void setFiberLength(SimTK::State& s, double fiberLength) const;   // no-op without a fibre-length state
   // equilibrate() of this muscle alone (state realized to Velocity).
   void equilibrate(SimTK::State& s) const;
+
+  // For computed muscle control (model/Force.h): f = tendon-direction fibre force at activations 1 and 0
+  // with the fibre length and speed of the state; the path's generalized forces per newton of tension;
+  // the tendon force; the law's activation dynamics.
+  ForceLine forceLine(const SimTK::State& s) const override;
+  void addUnitGeneralizedForces(const SimTK::State& s, SimTK::Vector& tau) const override;
+  double actuation(const SimTK::State& s) const override { return dynamics(s).tendonForce; }
+  bool hasActivationDynamics() const override;
+  double activationLevel(const SimTK::State& s) const override { return activation(s); }
+  double activationRate(const SimTK::State& s, double excitation, double activation) const override;
 };
 
 }  // namespace kneesim::muscles

@@ -1,0 +1,231 @@
+#include "tools/CMCTool.h"
+
+#include "framework/Registry.h"
+#include "framework/XmlComponentReader.h"
+#include "io/StorageReader.h"
+#include "io/StorageStreamWriter.h"
+#include "io/TextStreamWriter.h"
+#include "model/ModelBuildContext.h"
+#include "simulation/StepIntegrator.h"
+#include "tools/CMCTaskSet.h"
+#include "tools/CoordinateTrajectory.h"
+#include "tools/KneeCMCController.h"
+#include "tools/ModelLoading.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace kneesim {
+
+void CMCTool::validate(DiagnosticList& out) const {
+  if (finalTime.isSet() && !(finalTime() > initialTime()))
+    out.error(finalTime.location(), describe() + ": final_time " + finalTime.text() + " s is not after initial_time " + initialTime.text() + " s",
+              "set final_time > initial_time");
+  if (!(window() > 0) || !std::isfinite(window()))
+    out.error(window.location().known() ? window.location() : location(), describe() + ": cmc_time_window must be > 0 s, got " + window.text(),
+              "OpenSim recommends 0.01 s for CMC");
+  if (accuracy() <= 0 || accuracy() >= 1)
+    out.error(accuracy.location(), describe() + ": integrator_error_tolerance must be in (0, 1)", "1e-5 is a good start");
+  if (minStepSize() <= 0 || maxStepSize() < minStepSize())
+    out.error(minStepSize.location().known() ? minStepSize.location() : location(),
+              describe() + ": need 0 < minimum_integrator_step_size <= maximum_integrator_step_size", "e.g. 1e-8 and 1");
+  if (maxIterations() < 1) out.error(maxIterations.location(), describe() + ": optimizer_max_iterations must be >= 1", "e.g. 1000");
+}
+
+void CMCTool::addToModel(Model& model, const Registry& registry, const ToolOptions&) const {
+  addForceSetFiles(model, forceSetFiles(), replaceForceSet(), registry, [&](const std::string& f) { return resolve(f); });
+  if (!externalLoadsFile().empty()) addExternalLoads(model, resolve(externalLoadsFile()), registry);
+}
+
+void CMCTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) { (void)simulate(registry, plugins, options); }
+
+namespace {
+
+// The tracked coordinates of a task file, checked against the model.
+std::vector<KneeCMCController::Task> readTasks(const std::string& file, const Registry& registry, const Model& model) {
+  XmlComponentReader reader(registry);
+  ReadResult read = reader.readFile(file, "CMC_TaskSet");
+  if (read.diagnostics.hasErrors()) throw InputError("task set file " + file + " has errors:", read.diagnostics);
+  const auto coords = model.coordinates();
+  std::vector<KneeCMCController::Task> tasks;
+  for (const auto& task : static_cast<const CMC_TaskSet&>(*read.root).objects) {
+    if (!task->tracked()) continue;
+    const Coordinate* c = model.findCoordinate(task->coordinateName());
+    if (!c)
+      throw InputError(task->location().str() + ": " + task->describe() + " tracks coordinate '" + task->coordinateName() + "', which the model " +
+                       model.name() + " lacks; name a coordinate of the model in <coordinate>");
+    const std::size_t index = static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin());
+    tasks.push_back({index, task->kp().front(), task->kv().front(), task->ka().front(), c->name()});
+  }
+  return tasks;
+}
+
+}  // namespace
+
+CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& msg) { options.say(msg); };
+
+  // 1. Model, desired kinematics, tasks; every input is checked before any output exists.
+  const std::unique_ptr<Model> built = loadAndBuildModel(registry, plugins, options);
+  Model& model = *built;
+  const auto coords = model.coordinates();
+  const std::vector<AuxiliaryState> auxiliary = model.auxiliaryStates();
+  const double t0 = initialTime(), tf = finalTime(), T = window();
+  const std::string kinematicsPath = resolve(desiredKinematicsFile());
+  const io::StorageTable table = io::readStorage(kinematicsPath);
+  for (const auto& w : table.warnings) say("warning: " + w);
+  const CoordinateTrajectory desired(table, model, lowpassCutoff(), say);
+  const auto& times = desired.sampleTimes();
+  if (times.empty() || times.front() > t0 + 1e-12 || times.back() < std::min(t0 + T, tf) - 1e-12)
+    throw InputError(kinematicsPath + ": the desired kinematics cover " + (times.empty() ? std::string("no time") :
+                     std::to_string(times.front()) + " to " + std::to_string(times.back()) + " s") +
+                     ", not initial_time " + std::to_string(t0) + " s + cmc_time_window " + std::to_string(T) +
+                     " s (" + desiredKinematicsFile.location().str() + "); give kinematics over the whole run or move initial_time");
+  if (times.back() < tf - 1e-12)
+    say("note: the desired kinematics end at " + std::to_string(times.back()) + " s, before final_time; the spline is extrapolated");
+  const std::vector<KneeCMCController::Task> tasks = readTasks(resolve(taskSetFile()), registry, model);
+  KneeCMCController::Settings settings;
+  settings.window = T;
+  settings.maxIterations = maxIterations();
+  settings.tolerance = convergenceCriterion.isSet() ? convergenceCriterion() : convergenceTolerance();
+  auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
+  model.setControlSource(controller);
+
+  // The options KneeSim reads but does not act on, once, by name.
+  std::string ignored;
+  for (const PropertyBase* p : properties())
+    if (p->kind() == PropertyKind::Ignored && p->isSet()) ignored += (ignored.empty() ? "" : ", ") + p->name();
+  if (!useFastTarget()) ignored += (ignored.empty() ? "" : ", ") + std::string("use_fast_optimization_target=false (the slow target; the fast target is used)");
+  if (optimizerAlgorithm() != "ipopt") ignored += (ignored.empty() ? "" : ", ") + std::string("optimizer_algorithm=") + optimizerAlgorithm() + " (ipopt is used)";
+
+  // 2. Initial state: the desired kinematics at t0, then the muscle states.
+  SimTK::State s0 = model.initialState();
+  s0.setTime(t0);
+  for (std::size_t i = 0; i < coords.size(); ++i) {
+    model.setCoordinateValue(s0, *coords[i], desired.value(i, t0));
+    model.setCoordinateSpeed(s0, *coords[i], desired.speed(i, t0));
+  }
+  if (solveForEquilibrium() && !auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+  simulation::IntegratorSettings integratorSettings;
+  integratorSettings.accuracy = accuracy();
+  integratorSettings.minStep = minStepSize();
+  integratorSettings.maxStep = std::min(maxStepSize(), T);
+  integratorSettings.maxSteps = maxSteps();
+  auto integrator = simulation::makeIntegrator(options.integrator.value_or(this->integrator()), model.system(), integratorSettings);
+
+  // 3. Outputs.
+  const std::string base = outputBase(options, "cmc");
+  CMCRunResult result{base + "_controls.sto", base + "_states.sto", base + "_Actuation_force.sto",
+                      base + "_pErr.sto",     base + "_Kinematics_q.sto", base + "_log.txt"};
+  const auto actuators = model.actuators();
+  io::StreamWriterOptions w;
+  w.precision = outputPrecision();
+  std::vector<std::string> actuatorLabels{"time"}, taskLabels{"time"}, coordLabels{"time"};
+  for (const Actuator* a : actuators) actuatorLabels.push_back(a->name());
+  for (const auto& task : tasks) taskLabels.push_back(task.name);
+  for (const Coordinate* c : coords) coordLabels.push_back(c->name());
+  w.name = "Controls";
+  io::StorageStreamWriter controlsOut(result.controlsFile, actuatorLabels, w);
+  w.name = "States";
+  io::StorageStreamWriter statesOut(result.statesFile, stateLabels(model, auxiliary), w);
+  w.name = "Actuation_force";
+  io::StorageStreamWriter actuationOut(result.actuationFile, actuatorLabels, w);
+  w.name = "Position Error";
+  io::StorageStreamWriter pErrOut(result.pErrFile, taskLabels, w);
+  w.name = "Coordinates";
+  w.inDegrees = true;
+  io::StorageStreamWriter qOut(result.kinematicsFile, coordLabels, w);
+  io::TextStreamWriter log(result.logFile);
+  log.write("KneeSim computed muscle control\nsetup: " + location().file + "\nmodel: " + model.location().file + "\ndesired kinematics: " +
+            kinematicsPath + "\ntracked: " + std::to_string(tasks.size()) + " coordinate(s), " + std::to_string(actuators.size()) +
+            " actuator(s), fast target, SimTK::Optimizer InteriorPoint (IPOPT)\n");
+  if (!ignored.empty()) {
+    log.write("ignored (not implemented): " + ignored + "\n");
+    say("CMC: ignored (not implemented): " + ignored);
+  }
+
+  std::vector<double> stateRow(2 * coords.size() + auxiliary.size()), forceRow(actuators.size()), pErrRow(tasks.size()), qRow(coords.size());
+  auto record = [&](const SimTK::State& s) {
+    model.system().realize(s, SimTK::Stage::Dynamics);
+    const double t = s.getTime();
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      stateRow[i] = model.coordinateValue(s, *coords[i]);
+      stateRow[coords.size() + i] = model.coordinateSpeed(s, *coords[i]);
+      qRow[i] = coords[i]->motionType() == Coordinate::MotionType::Translational ? stateRow[i] : stateRow[i] * 180 / SimTK::Pi;
+    }
+    for (std::size_t i = 0; i < auxiliary.size(); ++i) stateRow[2 * coords.size() + i] = auxiliary[i].value(s);
+    for (std::size_t i = 0; i < actuators.size(); ++i) forceRow[i] = actuators[i]->actuation(s);
+    for (std::size_t k = 0; k < tasks.size(); ++k)
+      pErrRow[k] = desired.value(tasks[k].coordinate, t) - model.coordinateValue(s, *coords[tasks[k].coordinate]);
+    controlsOut.appendRow(t, controller->controls());
+    statesOut.appendRow(t, stateRow);
+    actuationOut.appendRow(t, forceRow);
+    pErrOut.appendRow(t, pErrRow);
+    qOut.appendRow(t, qRow);
+  };
+  auto flushAll = [&] {
+    for (auto* f : {&controlsOut, &statesOut, &actuationOut, &pErrOut, &qOut}) f->flush();
+  };
+  auto closeAll = [&] {
+    for (auto* f : {&controlsOut, &statesOut, &actuationOut, &pErrOut, &qOut}) f->close();
+  };
+
+  // 4. Window by window: controls at t, a row at t, integrate to t+T.
+  {
+    std::ostringstream line;
+    line << "CMC of " << model.name() << " from t = " << t0 << " to " << tf << " s, window " << T << " s";
+    say(line.str());
+  }
+  SimTK::State s = s0;
+  model.system().realize(s, SimTK::Stage::Acceleration);
+  const long windows = std::max<long>(1, static_cast<long>(std::ceil((tf - t0) / T - 1e-9)));
+  try {
+    for (long k = 0; k < windows; ++k) {
+      const KneeCMCController::WindowReport report = controller->computeControls(s);
+      ++result.windows;
+      std::ostringstream line;
+      line << "window t = " << report.time << " s: " << (report.converged ? "optimizer ok" : "optimizer FAILED: " + report.status)
+           << ", " << report.seconds * 1e3 << " ms";
+      if (report.excitationsAtBound) line << ", " << report.excitationsAtBound << " excitation(s) at a bound";
+      log.write(line.str() + "\n");
+      if (!report.converged) {
+        ++result.failedWindows;
+        say(line.str() + " (previous controls kept)");
+      }
+      // The controls changed at the same time: the state's cached forces are stale.
+      s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+      record(s);
+      flushAll();
+      const double tNext = (k == windows - 1) ? tf : t0 + (k + 1) * T;
+      integrator->initialize(s);
+      integrator->stepTo(tNext);
+      s = integrator->getState();
+      result.reachedTime = tNext;
+    }
+    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+    record(s);
+  } catch (const simulation::IntegrationFailure& failure) {
+    closeAll();
+    log.write(std::string("FAILED: ") + failure.what() + "\n");
+    throw InputError(std::string(failure.what()) + "\nCMC results up to t = " + std::to_string(result.reachedTime) + " s are in " +
+                     result.statesFile + " (and beside it); the log is " + result.logFile);
+  }
+  closeAll();
+  result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  std::ostringstream tail;
+  tail << "windows: " << result.windows << ", failed: " << result.failedWindows << "\nwall time: " << result.wallSeconds << " s\n";
+  log.write(tail.str());
+  log.close();
+  say("done: " + std::to_string(result.windows) + " CMC windows, results in " + result.statesFile);
+  return result;
+}
+
+void registerCMCTypes(Registry& registry) {
+  registry.add<CMCTool>("Computed muscle control setup (OpenSim CMCTool)");
+  registry.add<CMC_TaskSet>("Computed muscle control tasks");
+  registry.add<CMC_Joint>("A coordinate tracked by computed muscle control, with its gains");
+}
+
+}  // namespace kneesim

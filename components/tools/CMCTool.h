@@ -1,0 +1,87 @@
+#pragma once
+// Computed muscle control set up as OpenSim's <CMCTool> writes it (tools/KneeCMCController.h has the
+// algorithm). The run, window by window from initial_time to final_time:
+//   1. the model (ModelTool's prelude, with force_set_files and external_loads_file), the desired
+//      kinematics as splines (CoordinateTrajectory, low-pass filtered at lowpass_cutoff_frequency), the
+//      tracked coordinates of task_set_file's CMC_Joint tasks;
+//   2. the initial coordinates and speeds from the desired kinematics at initial_time, the auxiliary
+//      (muscle) states at their defaults or in equilibrium (solve_for_equilibrium_for_auxiliary_states);
+//   3. per window of cmc_time_window T: the controller computes the controls at t, one row of every
+//      output is written at t, and the model is integrated to t+T with those controls held.
+// Outputs in results_directory, named as OpenSim names them: NAME_controls.sto (excitations and
+// controls), NAME_states.sto, NAME_Actuation_force.sto, NAME_pErr.sto (desired minus simulated
+// coordinate, per tracked coordinate), NAME_Kinematics_q.sto (rotations in degrees) and NAME_log.txt
+// with one line per window (time, optimiser status, wall time). Rows are flushed every window, so a
+// failure keeps everything computed up to it.
+// Not implemented (each named once in the log when the setup sets it): the slow target, the control
+// bounds of constraints_file, rra_controls_file, desired_points_file, actuators_to_exclude, analyses and
+// controllers of the setup, the HTML report.
+#include "framework/EnumProperty.h"
+#include "tools/ForwardTool.h"
+#include "tools/ModelTool.h"
+
+namespace kneesim {
+
+struct CMCRunResult {
+  std::string controlsFile, statesFile, actuationFile, pErrFile, kinematicsFile, logFile;
+  int windows = 0, failedWindows = 0;
+  double reachedTime = 0, wallSeconds = 0;
+};
+
+class CMCTool : public ModelTool {
+  KNEESIM_COMPONENT(CMCTool)
+ public:
+  CMCTool() : ModelTool("ResultsCMC") {}
+  Property<bool> replaceForceSet{this, "replace_force_set", false, "", "Replace the model's forces by those of force_set_files"};
+  Property<std::vector<std::string>> forceSetFiles{this, "force_set_files", std::vector<std::string>{}, "",
+                                                   "ForceSet files to add (residual and reserve actuators)"};
+  Property<int> outputPrecision{this, "output_precision", 8, "", "Digits after the decimal point"};
+  Property<double> initialTime{this, "initial_time", 0.0, "s", "Start time"};
+  Property<double> finalTime{this, "final_time", Required{}, "s", "End time"};
+  Property<bool> solveForEquilibrium{this, "solve_for_equilibrium_for_auxiliary_states", false, "",
+                                     "Equilibrate the muscle states at initial_time (OpenSim's equilibrateMuscles)"};
+  Property<int> maxSteps{this, "maximum_number_of_integrator_steps", 20000, "", "Integrator step limit per window"};
+  Property<double> maxStepSize{this, "maximum_integrator_step_size", 1.0, "s", "Largest step"};
+  Property<double> minStepSize{this, "minimum_integrator_step_size", 1e-8, "s", "Smallest step"};
+  Property<double> accuracy{this, "integrator_error_tolerance", 1e-5, "", "Integrator accuracy"};
+  EnumProperty<simulation::IntegratorKind> integrator{this, "integrator", simulation::IntegratorKind::RungeKuttaMerson, integratorChoices(),
+                                                      "KneeSim: integration method (kneesim --integrator overrides)"};
+  Property<std::string> externalLoadsFile{this, "external_loads_file", "", "", "ExternalLoads XML, relative to the setup file"};
+  Property<std::string> desiredKinematicsFile{this, "desired_kinematics_file", Required{}, "",
+                                              "Coordinates to track over time (.mot or .sto), relative to the setup file"};
+  Property<std::string> taskSetFile{this, "task_set_file", Required{}, "", "CMC_TaskSet file: which coordinates are tracked, with their gains"};
+  Property<double> lowpassCutoff{this, "lowpass_cutoff_frequency", -1.0, "Hz", "Low-pass filter of the desired kinematics; < 0: none"};
+  Property<double> window{this, "cmc_time_window", 0.01, "s", "T: controls are computed every T, reaching the desired accelerations at t+T"};
+  Property<bool> useFastTarget{this, "use_fast_optimization_target", true, "",
+                               "Fast target: tracked accelerations as equality constraints (the only target implemented)"};
+  Property<std::string> optimizerAlgorithm{this, "optimizer_algorithm", "ipopt", "", "ipopt (SimTK::Optimizer InteriorPoint); cfsqp is not available"};
+  Property<double> convergenceTolerance{this, "optimization_convergence_tolerance", 1e-3, "", "Optimiser convergence tolerance (OpenSim 3 name)"};
+  Property<double> convergenceCriterion{this, "optimizer_convergence_criterion", 1e-3, "",
+                                        "Optimiser convergence tolerance (OpenSim 4 name; wins when both are given)"};
+  Property<int> maxIterations{this, "optimizer_max_iterations", 1000, "", "Optimiser iteration limit per window"};
+  IgnoredProperty analysisSet{this, "AnalysisSet", "KneeSim writes the CMC outputs itself"};
+  IgnoredProperty controllerSet{this, "ControllerSet", "CMC is the controller"};
+  IgnoredProperty actuatorsToExclude{this, "actuators_to_exclude", "not implemented yet"};
+  IgnoredProperty desiredPointsFile{this, "desired_points_file", "point tasks are not implemented"};
+  IgnoredProperty constraintsFile{this, "constraints_file", "control bounds over time are not implemented yet"};
+  IgnoredProperty rraControlsFile{this, "rra_controls_file", "not implemented"};
+  IgnoredProperty numericalDerivativeStep{this, "numerical_derivative_step_size", "the fast target's derivatives are exact"};
+  IgnoredProperty optimizerPrintLevel{this, "optimizer_print_level", "the log has one line per window"};
+  IgnoredProperty verbosePrinting{this, "use_verbose_printing", "the log has one line per window"};
+  IgnoredProperty adjustCom{this, "adjust_com_to_reduce_residuals", "RRA only"};
+  IgnoredProperty computeAverageResiduals{this, "compute_average_residuals", "RRA only"};
+  IgnoredProperty useCurvatureFilter{this, "use_curvature_filter", "obsolete in OpenSim"};
+  IgnoredProperty outputModelFile{this, "output_model_file", "RRA only"};
+  IgnoredProperty adjustedComBody{this, "adjusted_com_body", "RRA only"};
+
+  void validate(DiagnosticList& out) const override;
+  void run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) override;
+  CMCRunResult simulate(Registry& registry, PluginLoader& plugins, const ToolOptions& options);
+
+ private:
+  void addToModel(Model& model, const Registry& registry, const ToolOptions& options) const override;
+};
+
+void registerCMCTypes(Registry& registry);
+
+}  // namespace kneesim

@@ -1,0 +1,81 @@
+#pragma once
+// Computed muscle control (Thelen, Anderson & Delp 2003; Thelen & Anderson 2006; thesis ch. 5): every
+// window T the controls are computed once, then held while the model is integrated over [t, t+T].
+// One window, at the state s(t):
+//   1. desired accelerations of the tracked coordinates (thesis Eq. 7, Thelen 2003 Eq. 2):
+//        q''_des = ka q''_exp(t+T) + kv (q'_exp(t) - q'(t)) + kp (q_exp(t) - q(t));
+//   2. each actuator's potential: the accelerations of a unit force, q''_i = M^-1 tau_i (Eq. 6), and the
+//      accelerations q''_cur of the current forces; with f_i the actuator forces (Eq. 12)
+//        q'' = q''_cur + sum_i (f_i - f_i,cur) q''_i;
+//   3. the fast target's static optimisation (Eq. 13): minimise J = sum_i V_i a_i^2 over the levels a_i
+//      (activations of muscles, controls of ideal actuators) within [min_control, max_control], subject to
+//      q''(f(a)) = q''_des for every tracked coordinate, f_i = gain_i a_i + bias_i (Actuator::forceLine);
+//      V_i: muscle volume F_max l_M0 over the mean of the model's muscles, 1 for non-muscle actuators
+//      (OpenSim's fast target weights them alike); SimTK::Optimizer, InteriorPoint (IPOPT, as OpenSim);
+//   4. excitations: per muscle, the constant u in [min_control, max_control] whose activation dynamics,
+//      integrated over T from a(t), reach the desired activation at t+T within 1e-6 (bisection on u, the
+//      activation at t+T being increasing in u; RK4 with T/kSubsteps steps); u at a bound when the target
+//      is out of reach.
+// Limitations (issue 16, next parts): models with constraints (the unit-force map would need the
+// constrained accelerations), the slow target, control bounds over time (constraints_file).
+#include "model/Model.h"
+#include "model/ModelBuildContext.h"
+#include "tools/CoordinateTrajectory.h"
+
+#include <string>
+#include <vector>
+
+namespace kneesim {
+
+class KneeCMCController : public ControlSource {
+ public:
+  struct Task {
+    std::size_t coordinate = 0;  // index in model.coordinates()
+    double kp = 0, kv = 0, ka = 1;
+    std::string name;
+  };
+  struct Settings {
+    double window = 0.01;        // T [s]
+    int maxIterations = 1000;    // optimizer_max_iterations
+    double tolerance = 1e-3;     // optimizer_convergence_criterion (optimization_convergence_tolerance)
+  };
+  struct WindowReport {
+    double time = 0;
+    bool converged = true;
+    std::string status;          // the optimiser's message when it failed; "ok" otherwise
+    double seconds = 0;          // wall time of the window's computation
+    int excitationsAtBound = 0;  // muscles whose target activation was out of reach over T
+  };
+
+  // Throws InputError for a model CMC cannot drive yet (constraints, actuator types without forceLine).
+  KneeCMCController(const Model& model, const CoordinateTrajectory& desired, std::vector<Task> tasks, Settings settings);
+
+  double control(int actuatorIndex, const SimTK::State&) const override { return controls_[actuatorIndex]; }
+  const std::vector<double>& controls() const { return controls_; }
+  void setControls(const std::vector<double>& c) { controls_ = c; }
+
+  // Computes the controls for [t, t+T) at s (time t; the model's current controls are those of the
+  // previous window) and keeps them for control().
+  WindowReport computeControls(const SimTK::State& s);
+
+  // The excitation held over T that takes activation a0 to `target` (step 4), for actuator i.
+  double excitationFor(const SimTK::State& s, const Actuator& a, double a0, double target, bool& atBound) const;
+  // Activation after T at constant excitation u from a0.
+  double activationAfter(const SimTK::State& s, const Actuator& a, double a0, double u) const;
+
+  const std::vector<Task>& tasks() const { return tasks_; }
+  // Of the last window: the desired accelerations and the optimal levels (activations / controls).
+  const std::vector<double>& desiredAccelerations() const { return desired_qdd_; }
+  const std::vector<double>& levels() const { return levels_; }
+
+ private:
+  const Model& model_;
+  const CoordinateTrajectory& desired_;
+  const std::vector<Task> tasks_;
+  const Settings settings_;
+  std::vector<Actuator*> actuators_;
+  std::vector<double> weights_;
+  std::vector<double> controls_, levels_, desired_qdd_;
+};
+
+}  // namespace kneesim

@@ -1,0 +1,103 @@
+// CMCTool on opensim-core's hanging block: the forward setup makes the desired motion, CMC tracks it.
+#include "TestSupport.h"
+#include "io/StorageReader.h"
+#include "tools/CMCTool.h"
+#include "tools/ForwardTool.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+using namespace kneesim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BlockRun {
+  io::StorageTable forward, forwardForces, pErr, actuation, states;
+  std::string log;
+};
+
+// The block's forward run (its Setup_Forward.xml) writes the desired kinematics where the CMC setup
+// looks for them; the CMC setup, its task file and the model are copied beside it unchanged, except
+// the gains when `gains` is given (kp, kv replacing "100 1 1" and "20 1 1").
+BlockRun runBlock(const std::string& tag, const std::string& kp = "", const std::string& kv = "") {
+  BlockRun run;
+  const std::string setup = test::realData("opensim-core-tests/block_hanging_from_muscle_Setup_CMC.xml");
+  if (setup.empty()) return run;
+  test::loadMusclePlugins();
+  const fs::path data = fs::path(setup).parent_path();
+  const std::string dir = test::tempDirectory(tag);
+  for (const char* f : {"block_hanging_from_muscle_Setup_CMC.xml", "block_hanging_from_muscle.osim"}) fs::copy_file(data / f, fs::path(dir) / f);
+  std::string tasks = test::readFileText((data / "block_hanging_from_muscle_CMC_Tasks.xml").string());
+  if (!kp.empty()) {
+    tasks.replace(tasks.find("<kp> 100 1 1</kp>"), 17, "<kp>" + kp + " 1 1</kp>");
+    tasks.replace(tasks.find("<kv> 20 1 1</kv>"), 16, "<kv>" + kv + " 1 1</kv>");
+  }
+  test::writeFile(dir + "/block_hanging_from_muscle_CMC_Tasks.xml", tasks);
+  ToolOptions options;
+  options.quiet = true;
+  options.resultsDirectoryOverride = dir + "/block_hanging_from_muscle_ForwardResults";
+  const ForwardRunResult fwd = runForwardTool((data / "block_hanging_from_muscle_Setup_Forward.xml").string(), test::registry(),
+                                              test::pluginLoader(), options);
+  options.resultsDirectoryOverride = dir + "/block_hanging_from_muscle_ResultsCMC";
+  std::string said;
+  options.log = [&](const std::string& m) { said += m + "\n"; };
+  options.quiet = false;
+  runToolSetup(dir + "/block_hanging_from_muscle_Setup_CMC.xml", test::registry(), test::pluginLoader(), options);
+  const std::string base = dir + "/block_hanging_from_muscle_ResultsCMC/block_hanging_from_muscle";
+  run.forward = io::readStorage(fwd.statesFile);
+  run.forwardForces = io::readStorage(fwd.forcesFile);
+  run.pErr = io::readStorage(base + "_pErr.sto");
+  run.actuation = io::readStorage(base + "_Actuation_force.sto");
+  run.states = io::readStorage(base + "_states.sto");
+  run.log = test::readFileText(base + "_log.txt") + said;
+  return run;
+}
+
+double rms(const std::vector<double>& v, std::size_t from = 0) {
+  double sum = 0;
+  for (std::size_t i = from; i < v.size(); ++i) sum += v[i] * v[i];
+  return std::sqrt(sum / static_cast<double>(v.size() - from));
+}
+
+}  // namespace
+
+TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBlocksWeightAndInertia") {
+  const BlockRun run = runBlock("cmc_block");
+  if (run.pErr.rows.empty()) return;
+  // One row per window of 0.01 s from 0 to 0.9 s, and the end.
+  CHECK(run.pErr.rows.size() == 91);
+  const std::vector<double> err = run.pErr.column("block_ty");
+  INFO("pErr RMS " << rms(err) << " m, max " << *std::max_element(err.begin(), err.end()));
+  CHECK(rms(err) <= 1e-4);
+  CHECK(run.log.find("optimizer FAILED") == std::string::npos);
+  // The options the setup gives that KneeSim does not act on are named once.
+  CHECK(run.log.find("ignored (not implemented): AnalysisSet, ControllerSet") != std::string::npos);
+
+  // The desired motion is the forward run's, so m (g + y''_exp(t)) is the forward run's tendon force F_fwd(t).
+  // CMC's force reaches the level asked at t when the window ends, t + T: it lags by at most one window,
+  // plus the activation's first-order settling tau = ta (0.5 + 1.5 a) (Thelen 2003; ta = 0.01 s) after
+  // that, so |F_cmc(t) - F_fwd(t)| <= (T + tau) max|dF_fwd/dt| + m (kp |e| + kv |e'|) (the feedback's share).
+  const auto tf = run.forwardForces.time();
+  const auto ffwd = run.forwardForces.column("muscle.tendon_force");
+  double maxRate = 0;
+  for (std::size_t i = 1; i < tf.size(); ++i) maxRate = std::max(maxRate, std::abs(ffwd[i] - ffwd[i - 1]) / (tf[i] - tf[i - 1]));
+  const auto tc = run.actuation.time();
+  const auto fcmc = run.actuation.column("muscle");
+  const auto activation = run.states.column("/forceset/muscle/activation");
+  const double T = 0.01, m = 1, kp = 100, kv = 20;
+  double worst = 0;
+  for (std::size_t i = 1; i < tc.size(); ++i) {  // the first row: the default fibre length, not in equilibrium
+    const std::size_t j = static_cast<std::size_t>(std::lower_bound(tf.begin(), tf.end(), tc[i] - 1e-9) - tf.begin());
+    REQUIRE(j < tf.size());
+    const double tau = 0.01 * (0.5 + 1.5 * activation[i]);
+    const double bound = (T + tau) * maxRate + m * (kp * 1e-4 + kv * 1e-2);
+    INFO("t = " << tc[i] << ": CMC " << fcmc[i] << " N, forward " << ffwd[j] << " N, bound " << bound);
+    CHECK(std::abs(fcmc[i] - ffwd[j]) <= bound);
+    worst = std::max(worst, std::abs(fcmc[i] - ffwd[j]));
+  }
+  WARN("largest muscle force difference " << worst << " N, max dF/dt " << maxRate << " N/s");
+}
