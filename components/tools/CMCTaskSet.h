@@ -32,6 +32,10 @@ class CMC_Joint : public ModelComponent {
   void validate(DiagnosticList& out) const override;
 };
 
-KNEESIM_DEFINE_SET(CMC_TaskSet, CMC_Joint)
+class CMC_TaskSet : public ComponentSet<CMC_Joint> {
+  KNEESIM_COMPONENT(CMC_TaskSet)
+ public:
+  IgnoredProperty defaults{this, "defaults", "OpenSim's default objects; each task gives its own values"};
+};
 
 }  // namespace kneesim

@@ -13,6 +13,8 @@
 #include "tools/ModelLoading.h"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -41,6 +43,10 @@ void CMCTool::addToModel(Model& model, const Registry& registry, const ToolOptio
 void CMCTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) { (void)simulate(registry, plugins, options); }
 
 namespace {
+
+// Passes of the initial-state computation (OpenSim's CMC::computeInitialStates does one; the second
+// starts from muscle states already near equilibrium, where the first window's optimisation is feasible).
+constexpr int kInitialPasses = 2;
 
 // The tracked coordinates of a task file, checked against the model.
 std::vector<KneeCMCController::Task> readTasks(const std::string& file, const Registry& registry, const Model& model) {
@@ -90,6 +96,11 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   settings.window = T;
   settings.maxIterations = maxIterations();
   settings.tolerance = convergenceCriterion.isSet() ? convergenceCriterion() : convergenceTolerance();
+  settings.integrator = options.integrator.value_or(this->integrator());
+  settings.integratorSettings.accuracy = accuracy();
+  settings.integratorSettings.minStep = minStepSize();
+  settings.integratorSettings.maxStep = std::min(maxStepSize(), T);
+  settings.integratorSettings.maxSteps = maxSteps();
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 
@@ -172,6 +183,24 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     for (auto* f : {&controlsOut, &statesOut, &actuationOut, &pErrOut, &qOut}) f->close();
   };
 
+  // Initial auxiliary states as OpenSim's CMC::computeInitialStates: the first window is computed and
+  // integrated, and the muscle states it reaches at t0+T start the run at t0, with q and u from the
+  // desired kinematics (a default fibre length out of equilibrium would otherwise jerk the first windows).
+  for (int pass = 0; pass < kInitialPasses && !auxiliary.empty(); ++pass) {
+    SimTK::State trial = s0;
+    model.system().realize(trial, SimTK::Stage::Acceleration);
+    const KneeCMCController::WindowReport report = controller->computeControls(trial);
+    trial.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+    integrator->initialize(trial);
+    integrator->stepTo(std::min(t0 + T, tf));
+    for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(integrator->getState()));
+    log.write("initial states, pass " + std::to_string(pass + 1) + ": " + (report.converged ? "optimizer ok" : "optimizer failed (" + report.status + ")") + "\n");
+  }
+  // The fibre lengths carried from t0+T sit on the path of t0+T; with a stiff tendon (block: 30 kN/m)
+  // the 6e-5 m the path moved in one window is 1.8 N. They are put in equilibrium at t0 with the
+  // activations reached (OpenSim's equilibrateMuscles).
+  if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+
   // 4. Window by window: controls at t, a row at t, integrate to t+T.
   {
     std::ostringstream line;
@@ -188,6 +217,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       std::ostringstream line;
       line << "window t = " << report.time << " s: " << (report.converged ? "optimizer ok" : "optimizer FAILED: " + report.status)
            << ", " << report.seconds * 1e3 << " ms";
+      line << ", force solve " << report.forceIterations << " it., residual " << report.forceResidual << " N";
       if (report.excitationsAtBound) line << ", " << report.excitationsAtBound << " excitation(s) at a bound";
       log.write(line.str() + "\n");
       if (!report.converged) {
@@ -203,6 +233,13 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       integrator->stepTo(tNext);
       s = integrator->getState();
       result.reachedTime = tNext;
+      if (std::getenv("CMC_DEBUG")) {
+        model.system().realize(s, SimTK::Stage::Acceleration);
+        const auto line = actuators[0]->forceLine(s);
+        std::fprintf(stderr, "t=%g qdd_des=%g qdd=%g level=%g act=%g F=%g Fline=%g\n", tNext, controller->desiredAccelerations()[0],
+                     s.getUDot()[0], controller->levels()[0], actuators[0]->activationLevel(s), actuators[0]->actuation(s),
+                     line.gain * actuators[0]->activationLevel(s) + line.bias);
+      }
     }
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
     record(s);

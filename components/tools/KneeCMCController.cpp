@@ -18,6 +18,12 @@ namespace {
 constexpr int kSubsteps = 20;
 // Bisection stops when a(t+T) is this close to the target (the brief's 1e-6, with margin).
 constexpr double kActivationTolerance = 1e-7;
+// Step 5 stops when every muscle force at t+T is this close to its optimal force, relative to its force
+// line's gain (~F_max f_L f_V; 1e-6 of it is ~1e-4 N on the block's 100 N muscle), or after kForceIterations Newton steps.
+constexpr double kForceTolerance = 1e-6;
+constexpr int kForceIterations = 20;
+// Excitation step of the finite-difference slope dF(t+T)/du.
+constexpr double kExcitationStep = 1e-4;
 
 // The fast target: min sum w_i a_i^2 s.t. A_task (gain o a + bias) + b_task = q''_des.
 class FastTarget : public SimTK::OptimizerSystem {
@@ -80,6 +86,7 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     if (actuators_[i]->isMuscle() && volumeSum > 0) weights_[i] = volume[i] / (volumeSum / muscles);
   controls_.assign(actuators_.size(), 0.0);
   levels_.assign(actuators_.size(), 0.0);
+  windowIntegrator_ = simulation::makeIntegrator(settings.integrator, model.system(), settings.integratorSettings);
   for (std::size_t i = 0; i < actuators_.size(); ++i) {
     levels_[i] = actuators_[i]->activationLevel(s);
     controls_[i] = levels_[i];
@@ -194,8 +201,58 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     controls_[i] = excitationFor(s, *actuators_[i], actuators_[i]->activationLevel(s), levels_[i], atBound);
     report.excitationsAtBound += atBound;
   }
+
+  // 5. Excitations refined to the optimal forces at t+T (the header says why).
+  std::vector<std::size_t> muscles;
+  std::vector<double> forceTarget(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    forceTarget[i] = gain[i] * levels_[i] + bias[i];
+    if (actuators_[i]->hasActivationDynamics()) muscles.push_back(i);
+  }
+  if (!muscles.empty()) {
+    std::vector<double> f = forcesAfterWindow(s, controls_);
+    for (int it = 0; it < kForceIterations; ++it) {
+      double worst = 0;
+      bool done = true;
+      for (std::size_t i : muscles) {
+        worst = std::max(worst, std::abs(f[i] - forceTarget[i]));
+        const double tolerance = kForceTolerance * std::max(1.0, std::abs(gain[i]));
+        const bool stuck = (f[i] < forceTarget[i] && controls_[i] >= actuators_[i]->maxControl()) ||
+                           (f[i] > forceTarget[i] && controls_[i] <= actuators_[i]->minControl());
+        if (std::abs(f[i] - forceTarget[i]) > tolerance && !stuck) done = false;
+      }
+      report.forceResidual = worst;
+      if (done) break;
+      ++report.forceIterations;
+      std::vector<double> trial = controls_;
+      for (std::size_t i : muscles) trial[i] = controls_[i] + (controls_[i] + kExcitationStep <= actuators_[i]->maxControl() ? kExcitationStep : -kExcitationStep);
+      const std::vector<double> fTrial = forcesAfterWindow(s, trial);
+      for (std::size_t i : muscles) {
+        const double slope = (fTrial[i] - f[i]) / (trial[i] - controls_[i]);
+        if (slope > 0) controls_[i] = std::clamp(controls_[i] + (forceTarget[i] - f[i]) / slope, actuators_[i]->minControl(), actuators_[i]->maxControl());
+      }
+      f = forcesAfterWindow(s, controls_);
+      report.forceResidual = 0;
+      for (std::size_t i : muscles) report.forceResidual = std::max(report.forceResidual, std::abs(f[i] - forceTarget[i]));
+    }
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
+}
+
+std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {
+  const std::vector<double> kept = controls_;
+  controls_ = controls;
+  SimTK::State w = s;
+  w.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);  // the controls changed
+  windowIntegrator_->initialize(w);
+  windowIntegrator_->stepTo(s.getTime() + settings_.window);
+  const SimTK::State& end = windowIntegrator_->getState();
+  model_.system().realize(end, SimTK::Stage::Dynamics);
+  std::vector<double> f(actuators_.size());
+  for (std::size_t i = 0; i < actuators_.size(); ++i) f[i] = actuators_[i]->actuation(end);
+  controls_ = kept;
+  return f;
 }
 
 }  // namespace kneesim

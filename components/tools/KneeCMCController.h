@@ -12,16 +12,25 @@
 //      q''(f(a)) = q''_des for every tracked coordinate, f_i = gain_i a_i + bias_i (Actuator::forceLine);
 //      V_i: muscle volume F_max l_M0 over the mean of the model's muscles, 1 for non-muscle actuators
 //      (OpenSim's fast target weights them alike); SimTK::Optimizer, InteriorPoint (IPOPT, as OpenSim);
-//   4. excitations: per muscle, the constant u in [min_control, max_control] whose activation dynamics,
-//      integrated over T from a(t), reach the desired activation at t+T within 1e-6 (bisection on u, the
-//      activation at t+T being increasing in u; RK4 with T/kSubsteps steps); u at a bound when the target
-//      is out of reach.
+//   4. excitations: per muscle, first the constant u in [min_control, max_control] whose activation
+//      dynamics, integrated over T from a(t), reach the desired activation at t+T within 1e-6 (bisection on
+//      u, the activation at t+T being increasing in u; RK4 with T/kSubsteps steps; u at a bound when the
+//      target is out of reach);
+//   5. then, as OpenSim's CMC does (its VectorFunctionForActuators and root solver), u refined so that the
+//      muscle force at t+T, from the model integrated over the window with the held excitations, is the
+//      optimal force f_i = gain_i a_i + bias_i (Newton on u with a finite-difference slope, every muscle at
+//      once, to within kForceTolerance x the force line's gain). Why: step 3's force line holds the fibre velocity, but the
+//      fibre velocity changes when the activation does (tendon compliance): on the hanging block the force
+//      at t+T missed the optimal one by up to 4 % (0.4 N of 10.6 N) and the block drifted 2.6 mm from its
+//      trajectory; with step 5 it tracks to well below 0.1 mm (tests/tools/cmc_tool_test.cpp).
 // Limitations (issue 16, next parts): models with constraints (the unit-force map would need the
 // constrained accelerations), the slow target, control bounds over time (constraints_file).
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
+#include "simulation/StepIntegrator.h"
 #include "tools/CoordinateTrajectory.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +47,8 @@ class KneeCMCController : public ControlSource {
     double window = 0.01;        // T [s]
     int maxIterations = 1000;    // optimizer_max_iterations
     double tolerance = 1e-3;     // optimizer_convergence_criterion (optimization_convergence_tolerance)
+    simulation::IntegratorKind integrator = simulation::IntegratorKind::RungeKuttaMerson;  // step 5's window integration
+    simulation::IntegratorSettings integratorSettings;
   };
   struct WindowReport {
     double time = 0;
@@ -45,6 +56,8 @@ class KneeCMCController : public ControlSource {
     std::string status;          // the optimiser's message when it failed; "ok" otherwise
     double seconds = 0;          // wall time of the window's computation
     int excitationsAtBound = 0;  // muscles whose target activation was out of reach over T
+    int forceIterations = 0;     // step 5's Newton iterations
+    double forceResidual = 0;    // step 5's largest |f(t+T) - f_optimal| [N]
   };
 
   // Throws InputError for a model CMC cannot drive yet (constraints, actuator types without forceLine).
@@ -64,6 +77,8 @@ class KneeCMCController : public ControlSource {
   double activationAfter(const SimTK::State& s, const Actuator& a, double a0, double u) const;
 
   const std::vector<Task>& tasks() const { return tasks_; }
+  // The actuator forces at t+T of the model integrated from s over the window with `controls` held.
+  std::vector<double> forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
   // Of the last window: the desired accelerations and the optimal levels (activations / controls).
   const std::vector<double>& desiredAccelerations() const { return desired_qdd_; }
   const std::vector<double>& levels() const { return levels_; }
@@ -76,6 +91,7 @@ class KneeCMCController : public ControlSource {
   std::vector<Actuator*> actuators_;
   std::vector<double> weights_;
   std::vector<double> controls_, levels_, desired_qdd_;
+  std::unique_ptr<simulation::StepIntegrator> windowIntegrator_;
 };
 
 }  // namespace kneesim

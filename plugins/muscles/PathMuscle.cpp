@@ -236,15 +236,12 @@ void PathMuscle::addUnitGeneralizedForces(const SimTK::State& s, SimTK::Vector& 
 }
 
 Actuator::ForceLine PathMuscle::forceLine(const SimTK::State& s) const {
-  const MuscleForceElement& e = elementOfMuscle(*this);
-  MuscleInputs in = e.inputs(s);
-  MuscleDynamics full, none;
-  in.activation = 1;
-  e.law().evaluate(in, full);
-  in.activation = 0;
-  e.law().evaluate(in, none);
-  const double f1 = full.fiberForce * full.cosPennation, f0 = none.fiberForce * none.cosPennation;
-  return {f1 - f0, f0, maxIsometricForce() * optimalFiberLength()};
+  // Active fibre force a f_L(l_M) f_V(v_M) F_max is linear in a with l_M and v_M held; the law cannot be
+  // asked at another activation instead, since an equilibrium law solves v_M so that the fibre force
+  // always equals the tendon force.
+  const MuscleDynamics& d = dynamics(s);
+  const double perActivation = d.activation > 0 ? d.activeFiberForce / d.activation : 0.0;
+  return {perActivation * d.cosPennation, d.passiveFiberForce * d.cosPennation, maxIsometricForce() * optimalFiberLength()};
 }
 
 bool PathMuscle::hasActivationDynamics() const { return elementOfMuscle(*this).law().hasActivationState(); }

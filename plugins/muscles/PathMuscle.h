@@ -145,8 +145,8 @@ class PathMuscle : public Actuator {
   // equilibrate() of this muscle alone (state realized to Velocity).
   void equilibrate(SimTK::State& s) const;
 
-  // For computed muscle control (model/Force.h): f = tendon-direction fibre force at activations 1 and 0
-  // with the fibre length and speed of the state; the path's generalized forces per newton of tension;
+  // For computed muscle control (model/Force.h): f = (a f_L f_V F_max + passive) cos(alpha), the fibre
+  // force along the tendon with the fibre length and speed of the state held; the path's generalized forces per newton of tension;
   // the tendon force; the law's activation dynamics.
   ForceLine forceLine(const SimTK::State& s) const override;
   void addUnitGeneralizedForces(const SimTK::State& s, SimTK::Vector& tau) const override;
