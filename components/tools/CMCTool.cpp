@@ -13,8 +13,6 @@
 #include "tools/ModelLoading.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -233,13 +231,6 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       integrator->stepTo(tNext);
       s = integrator->getState();
       result.reachedTime = tNext;
-      if (std::getenv("CMC_DEBUG")) {
-        model.system().realize(s, SimTK::Stage::Acceleration);
-        const auto line = actuators[0]->forceLine(s);
-        std::fprintf(stderr, "t=%g qdd_des=%g qdd=%g level=%g act=%g F=%g Fline=%g\n", tNext, controller->desiredAccelerations()[0],
-                     s.getUDot()[0], controller->levels()[0], actuators[0]->activationLevel(s), actuators[0]->actuation(s),
-                     line.gain * actuators[0]->activationLevel(s) + line.bias);
-      }
     }
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
     record(s);

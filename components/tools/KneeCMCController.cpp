@@ -196,9 +196,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   for (std::size_t i = 0; i < n; ++i) levels_[i] = x[i];
 
   // 4. Excitations through the activation dynamics over T.
+  std::vector<bool> stepFourAtBound(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     bool atBound = false;
     controls_[i] = excitationFor(s, *actuators_[i], actuators_[i]->activationLevel(s), levels_[i], atBound);
+    stepFourAtBound[i] = atBound;
     report.excitationsAtBound += atBound;
   }
 
@@ -210,30 +212,41 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     if (actuators_[i]->hasActivationDynamics()) muscles.push_back(i);
   }
   if (!muscles.empty()) {
+    // Safeguarded Newton per muscle: [lo, hi] brackets the excitation (the force at t+T increases with u);
+    // a step that leaves it, or a flat slope (excitation below the law's floor, e.g. Thelen's minimum
+    // activation), bisects instead.
+    std::vector<double> lo(n), hi(n);
+    for (std::size_t i : muscles) lo[i] = actuators_[i]->minControl(), hi[i] = actuators_[i]->maxControl();
     std::vector<double> f = forcesAfterWindow(s, controls_);
     for (int it = 0; it < kForceIterations; ++it) {
-      double worst = 0;
       bool done = true;
+      report.forceResidual = 0;
       for (std::size_t i : muscles) {
-        worst = std::max(worst, std::abs(f[i] - forceTarget[i]));
+        report.forceResidual = std::max(report.forceResidual, std::abs(f[i] - forceTarget[i]));
+        (f[i] < forceTarget[i] ? lo[i] : hi[i]) = controls_[i];
         const double tolerance = kForceTolerance * std::max(1.0, std::abs(gain[i]));
-        const bool stuck = (f[i] < forceTarget[i] && controls_[i] >= actuators_[i]->maxControl()) ||
-                           (f[i] > forceTarget[i] && controls_[i] <= actuators_[i]->minControl());
+        const bool stuck = hi[i] - lo[i] < 1e-12;  // at a bound the target is out of reach
         if (std::abs(f[i] - forceTarget[i]) > tolerance && !stuck) done = false;
       }
-      report.forceResidual = worst;
       if (done) break;
       ++report.forceIterations;
       std::vector<double> trial = controls_;
-      for (std::size_t i : muscles) trial[i] = controls_[i] + (controls_[i] + kExcitationStep <= actuators_[i]->maxControl() ? kExcitationStep : -kExcitationStep);
+      for (std::size_t i : muscles) trial[i] = controls_[i] + (controls_[i] + kExcitationStep <= hi[i] ? kExcitationStep : -kExcitationStep);
       const std::vector<double> fTrial = forcesAfterWindow(s, trial);
       for (std::size_t i : muscles) {
         const double slope = (fTrial[i] - f[i]) / (trial[i] - controls_[i]);
-        if (slope > 0) controls_[i] = std::clamp(controls_[i] + (forceTarget[i] - f[i]) / slope, actuators_[i]->minControl(), actuators_[i]->maxControl());
+        const double newton = slope > 0 ? controls_[i] + (forceTarget[i] - f[i]) / slope : SimTK::NaN;
+        controls_[i] = (newton > lo[i] && newton < hi[i]) ? newton : 0.5 * (lo[i] + hi[i]);
       }
       f = forcesAfterWindow(s, controls_);
-      report.forceResidual = 0;
-      for (std::size_t i : muscles) report.forceResidual = std::max(report.forceResidual, std::abs(f[i] - forceTarget[i]));
+    }
+    report.forceResidual = 0;
+    for (std::size_t i : muscles) {
+      report.forceResidual = std::max(report.forceResidual, std::abs(f[i] - forceTarget[i]));
+      // Step 4's bound counts only as a first guess for a muscle; the bound that stays is the one of step 5.
+      const bool atBound = controls_[i] <= actuators_[i]->minControl() || controls_[i] >= actuators_[i]->maxControl();
+      if (stepFourAtBound[i]) --report.excitationsAtBound;
+      if (atBound && std::abs(f[i] - forceTarget[i]) > kForceTolerance * std::max(1.0, std::abs(gain[i]))) ++report.excitationsAtBound;
     }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -72,6 +72,7 @@ TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBl
   CHECK(run.pErr.rows.size() == 91);
   const std::vector<double> err = run.pErr.column("block_ty");
   INFO("pErr RMS " << rms(err) << " m, max " << *std::max_element(err.begin(), err.end()));
+  WARN("pErr RMS " << rms(err) << " m");
   CHECK(rms(err) <= 1e-4);
   CHECK(run.log.find("optimizer FAILED") == std::string::npos);
   // The options the setup gives that KneeSim does not act on are named once.
@@ -100,4 +101,20 @@ TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBl
     worst = std::max(worst, std::abs(fcmc[i] - ffwd[j]));
   }
   WARN("largest muscle force difference " << worst << " N, max dF/dt " << maxRate << " N/s");
+}
+
+TEST_CASE("StifferTrackingGainsShrinkTheBlocksTrackingErrorAsTheClosedLoopPredicts") {
+  const BlockRun soft = runBlock("cmc_block_soft");
+  if (soft.pErr.rows.empty()) return;
+  const BlockRun stiff = runBlock("cmc_block_stiff", "400", "40");
+  const double eSoft = rms(soft.pErr.column("block_ty")), eStiff = rms(stiff.pErr.column("block_ty"));
+  // The tracking error obeys e'' + kv e' + kp e = d (Eq. 7 met at each window's end), d the acceleration the
+  // force misses by. The misses follow the block's motion, about one swing in its 0.9 s (w ~ 2 pi / 0.9
+  // = 7 rad/s), so their content lies in 0..10 rad/s, where |H(jw)| = 1 / |kp - w^2 + j kv w|. Going from
+  // (100, 20) to (400, 40) divides the error by |H_soft| / |H_stiff|: 4 at w = 0, 2.5 at w = 10 rad/s.
+  auto gainRatio = [](double w) { return std::hypot(400 - w * w, 40 * w) / std::hypot(100 - w * w, 20 * w); };
+  const double ratio = eSoft / eStiff;
+  INFO("pErr RMS: kp 100 kv 20 " << eSoft << " m; kp 400 kv 40 " << eStiff << " m; ratio " << ratio);
+  CHECK(ratio >= gainRatio(10));
+  CHECK(ratio <= gainRatio(0) * 1.02);
 }
