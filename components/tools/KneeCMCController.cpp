@@ -93,8 +93,8 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   }
 }
 
-double KneeCMCController::activationAfter(const SimTK::State& s, const Actuator& act, double a0, double u) const {
-  const double h = settings_.window / kSubsteps;
+double activationAfterWindow(const SimTK::State& s, const Actuator& act, double a0, double u, double window) {
+  const double h = window / kSubsteps;
   double a = a0;
   for (int k = 0; k < kSubsteps; ++k) {
     const double k1 = act.activationRate(s, u, a);
@@ -106,18 +106,18 @@ double KneeCMCController::activationAfter(const SimTK::State& s, const Actuator&
   return a;
 }
 
-double KneeCMCController::excitationFor(const SimTK::State& s, const Actuator& act, double a0, double target, bool& atBound) const {
+double excitationForActivation(const SimTK::State& s, const Actuator& act, double a0, double target, double window, bool& atBound) {
   atBound = false;
   double lo = act.minControl(), hi = act.maxControl();
   if (!act.hasActivationDynamics()) {
     atBound = target < lo || target > hi;
     return std::clamp(target, lo, hi);
   }
-  if (activationAfter(s, act, a0, lo) >= target) return atBound = true, lo;
-  if (activationAfter(s, act, a0, hi) <= target) return atBound = true, hi;
+  if (activationAfterWindow(s, act, a0, lo, window) >= target) return atBound = true, lo;
+  if (activationAfterWindow(s, act, a0, hi, window) <= target) return atBound = true, hi;
   for (int it = 0; it < 100 && hi - lo > 1e-14; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const double a = activationAfter(s, act, a0, mid);
+    const double a = activationAfterWindow(s, act, a0, mid, window);
     if (std::abs(a - target) < kActivationTolerance) return mid;
     (a < target ? lo : hi) = mid;
   }
@@ -199,7 +199,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   std::vector<bool> stepFourAtBound(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     bool atBound = false;
-    controls_[i] = excitationFor(s, *actuators_[i], actuators_[i]->activationLevel(s), levels_[i], atBound);
+    controls_[i] = excitationForActivation(s, *actuators_[i], actuators_[i]->activationLevel(s), levels_[i], T, atBound);
     stepFourAtBound[i] = atBound;
     report.excitationsAtBound += atBound;
   }

@@ -36,6 +36,12 @@
 
 namespace kneesim {
 
+// Step 4 for one actuator at s: its activation after `window` seconds at constant excitation u from a0,
+// and the excitation in [min_control, max_control] that reaches `target` (atBound: out of reach, u at
+// the bound). Without activation dynamics the excitation is the target, clamped.
+double activationAfterWindow(const SimTK::State& s, const Actuator& actuator, double a0, double u, double window);
+double excitationForActivation(const SimTK::State& s, const Actuator& actuator, double a0, double target, double window, bool& atBound);
+
 class KneeCMCController : public ControlSource {
  public:
   struct Task {
@@ -71,10 +77,6 @@ class KneeCMCController : public ControlSource {
   // previous window) and keeps them for control().
   WindowReport computeControls(const SimTK::State& s);
 
-  // The excitation held over T that takes activation a0 to `target` (step 4), for actuator i.
-  double excitationFor(const SimTK::State& s, const Actuator& a, double a0, double target, bool& atBound) const;
-  // Activation after T at constant excitation u from a0.
-  double activationAfter(const SimTK::State& s, const Actuator& a, double a0, double u) const;
 
   const std::vector<Task>& tasks() const { return tasks_; }
   // The actuator forces at t+T of the model integrated from s over the window with `controls` held.

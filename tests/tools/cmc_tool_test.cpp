@@ -3,6 +3,8 @@
 #include "io/StorageReader.h"
 #include "tools/CMCTool.h"
 #include "tools/ForwardTool.h"
+#include "tools/KneeCMCController.h"
+#include "simulation/StepIntegrator.h"
 
 #include <catch2/catch.hpp>
 
@@ -117,4 +119,42 @@ TEST_CASE("StifferTrackingGainsShrinkTheBlocksTrackingErrorAsTheClosedLoopPredic
   INFO("pErr RMS: kp 100 kv 20 " << eSoft << " m; kp 400 kv 40 " << eStiff << " m; ratio " << ratio);
   CHECK(ratio >= gainRatio(10));
   CHECK(ratio <= gainRatio(0) * 1.02);
+}
+
+namespace {
+struct HeldExcitation : ControlSource {
+  double u = 0;
+  double control(int, const SimTK::State&) const override { return u; }
+};
+}  // namespace
+
+TEST_CASE("TheWindowExcitationBringsTheMusclesActivationToItsTargetWithinOneMillionth") {
+  const std::string file = test::realData("opensim-core-tests/block_hanging_from_muscle.osim");
+  if (file.empty()) return;
+  test::loadMusclePlugins();
+  auto model = test::modelFromXml(test::readFileText(file), file);
+  model->build();
+  auto held = std::make_shared<HeldExcitation>();
+  model->setControlSource(held);
+  const Actuator& muscle = *model->actuators().front();
+  const double T = 0.01;  // the setup's cmc_time_window
+  // Up from and down to the default activation 0.025, as far as T allows (ta 10 ms, td 40 ms).
+  for (const double target : {0.0235, 0.0249, 0.03, 0.1, 0.3, 0.5}) {
+    SimTK::State s = model->initialState();
+    model->system().realize(s, SimTK::Stage::Velocity);
+    const double a0 = muscle.activationLevel(s);
+    bool atBound = true;
+    held->u = excitationForActivation(s, muscle, a0, target, T, atBound);
+    CHECK_FALSE(atBound);
+    // The activation the whole model reaches with that excitation held, integrated by Simbody.
+    simulation::IntegratorSettings settings;
+    settings.accuracy = 1e-10;
+    auto integrator = simulation::makeIntegrator(simulation::IntegratorKind::RungeKuttaMerson, model->system(), settings);
+    integrator->initialize(s);
+    integrator->stepTo(T);
+    const SimTK::State& end = integrator->getState();
+    model->system().realize(end, SimTK::Stage::Velocity);
+    INFO("target " << target << ", excitation " << held->u);
+    CHECK(std::abs(muscle.activationLevel(end) - target) <= 1e-6);
+  }
 }
