@@ -215,7 +215,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       std::ostringstream line;
       line << "window t = " << report.time << " s: " << (report.converged ? "optimizer ok" : "optimizer FAILED: " + report.status)
            << ", " << report.seconds * 1e3 << " ms";
-      line << ", force solve " << report.forceIterations << " it., residual " << report.forceResidual << " N";
+      line << ", acceleration residual " << report.accelerationResidual << ", force solve " << report.forceIterations << " it., residual " << report.forceResidual << " N";
       if (report.excitationsAtBound) line << ", " << report.excitationsAtBound << " excitation(s) at a bound";
       log.write(line.str() + "\n");
       if (!report.converged) {

@@ -194,6 +194,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     return report;  // previous controls kept
   }
   for (std::size_t i = 0; i < n; ++i) levels_[i] = x[i];
+  {
+    SimTK::Vector c(static_cast<int>(m));
+    target.constraintFunc(x, true, c);
+    for (int k = 0; k < c.size(); ++k) report.accelerationResidual = std::max(report.accelerationResidual, std::abs(c[k]));
+  }
 
   // 4. Excitations through the activation dynamics over T.
   std::vector<bool> stepFourAtBound(n, false);

@@ -62,6 +62,7 @@ class KneeCMCController : public ControlSource {
     std::string status;          // the optimiser's message when it failed; "ok" otherwise
     double seconds = 0;          // wall time of the window's computation
     int excitationsAtBound = 0;  // muscles whose target activation was out of reach over T
+    double accelerationResidual = 0;  // step 3's largest |q''(f) - q''_des| [m/s^2 or rad/s^2]
     int forceIterations = 0;     // step 5's Newton iterations
     double forceResidual = 0;    // step 5's largest |f(t+T) - f_optimal| [N]
   };

@@ -3,6 +3,7 @@
 #include "io/StorageReader.h"
 #include "tools/CMCTool.h"
 #include "tools/ForwardTool.h"
+#include "tools/CoordinateTrajectory.h"
 #include "tools/KneeCMCController.h"
 #include "simulation/StepIntegrator.h"
 
@@ -80,29 +81,26 @@ TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBl
   // The options the setup gives that KneeSim does not act on are named once.
   CHECK(run.log.find("ignored (not implemented): AnalysisSet, ControllerSet") != std::string::npos);
 
-  // The desired motion is the forward run's, so m (g + y''_exp(t)) is the forward run's tendon force F_fwd(t).
-  // CMC's force reaches the level asked at t when the window ends, t + T: it lags by at most one window,
-  // plus the activation's first-order settling tau = ta (0.5 + 1.5 a) (Thelen 2003; ta = 0.01 s) after
-  // that, so |F_cmc(t) - F_fwd(t)| <= (T + tau) max|dF_fwd/dt| + m (kp |e| + kv |e'|) (the feedback's share).
-  const auto tf = run.forwardForces.time();
-  const auto ffwd = run.forwardForces.column("muscle.tendon_force");
-  double maxRate = 0;
-  for (std::size_t i = 1; i < tf.size(); ++i) maxRate = std::max(maxRate, std::abs(ffwd[i] - ffwd[i - 1]) / (tf[i] - tf[i - 1]));
+  // The lag: the controls computed at t_k-1 make the muscle force at t_k = t_k-1 + T the one that gives
+  // q''_des(t_k-1) = y''_exp(t_k) + kv e'(t_k-1) + kp e(t_k-1) (Eq. 7; e = q_exp - q), so, one window late,
+  //   F_cmc(t_k) = m (g + y''_exp(t_k) + kp e(t_k-1) + kv e'(t_k-1)),
+  // to the force solve's tolerance (1e-6 of the force line's gain, ~1e-4 N here). y''_exp is the desired
+  // kinematics' spline (the tool's CoordinateTrajectory over the forward run's states), as is q'_exp.
+  auto model = test::modelFromXml(test::readFileText(test::realData("opensim-core-tests/block_hanging_from_muscle.osim")));
+  model->build();
+  const CoordinateTrajectory desired(run.forward, *model, -1, [](const std::string&) {});
   const auto tc = run.actuation.time();
   const auto fcmc = run.actuation.column("muscle");
-  const auto activation = run.states.column("/forceset/muscle/activation");
-  const double T = 0.01, m = 1, kp = 100, kv = 20;
+  const auto v = run.states.column("/jointset/ground_block/block_ty/speed");
+  const double m = 1, g = 9.80665, kp = 100, kv = 20;  // the block's mass and gravity, the task file's gains
   double worst = 0;
-  for (std::size_t i = 1; i < tc.size(); ++i) {  // the first row: the default fibre length, not in equilibrium
-    const std::size_t j = static_cast<std::size_t>(std::lower_bound(tf.begin(), tf.end(), tc[i] - 1e-9) - tf.begin());
-    REQUIRE(j < tf.size());
-    const double tau = 0.01 * (0.5 + 1.5 * activation[i]);
-    const double bound = (T + tau) * maxRate + m * (kp * 1e-4 + kv * 1e-2);
-    INFO("t = " << tc[i] << ": CMC " << fcmc[i] << " N, forward " << ffwd[j] << " N, bound " << bound);
-    CHECK(std::abs(fcmc[i] - ffwd[j]) <= bound);
-    worst = std::max(worst, std::abs(fcmc[i] - ffwd[j]));
+  for (std::size_t k = 1; k < tc.size(); ++k) {
+    const double asked = m * (g + desired.acceleration(0, tc[k]) + kp * err[k - 1] + kv * (desired.speed(0, tc[k - 1]) - v[k - 1]));
+    INFO("t = " << tc[k] << ": CMC " << fcmc[k] << " N, asked one window earlier " << asked << " N");
+    CHECK(std::abs(fcmc[k] - asked) <= 2e-4);  // the force solve stops within ~1e-4 N
+    worst = std::max(worst, std::abs(fcmc[k] - asked));
   }
-  WARN("largest muscle force difference " << worst << " N, max dF/dt " << maxRate << " N/s");
+  WARN("muscle force against m (g + y''_des) asked one window earlier: largest difference " << worst << " N");
 }
 
 TEST_CASE("StifferTrackingGainsShrinkTheBlocksTrackingErrorAsTheClosedLoopPredicts") {
