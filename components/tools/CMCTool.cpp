@@ -2,6 +2,7 @@
 
 #include "framework/Registry.h"
 #include "framework/XmlComponentReader.h"
+#include "io/FileErrors.h"
 #include "io/StorageReader.h"
 #include "io/StorageStreamWriter.h"
 #include "io/TextStreamWriter.h"
@@ -78,7 +79,15 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   const std::vector<AuxiliaryState> auxiliary = model.auxiliaryStates();
   const double t0 = initialTime(), tf = finalTime(), T = window();
   const std::string kinematicsPath = resolve(desiredKinematicsFile());
-  const io::StorageTable table = io::readStorage(kinematicsPath);
+  const io::StorageTable table = [&] {
+    try {
+      return io::readStorage(kinematicsPath);
+    } catch (const io::FileAccessError& e) {
+      throw InputError(desiredKinematicsFile.location().str() + ": desired_kinematics_file: " + e.what() +
+                       "\n(the coordinates to track over time: the output of inverse kinematics, RRA or a forward run; "
+                       "a relative path is relative to the setup file)");
+    }
+  }();
   for (const auto& w : table.warnings) say("warning: " + w);
   const CoordinateTrajectory desired(table, model, lowpassCutoff(), say);
   const auto& times = desired.sampleTimes();
