@@ -4,8 +4,10 @@
 //   1. the model (ModelTool's prelude, with force_set_files and external_loads_file), the desired
 //      kinematics as splines (CoordinateTrajectory, low-pass filtered at lowpass_cutoff_frequency), the
 //      tracked coordinates of task_set_file's CMC_Joint tasks;
-//   2. the initial coordinates and speeds from the desired kinematics at initial_time, the auxiliary
-//      (muscle) states at their defaults or in equilibrium (solve_for_equilibrium_for_auxiliary_states);
+//   2. the initial coordinates and speeds from the desired kinematics at initial_time; the auxiliary
+//      (muscle) states at their defaults (or in equilibrium: solve_for_equilibrium_for_auxiliary_states),
+//      then, as OpenSim's CMC::computeInitialStates, those reached by computing and integrating the first
+//      window (twice), with the fibre lengths put in equilibrium at initial_time;
 //   3. per window of cmc_time_window T: the controller computes the controls at t, one row of every
 //      output is written at t, and the model is integrated to t+T with those controls held.
 // Outputs in results_directory, named as OpenSim names them: NAME_controls.sto (excitations and
