@@ -244,6 +244,39 @@ void PathMuscle::setFiberLength(SimTK::State& s, double fiberLength) const {
 }
 void PathMuscle::equilibrate(SimTK::State& s) const { elementOfMuscle(*this).equilibrate(s); }
 
+void PathMuscle::addUnitGeneralizedForces(const SimTK::State& s, SimTK::Vector& tau) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  const SimTK::SimbodyMatterSubsystem& matter = dynamic_cast<const Model&>(root()).matter();
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  e.path().applyTension(s, 1.0, bodyForces, mobilityForces);
+  SimTK::Vector generalized;
+  matter.multiplyBySystemJacobianTranspose(s, bodyForces, generalized);
+  tau += generalized;
+  tau += mobilityForces;
+}
+
+Actuator::ForceLine PathMuscle::forceLine(const SimTK::State& s) const {
+  // Active fibre force a f_L(l_M) f_V(v_M) F_max is linear in a with l_M and v_M held; the law cannot be
+  // asked at another activation instead, since an equilibrium law solves v_M so that the fibre force
+  // always equals the tendon force.
+  const MuscleDynamics& d = dynamics(s);
+  const double perActivation = d.activation > 0 ? d.activeFiberForce / d.activation : 0.0;
+  return {perActivation * d.cosPennation, d.passiveFiberForce * d.cosPennation, maxIsometricForce() * optimalFiberLength()};
+}
+
+bool PathMuscle::hasActivationDynamics() const { return elementOfMuscle(*this).law().hasActivationState(); }
+
+double PathMuscle::activationRate(const SimTK::State& s, double excitation, double activation) const {
+  const MuscleForceElement& e = elementOfMuscle(*this);
+  MuscleInputs in = e.inputs(s);
+  in.excitation = excitation;
+  in.activation = activation;
+  MuscleDynamics d;
+  e.law().evaluate(in, d);
+  return d.activationRate;
+}
+
 double PathMuscle::momentArm(const SimTK::State& s, const Coordinate& coordinate) const {
   const MuscleForceElement& e = elementOfMuscle(*this);
   const auto& model = dynamic_cast<const Model&>(root());
