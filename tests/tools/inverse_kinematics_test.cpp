@@ -51,9 +51,7 @@ double trueS(int k) { return 0.1 + 0.01 * k; }
 
 SimTK::Vec3 markerAt(const SimTK::Vec3& p, bool onC, double q, double s) {
   const SimTK::Vec3 local = onC ? p + SimTK::Vec3(s, 0, 0) : p;
-  // The rotation about z written out: GCC 12's -Warray-bounds misreads SimTK::Rotation's constructor under ASan.
-  const double c = std::cos(q), sn = std::sin(q);
-  return {c * local[0] - sn * local[1], sn * local[0] + c * local[1], local[2]};
+  return SimTK::Rotation(q, SimTK::ZAxis) * local;
 }
 
 // A .trc in millimetres of `frames` frames; `blank` (frame, marker) cells are left empty.
