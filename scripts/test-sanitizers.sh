@@ -12,6 +12,9 @@ regex='^(framework|io|functions|geometry|model|simulation)_tests:'
 if [[ "${1:-}" == "--all" ]]; then targets=(all); regex='.'; fi
 
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+# GCC 12 reports -Warray-bounds (SimTK::Rotation's constructors) and -Wmaybe-uninitialized (std::regex) only on the
+# instrumented code, where they are false positives; the plain build keeps both warnings as errors.
+flags+=" -Wno-array-bounds -Wno-maybe-uninitialized"
 # CUDA stays out: the sanitizers do not instrument device code, and CI has no GPU.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNEESIM_BUILD_BENCH=OFF -DCMAKE_CUDA_COMPILER=OFF \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
