@@ -6,6 +6,7 @@
 // Prints a table; --json FILE writes the rows.
 #include "framework/PluginLoader.h"
 #include "../support/BenchModelRegistry.h"
+#include "../support/BenchReportingSteps.h"
 #include "geometry/MeshLoader.h"
 #include "model/ModelTypes.h"
 #include "simulation/StepIntegrator.h"
@@ -74,19 +75,8 @@ int main(int argc, char** argv) {
     gait.model->build();
     SimTK::State s = gait.model->initialState();
     gait.model->setCoordinateValue(s, *gait.model->findCoordinate("knee_angle_r"), -0.6);
-    simulation::IntegratorSettings settings;
-    settings.accuracy = 1e-5;
-    auto integrator = simulation::makeIntegrator(simulation::parseIntegratorKind(kind), gait.model->system(), settings);
-    integrator->initialize(s);
-    const double dt = 0.001;
-    const int steps = 300;
-    const auto t0 = Clock::now();
-    for (int k = 1; k <= steps; ++k) integrator->stepTo(k * dt);
-    const double ms = msSince(t0);
-    char note[128];
-    std::snprintf(note, sizeof note, "%ld internal steps, %ld rhs evals for %d reports of 1 ms", integrator->stepsTaken(),
-                  integrator->rhsEvaluations(), steps);
-    rows.push_back({std::string("gait2354 passive, 1 ms reporting step, ") + kind, ms / steps, note});
+    const bench::ReportingStepTiming timing = bench::timeReportingSteps(gait.model->system(), s, kind, 300);
+    rows.push_back({std::string("gait2354 passive, 1 ms reporting step, ") + kind, timing.msPerStep, timing.note});
   }
 
   {

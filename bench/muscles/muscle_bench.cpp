@@ -6,6 +6,7 @@
 // Prints a table; --json FILE writes the rows.
 #include "PathMuscle.h"
 #include "../support/BenchModelRegistry.h"
+#include "../support/BenchReportingSteps.h"
 #include "framework/PluginLoader.h"
 #include "model/ModelTypes.h"
 #include "simulation/StepIntegrator.h"
@@ -119,20 +120,9 @@ int main(int argc, char** argv) {
       SimTK::State s = gait.model->initialState();
       gait.model->setCoordinateValue(s, *gait.model->findCoordinate("knee_angle_r"), -0.6);
       gait.model->equilibrateAuxiliaryStates(s);
-      simulation::IntegratorSettings settings;
-      settings.accuracy = 1e-5;
-      auto integrator = simulation::makeIntegrator(simulation::parseIntegratorKind(kind), gait.model->system(), settings);
-      integrator->initialize(s);
-      const double dt = 0.001;
-      const int steps = 100;
-      const auto t0 = Clock::now();
-      for (int k = 1; k <= steps; ++k) integrator->stepTo(k * dt);
-      const double ms = msSince(t0);
-      char note[160];
-      std::snprintf(note, sizeof note, "%ld internal steps, %ld rhs evals for %d reports of 1 ms", integrator->stepsTaken(),
-                    integrator->rhsEvaluations(), steps);
+      const bench::ReportingStepTiming timing = bench::timeReportingSteps(gait.model->system(), s, kind, 100);
       rows.push_back({std::string("gait2354 ") + (withMuscles ? "54 muscles at u = 0.2" : "no muscles") + ", 1 ms step, " + kind,
-                      ms / steps, "ms/step", note});
+                      timing.msPerStep, "ms/step", timing.note});
     }
   }
 
