@@ -31,9 +31,9 @@ int runBatchCommand(HostSession& session, const CommandLine& cl) {
       const batch::CaseStatus status = batch::readCaseOutcome(plan, k).status;
       if (!cl.resume || status == batch::CaseStatus::NotRun || (status == batch::CaseStatus::Failed && cl.retryFailed)) work.cases.push_back(k);
     }
-    // What the tasks need to run a case as this command would: the plugins, and a rerun of finished cases.
-    for (const auto& p : cl.plugins) work.extraArguments.insert(work.extraArguments.end(), {"--plugin", p});
-    if (cl.noDefaultPlugins) work.extraArguments.push_back("--no-default-plugins");
+    // What the tasks need to run a case as this command would: its options (plugins, skip types, integrator,
+    // broadphase), and a rerun of finished cases.
+    work.extraArguments = plan.caseOptions;
     if (!cl.resume) work.extraArguments.push_back("--no-resume");
     if (cl.retryFailed) work.extraArguments.push_back("--retry-failed");
     // Under mpirun every rank gets here: the MPI worker gathers on rank 0 alone, even with no case left.
@@ -73,7 +73,16 @@ int runBatchCommand(HostSession& session, const CommandLine& cl) {
     local.resume = cl.resume;
     local.retryFailed = cl.retryFailed;
     local.say = [&options](const std::string& line) { options.say(line); };
-    batch::runLocal(plan, local);
+    const batch::LocalRunReport report = batch::runLocal(plan, local);
+    const std::string summary = batch::gatherSummary(plan);
+    options.say("summary: " + summary);
+    // A script must see that some cases failed (exit 1), though the batch itself ran to its end.
+    if (report.failed > 0) {
+      std::cerr << "kneesim: " << report.failed << " of " << plan.caseCount() << " cases failed; " << summary
+                << " lists each error (--retry-failed reruns them)\n";
+      return 1;
+    }
+    return 0;
   }
   options.say("summary: " + batch::gatherSummary(plan));
   return 0;

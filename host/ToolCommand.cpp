@@ -4,6 +4,8 @@
 #include "geometry/cuda/ContactBackend.h"
 #include "tools/ForwardTool.h"
 
+#include <filesystem>
+
 namespace kneesim::host {
 
 ToolOptions toolOptions(const CommandLine& cl) {
@@ -13,6 +15,8 @@ ToolOptions toolOptions(const CommandLine& cl) {
   if (!cl.broadphase.empty()) options.build.broadphase = geometry::parseContactBackend(cl.broadphase);
   options.resultsDirectoryOverride = cl.resultsDirectory;
   options.quiet = cl.quiet;
+  for (const auto& p : cl.plugins) options.plugins.push_back(std::filesystem::absolute(p).lexically_normal().string());
+  options.noDefaultPlugins = cl.noDefaultPlugins;
   return options;
 }
 

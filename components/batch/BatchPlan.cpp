@@ -104,6 +104,8 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
     plan.caseOptions.insert(plan.caseOptions.end(), {"--broadphase", b == geometry::ContactBackend::Cpu ? "cpu" : b == geometry::ContactBackend::Gpu ? "gpu" : "auto"});
   }
   if (options.quiet) plan.caseOptions.push_back("--quiet");
+  for (const auto& p : options.plugins) plan.caseOptions.insert(plan.caseOptions.end(), {"--plugin", p});
+  if (options.noDefaultPlugins) plan.caseOptions.push_back("--no-default-plugins");
   const fs::path caseFolder = fs::path(plan.resultsDirectory) / "cases" / "case_0000";  // every case folder is at this depth
 
   // 2. The base setup, its plugins and its model.

@@ -6,6 +6,7 @@
 #include "framework/Registry.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace kneesim::batch {
 
@@ -56,8 +57,13 @@ void BatchTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions
   const BatchPlan plan = readBatchPlan(location().file, registry, plugins, options);
   LocalRunOptions local;
   local.say = [&options](const std::string& line) { options.say(line); };
-  runLocal(plan, local);
-  options.say("summary: " + gatherSummary(plan));
+  const LocalRunReport report = runLocal(plan, local);
+  const std::string summary = gatherSummary(plan);
+  options.say("summary: " + summary);
+  // One failed case never stops the batch, but the run must not look like a success to a script.
+  if (report.failed > 0)
+    throw std::runtime_error(std::to_string(report.failed) + " of " + std::to_string(plan.caseCount()) + " cases failed; " + summary +
+                             " lists each error (kneesim batch " + location().file + " --retry-failed reruns them)");
 }
 
 void registerBatchTypes(Registry& registry) {

@@ -22,6 +22,9 @@ struct ToolOptions {
   std::optional<simulation::IntegratorKind> integrator;  // --integrator, overrides the setup's <integrator>
   std::string resultsDirectoryOverride;                  // --results-dir, overrides the setup's results_directory
   ModelBuildOptions build;                  // from the command line (--broadphase), for every model the tool builds
+  // --plugin PATH and --no-default-plugins: the processes a tool starts (a batch's cases) load what this one did.
+  std::vector<std::string> plugins;
+  bool noDefaultPlugins = false;
   bool quiet = false;
   // Wall time after which an explicit integrator still taking tiny steps prints the stiff-model hint once
   // (3 s: long enough that a short run is never bothered, short enough to save a user minutes).

@@ -41,6 +41,24 @@ TEST_CASE("AGridIsEveryCombinationWithTheFirstVariationSlowest") {
         std::vector<std::string>{"/bin/kneesim", "batch", p.setupFile, "--case", "7", "--results-dir", p.resultsDirectory, "--quiet"});  // read quietly
 }
 
+TEST_CASE("ACaseProcessGetsTheCommandLinesPluginsAndOverrides") {
+  // A case runs in its own kneesim process: without the parent's --plugin, --no-default-plugins, --skip-type,
+  // --integrator and --broadphase it would run another model, or fail on a type only the plugin declares.
+  batch::registerBatchTypes(test::registry());
+  ToolOptions options;
+  options.quiet = true;
+  options.plugins = {"/opt/lab/libmy_ligaments.so"};
+  options.noDefaultPlugins = true;
+  options.extraSkipTypes = {"WrapEllipsoid"};
+  options.integrator = simulation::IntegratorKind::RungeKuttaMerson;
+  const auto p = batch::readBatchPlan(test::writePendulumBatch("batch_case_options", kAngles), test::registry(), test::pluginLoader(), options);
+  const std::vector<std::string> argv = p.caseCommand(0, "/bin/kneesim");
+  const std::vector<std::string> expectedTail{"--skip-type", "WrapEllipsoid", "--integrator", "RungeKuttaMerson", "--quiet",
+                                              "--plugin", "/opt/lab/libmy_ligaments.so", "--no-default-plugins"};
+  REQUIRE(argv.size() == 7 + expectedTail.size());
+  CHECK(std::vector<std::string>(argv.begin() + 7, argv.end()) == expectedTail);
+}
+
 TEST_CASE("AZipTakesTheIthValuesTogether") {
   const auto p = plan(test::writePendulumBatch("batch_zip", std::string(kAngles) + kMasses, "<combination>zip</combination>"));
   REQUIRE(p.caseCount() == 3);

@@ -48,7 +48,8 @@ TEST_CASE("AFailedCaseIsListedWithItsErrorAndTheOtherCasesFinish") {
   const std::string file = test::writePendulumBatch(
       "batch_failed_case", R"(<Variation name="tf"><properties>setup:/final_time</properties><values>2 0.5 2</values></Variation>)");
   const fs::path dir = fs::path(file).parent_path();
-  REQUIRE(runKneesim("batch " + file + " -j 2") == 0);
+  // The batch runs to its end, and exits 1 so that a script sees the failure.
+  REQUIRE(runKneesim("batch " + file + " -j 2") == 1);
   const std::string summary = test::readFileText((dir / "batch" / "summary.csv").string());
   CHECK(summary.rfind("case,status,tf,peak_theta,theta_at_1s,error\n", 0) == 0);
   CHECK(summary.find("\n0,done,2,") != std::string::npos);
@@ -59,10 +60,11 @@ TEST_CASE("AFailedCaseIsListedWithItsErrorAndTheOtherCasesFinish") {
   const auto statusTime = [&](int k) { return fs::last_write_time(dir / "batch" / "cases" / ("case_000" + std::to_string(k)) / "status.txt"); };
   const auto done0 = statusTime(0), failed1 = statusTime(1);
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  REQUIRE(runKneesim("batch " + file) == 0);
+  REQUIRE(runKneesim("batch " + file) == 1);  // still one failed case
   CHECK(statusTime(0) == done0);
   CHECK(statusTime(1) == failed1);
-  REQUIRE(runKneesim("batch " + file + " --retry-failed") == 0);
+  REQUIRE(runKneesim("batch " + file + " --retry-failed") == 1);
+  CHECK(runKneesim("run " + file) == 1);  // kneesim run BATCH.xml alike
   CHECK(statusTime(0) == done0);
   CHECK(statusTime(1) != failed1);
 }
