@@ -2,9 +2,9 @@
 // before any case runs.
 #include "batch/BatchPlan.h"
 
-#include "batch/InputFiles.h"
 #include "batch/PlanData.h"
 #include "batch/PropertyPath.h"
+#include "framework/InputFiles.h"
 #include "framework/PluginLoader.h"
 #include "tools/ForwardTool.h"
 #include "tools/ModelTool.h"
@@ -228,9 +228,9 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
   // 5. The trees as the case folders see them: inputs found from cases/case_K, the tool's results in the case folder.
   if (data->modelVaried) {
     auto* model = dynamic_cast<Model*>(data->model.root.get());
-    detail::rebaseInputFiles(*data->model.root, [model](const std::string& f) { return model->findModelFile(f); }, caseFolder);
+    rebaseInputFiles(*data->model.root, [model](const std::string& f) { return model->findModelFile(f); }, caseFolder);
   }
-  detail::rebaseInputFiles(*data->setup.root, [baseTool](const std::string& f) {
+  rebaseInputFiles(*data->setup.root, [baseTool](const std::string& f) {
     const std::string p = baseTool->resolve(f);
     return fs::exists(p) ? p : std::string();
   }, caseFolder);

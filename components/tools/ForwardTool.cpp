@@ -1,5 +1,7 @@
 #include "tools/ForwardTool.h"
 
+#include "tools/CartilageFromBoneTool.h"
+
 #include "framework/XmlComponentReader.h"
 #include "io/StorageReader.h"
 #include "io/StorageStreamWriter.h"
@@ -8,6 +10,7 @@
 #include "model/Model.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/CMCTool.h"
+#include "tools/CartilageFromBoneTool.h"
 #include "tools/ForceOutputs.h"
 #include "tools/InverseDynamicsTool.h"
 #include "tools/InverseKinematicsTool.h"
@@ -306,6 +309,7 @@ void registerToolTypes(Registry& registry) {
   registry.add<InverseDynamicsTool>("Inverse dynamics setup (OpenSim InverseDynamicsTool)");
   registerInverseKinematicsTypes(registry);
   registerCMCTypes(registry);
+  registerCartilageFromBoneTypes(registry);
 }
 
 }  // namespace kneesim

@@ -3,3 +3,5 @@ kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_te
 # The real models load whole: their muscles need the ligaments (GeometryPath) and muscles plugins.
 add_dependencies(tools_tests kneesim_ligaments kneesim_muscles)
 add_dependencies(ik_real_data_tests kneesim_ligaments kneesim_muscles)
+kneesim_add_test(NAME cartilage_tool_tests SOURCES cartilage_from_bone_tool_test.cpp LIBS kneesim_test_support)
+add_dependencies(cartilage_tool_tests kneesim_ligaments kneesim_muscles kneesim_contact)

@@ -1,12 +1,12 @@
-#include "batch/InputFiles.h"
+#include "framework/InputFiles.h"
 
 #include "framework/PropertyValue.h"
 
-namespace kneesim::batch::detail {
+namespace kneesim {
 
 namespace fs = std::filesystem;
 
-void rebaseInputFiles(Component& root, const std::function<std::string(const std::string&)>& find, const fs::path& caseFolder) {
+void rebaseInputFiles(Component& root, const std::function<std::string(const std::string&)>& find, const fs::path& folder) {
   root.forEach([&](Component& c) {
     for (PropertyBase* p : c.properties()) {
       auto* value = dynamic_cast<ValuePropertyBase*>(p);
@@ -21,7 +21,7 @@ void rebaseInputFiles(Component& root, const std::function<std::string(const std
         if (fs::path(e).is_absolute()) continue;
         const std::string found = find(e);
         if (found.empty()) continue;
-        e = fs::weakly_canonical(fs::absolute(found)).lexically_relative(fs::weakly_canonical(caseFolder)).string();
+        e = fs::weakly_canonical(fs::absolute(found)).lexically_relative(fs::weakly_canonical(folder)).string();
         changed = true;
       }
       if (changed) value->parseText(property_text::format(entries));
@@ -29,4 +29,4 @@ void rebaseInputFiles(Component& root, const std::function<std::string(const std
   });
 }
 
-}  // namespace kneesim::batch::detail
+}  // namespace kneesim
