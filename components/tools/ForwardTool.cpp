@@ -14,6 +14,7 @@
 #include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
+#include "tools/TibiofemoralForces.h"
 
 #include <chrono>
 #include <cmath>
@@ -306,6 +307,7 @@ void registerToolTypes(Registry& registry) {
   registry.add<InverseDynamicsTool>("Inverse dynamics setup (OpenSim InverseDynamicsTool)");
   registerInverseKinematicsTypes(registry);
   registerCMCTypes(registry);
+  registerTibiofemoralForcesTypes(registry);
 }
 
 }  // namespace kneesim

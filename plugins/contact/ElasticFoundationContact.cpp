@@ -265,6 +265,10 @@ std::vector<std::string> ElasticFoundationContact::outputNames() const {
                                  "top5_mean_pressure", "triangles_in_contact", "potential_energy"};
   for (const auto& region : regionNames())
     for (const char* q : {"_force", "_area", "_cop_x", "_cop_y", "_cop_z"}) names.push_back(region + q);
+  // Each region's force on the casting body as a vector in ground (tools/TibiofemoralForces.h projects it
+  // on the tibia's long axis), after the outputs above so that their positions stay.
+  for (const auto& region : regionNames())
+    for (const char* q : {"_force_x", "_force_y", "_force_z"}) names.push_back(region + q);
   return names;
 }
 
@@ -289,6 +293,10 @@ void ElasticFoundationContact::computeOutputs(const SimTK::State& s, double* v) 
     *out++ = g.normalForce;
     *out++ = g.area;
     for (int i = 0; i < 3; ++i) *out++ = g.centreOfPressure_G[i];
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& g = k < r.regions.size() ? r.regions[k] : geometry::ContactRegionResult{};
+    for (int i = 0; i < 3; ++i) *out++ = g.force_G[i];
   }
 }
 

@@ -11,7 +11,7 @@
 // two layers in series, each with its own E, nu and h.
 //
 // Outputs (per state, in ground): force and moment on the casting body, contact area, centre of
-// pressure, mean/max/top-5% pressure, and force, area and centre of pressure per region (two
+// pressure, mean/max/top-5% pressure, and force (normal sum, then as a vector), area and centre of pressure per region (two
 // regions split by a plane; by default normal to the casting body's z axis, through the surface's
 // area centroid, which for a right knee in OpenSim axes puts medial at z < 0 and lateral at z > 0).
 //

@@ -1,4 +1,4 @@
-kneesim_add_test(NAME bad_inputs_tests SOURCES bad_inputs_test.cpp BadInputCase.cpp kill_safety_test.cpp muscle_bad_inputs_test.cpp cmc_bad_inputs_test.cpp batch_bad_inputs_test.cpp
+kneesim_add_test(NAME bad_inputs_tests SOURCES bad_inputs_test.cpp BadInputCase.cpp kill_safety_test.cpp muscle_bad_inputs_test.cpp cmc_bad_inputs_test.cpp batch_bad_inputs_test.cpp dm_gait_cmc_script_test.cpp
   LIBS kneesim_test_support kneesim_knee_generator)
 add_dependencies(bad_inputs_tests kneesim kneesim_contact kneesim_ligaments kneesim_knee_mechanics kneesim_muscles)
 target_compile_definitions(bad_inputs_tests PRIVATE KNEESIM_BINARY="$<TARGET_FILE:kneesim>")
