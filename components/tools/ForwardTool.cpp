@@ -14,7 +14,7 @@
 #include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
-#include "tools/TibiofemoralForces.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <chrono>
 #include <cmath>

@@ -12,7 +12,9 @@
 #   TRIAL_NAME_ik.mot, _ik_marker_errors.sto  inverse kinematics
 #   TRIAL_NAME_states.sto, _controls.sto, _pErr.sto, _log.txt, _report.html, ...  computed muscle control
 #   tibiofemoral_forces.csv              time,medial_N,lateral_N,total_N: compressive forces on the tibial insert
-#                                        along the tibia's long axis, the trial's own time (tools/TibiofemoralForces.h)
+#                                        along the tibia's long axis, the trial's own time (kneesim knee-report, which
+#                                        also writes knee_report.html, where kneesim has it; else replayed from the
+#                                        states by TibiofemoralForcesTool, tools/TibiofemoralForceReplay.h)
 #   pipeline_log.txt                     every command run, with its output
 # Exit status: 0 success; 1 bad input or a failed step (the message names it; every result up to the failure
 # stays in OUT_FOLDER, and tibiofemoral_forces.csv is written from the CMC states reached); 2 usage.
@@ -38,7 +40,7 @@ usage() {
 }
 fail() { echo "run_trial.sh: $*" >&2; exit 1; }
 
-t0="" tf="" duration="" model="" reserves="" mode=auto skip_ik=0
+t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0
 positional=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -127,9 +129,11 @@ if [ -z "$t0" ]; then
   step gait-cycle "$loads" "$trc" calcn_r R_Heel R_Psis,L_Psis > "$out/gait_cycle.txt" || fail "the gait cycle could not be found (above); give --initial-time and --final-time"
   t0="$(sed -n 's/^initial_time=//p' "$out/gait_cycle.txt")" tf="$(sed -n 's/^final_time=//p' "$out/gait_cycle.txt")"
   is_number "$t0" && is_number "$tf" || fail "kneesim gait-cycle printed no initial_time/final_time ($out/gait_cycle.txt)"
+  toe_off="$(sed -n 's/^toe_off=//p' "$out/gait_cycle.txt")"
 else
   printf '# the window given on the command line\ninitial_time=%s\nfinal_time=%s\n' "$t0" "$tf" > "$out/gait_cycle.txt"
 fi
+cycle_t0="$t0" cycle_tf="$tf"  # the whole cycle (the report's 0-100 %), before --duration shortens the window
 if [ -n "$duration" ]; then
   tf="$(awk -v a="$t0" -v d="$duration" -v b="$tf" 'BEGIN { e = a + d; if (e > b) e = b; printf "%.10g", e }')"
   echo "# --duration $duration: simulated up to final_time=$tf" >> "$out/gait_cycle.txt"
@@ -179,20 +183,29 @@ step run "$cmc_setup"
 cmc_status=$?
 say "CMC: exit status $cmc_status after $(( $(date +%s) - start )) s"
 
-# 4. The tibiofemoral forces from the states CMC reached (all of them, or those up to a failure).
-states="$out/${trial}_states.sto"
+# 4. The outputs and the report: `kneesim knee-report` (tools/KneeGaitReport.h: tibiofemoral_forces.csv from the run's
+# NAME_forces.sto, knee_report.html against the implant's forces where the trial has them) where this kneesim has it;
+# the forces alone replayed from the states otherwise, or when it wrote none. Either way from what CMC reached: all
+# of the window, or the part up to a failure.
+states="$out/${trial}_states.sto" csv="$out/tibiofemoral_forces.csv"
+rm -f "$csv"
+if "$kneesim" --help 2>/dev/null | grep -q "knee-report"; then
+  report=(knee-report "$out" --cycle "$cycle_t0" "$cycle_tf" --model "$model" --contact knee_contact --out "$out" --title "DM $trial")
+  is_number "$toe_off" && report+=(--toe-off "$toe_off")
+  measured="$trial_folder/../knee_forces/${trial}_tibial_forces.csv"
+  [ -r "$measured" ] && report+=(--measured "$measured")
+  fluoroscopy="$trial_folder/../fluoroscopy/Fluoroscopic Gait Data.sto"
+  [ -r "$fluoroscopy" ] && report+=(--fluoroscopy "$fluoroscopy")
+  say "== outputs and report: kneesim knee-report"
+  step "${report[@]}" || say "note: kneesim knee-report failed (above)"
+fi
+if [ ! -s "$csv" ] && [ -s "$states" ]; then
+  say "== tibiofemoral forces from the states: $csv"
+  step tool TibiofemoralForcesTool "model_file=$model" "states_file=$states" "results_directory=$out" "output_file=tibiofemoral_forces.csv" ||
+    say "note: the tibiofemoral forces could not be replayed (above)"
+fi
 forces_status=1
-if [ -s "$states" ]; then
-  say "== tibiofemoral forces: $out/tibiofemoral_forces.csv"
-  step tool TibiofemoralForcesTool "model_file=$model" "states_file=$states" "results_directory=$out" "output_file=tibiofemoral_forces.csv"
-  forces_status=$?
-fi
-
-# 5. The issue's report (helper H4's command), where this kneesim has it.
-if [ "$cmc_status" = 0 ] && "$kneesim" list-types KneeGaitReport > /dev/null 2>&1; then
-  say "== report: kneesim tool KneeGaitReport"
-  step tool KneeGaitReport "results_directory=$out" "trial_name=$trial" || say "note: the report failed (above); the results are in $out"
-fi
+[ -s "$csv" ] && forces_status=0
 
 if [ "$cmc_status" != 0 ]; then
   fail "computed muscle control failed (above; log ${trial}_log.txt). The results up to the failure are in $out$( [ "$forces_status" = 0 ] && echo ", tibiofemoral_forces.csv included")"

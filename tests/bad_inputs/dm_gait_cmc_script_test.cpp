@@ -20,14 +20,18 @@ namespace {
 const std::string kScript = std::string(KNEESIM_SOURCE_DIR) + "/examples/dm_gait_cmc/run_trial.sh";
 
 // The stand-in: logs each call to calls.txt beside it; FAKE_CYCLE="T0 TF" is what gait-cycle prints; FAKE_CMC_EXIT
-// the CMC run's status (it writes two state rows first).
-const std::string kFakeKneesim = R"(#!/usr/bin/env bash
+// the CMC run's status (it writes two state rows first); FAKE_KNEE_REPORT set: it has `knee-report` (helper H4's).
+const std::string kFakeKneesim = R"SH(#!/usr/bin/env bash
 here="$(cd "$(dirname "$0")" && pwd)"
 echo "$*" >> "$here/calls.txt"
 field() { sed -n "s:.*<$1>\(.*\)</$1>.*:\1:p" "$2" | head -1; }
 case "$1" in
   gait-cycle) read -r a b <<< "${FAKE_CYCLE:-1.0 1.4}"; printf '# fake\ninitial_time=%s\nfinal_time=%s\ntoe_off=1.2\n' "$a" "$b" ;;
   list-types) exit 0 ;;
+  --help) [ -z "${FAKE_KNEE_REPORT:-}" ] || echo "  knee-report RESULTS ..." ;;
+  knee-report)
+    while [ $# -gt 0 ]; do [ "$1" = --out ] && out="$2"; shift; done
+    printf 'time,medial_N,lateral_N,total_N\n1,4,5,9\n' > "$out/tibiofemoral_forces.csv"; echo "<html/>" > "$out/knee_report.html" ;;
   run)
     out="$(field results_directory "$2")"
     if grep -q InverseKinematicsTool "$2"; then echo "time q" > "$out/$(field output_motion_file "$2")"; exit 0; fi
@@ -39,7 +43,7 @@ case "$1" in
     for a in "$@"; do case "$a" in results_directory=*) out="${a#*=}" ;; output_file=*) file="${a#*=}" ;; esac; done
     printf 'time,medial_N,lateral_N,total_N\n1,1,2,3\n' > "$out/$file" ;;
 esac
-)";
+)SH";
 
 // A .trc with `markers` (tab-separated names), frames every 1/120 s from t0 to t1, every marker at 1 2 3.
 std::string trc(const std::vector<std::string>& markers, double t0, double t1) {
@@ -171,4 +175,21 @@ TEST_CASE("TheDMPipelineScriptKeepsTheResultsUpToAFailedCMCAndWritesTheirForces"
   const std::string cmc = kneesim::test::readFileText(dir + "/out/T_Setup_CMC.xml");
   CHECK_THAT(cmc, Catch::Contains("<prescribed_coordinates>pelvis_*") && Catch::Contains("<zero_acceleration_coordinates>knee_tx_r knee_ty_r knee_tz_r pf_ty_r") &&
                       Catch::Contains("DM_CMC_Tasks.xml"));
+}
+
+TEST_CASE("TheDMPipelineScriptHandsTheOutputsToKneeReportWhereKneesimHasIt") {
+  const std::string dir = kneesim::test::tempDirectory("dm_script_report");
+  for (const auto& [path, text] : trial(trc(requiredMarkers(), 0.5, 2.0), grf(0.5, 2.0))) {
+    fs::create_directories(fs::path(dir + "/" + path).parent_path());
+    kneesim::test::writeFile(dir + "/" + path, text);
+  }
+  const auto r = kneesim::test::runCommand(script("FAKE_KNEE_REPORT=1"), "--duration 0.05 " + kArgs, dir);
+  INFO(r.output);
+  CHECK(r.exitCode == 0);
+  const std::string calls = kneesim::test::readFileText(dir + "/calls.txt");
+  // The report spans the whole cycle (1.0 to 1.4 s, toe-off 1.2 s) though the window simulated is 0.05 s of it.
+  CHECK_THAT(calls, Catch::Contains("knee-report ") && Catch::Contains("--cycle 1.0 1.4") && Catch::Contains("--toe-off 1.2") &&
+                        Catch::Contains("--contact knee_contact"));
+  CHECK_THAT(calls, !Catch::Contains("TibiofemoralForcesTool"));  // its csv is the one kept
+  CHECK(kneesim::test::readFileText(dir + "/out/tibiofemoral_forces.csv") == "time,medial_N,lateral_N,total_N\n1,4,5,9\n");
 }

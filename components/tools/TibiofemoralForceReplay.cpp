@@ -1,4 +1,4 @@
-#include "tools/TibiofemoralForces.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include "framework/Registry.h"
 #include "io/FileErrors.h"
@@ -20,15 +20,15 @@ std::size_t outputIndex(const std::vector<std::string>& names, const std::string
 
 }  // namespace
 
-TibiofemoralForceProbe::TibiofemoralForceProbe(const Model& model, const std::string& contactName, const std::string& tibiaBody,
-                                               const SimTK::Vec3& longAxis_T) {
+TibiofemoralForceProbe::TibiofemoralForceProbe(const Model& model, const std::string& contactName, const SimTK::Vec3& longAxis_B) {
   const std::string where = model.location().file.empty() ? model.name() : model.location().file;
+  auto hasRegions = [](const Force& f) { return outputIndex(f.outputNames(), "medial_casting_force_x") < f.outputNames().size(); };
   for (const Force* f : model.forces())
     if (f->name() == contactName) contact_ = f;
   if (!contact_) {
     std::string contacts;
     for (const Force* f : model.forces())
-      if (outputIndex(f->outputNames(), "medial_force_x") < f->outputNames().size()) contacts += (contacts.empty() ? "" : ", ") + f->name();
+      if (hasRegions(*f)) contacts += (contacts.empty() ? "" : ", ") + f->name();
     throw InputError(where + ": the model has no force '" + contactName + "' (the tibiofemoral contact); " +
                      (contacts.empty() ? std::string("it has no contact force with medial and lateral regions")
                                        : "its contact forces with medial and lateral regions: " + contacts) +
@@ -36,31 +36,25 @@ TibiofemoralForceProbe::TibiofemoralForceProbe(const Model& model, const std::st
   }
   const std::vector<std::string> names = contact_->outputNames();
   outputCount_ = names.size();
-  medial_ = outputIndex(names, "medial_force_x");
-  lateral_ = outputIndex(names, "lateral_force_x");
+  medial_ = outputIndex(names, "medial_casting_force_x");
+  lateral_ = outputIndex(names, "lateral_casting_force_x");
   if (medial_ + 2 >= names.size() || lateral_ + 2 >= names.size())
     throw InputError(contact_->location().str() + ": " + contact_->describe() +
-                     " has no force-vector outputs medial_force_x/_y/_z and lateral_force_x/_y/_z; an elastic-foundation contact "
+                     " has no outputs medial_casting_force_x/_y/_z and lateral_casting_force_x/_y/_z; an elastic-foundation contact "
                      "(Smith2018ArticularContactForce) has them when its region_names are 'medial lateral' (the default)");
-  const Body* body = nullptr;
-  for (const Body* b : model.bodies())
-    if (b->name() == tibiaBody) body = b;
-  if (!body) throw InputError(where + ": the model has no body '" + tibiaBody + "' (the tibia the insert is fixed to); name one in tibia_body");
-  tibia_ = &model.buildContext().mobilizedBody(*body);
-  if (longAxis_T.norm() == 0) throw InputError("tibia_long_axis must not be 0 0 0; OpenSim's tibiae point +y proximally: 0 1 0");
-  a_T_ = SimTK::UnitVec3(longAxis_T);
+  if (longAxis_B.norm() == 0) throw InputError("tibia_long_axis must not be 0 0 0; OpenSim's tibiae point +y proximally: 0 1 0");
+  a_B_ = SimTK::UnitVec3(longAxis_B);
 }
 
 TibiofemoralForceRow TibiofemoralForceProbe::at(const SimTK::State& s) const {
   std::vector<double> v(outputCount_);
   contact_->computeOutputs(s, v.data());
-  const SimTK::Vec3 a_G = tibia_->getBodyRotation(s) * a_T_;
-  const SimTK::Vec3 fMedial_G(v[medial_], v[medial_ + 1], v[medial_ + 2]);
-  const SimTK::Vec3 fLateral_G(v[lateral_], v[lateral_ + 1], v[lateral_ + 2]);
+  const SimTK::Vec3 fMedial_B(v[medial_], v[medial_ + 1], v[medial_ + 2]);
+  const SimTK::Vec3 fLateral_B(v[lateral_], v[lateral_ + 1], v[lateral_ + 2]);
   TibiofemoralForceRow row;
   row.time = s.getTime();
-  row.medial = -SimTK::dot(fMedial_G, a_G);
-  row.lateral = -SimTK::dot(fLateral_G, a_G);
+  row.medial = -SimTK::dot(fMedial_B, a_B_);
+  row.lateral = -SimTK::dot(fLateral_B, a_B_);
   row.total = row.medial + row.lateral;
   return row;
 }
@@ -116,7 +110,7 @@ void TibiofemoralForcesTool::run(Registry& registry, PluginLoader& plugins, cons
   if (table.columnCount() == 0 || table.labels.front() != "time")
     throw InputError(statesPath + ": the first column must be time (OpenSim's states and coordinates files)");
   const Vec3d& a = tibiaLongAxis();
-  const TibiofemoralForceProbe probe(*model, contactForce(), tibiaBody(), SimTK::Vec3(a[0], a[1], a[2]));
+  const TibiofemoralForceProbe probe(*model, contactForce(), SimTK::Vec3(a[0], a[1], a[2]));
   const std::string path = (std::filesystem::path(createResultsDirectory(options)) / outputFile()).string();
   TibiofemoralForcesCsv csv(path);
   SimTK::State s = model->initialState();

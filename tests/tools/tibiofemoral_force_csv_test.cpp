@@ -1,8 +1,8 @@
-// The tibiofemoral_forces.csv writer (tools/TibiofemoralForces.h): the header scripts rely on, one row per state,
+// The tibiofemoral_forces.csv writer (tools/TibiofemoralForceReplay.h): the header scripts rely on, one row per state,
 // each on disk as soon as it is written (a run that fails later keeps the rows before).
 #include "TestSupport.h"
 #include "io/CsvReader.h"
-#include "tools/TibiofemoralForces.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <catch2/catch.hpp>
 

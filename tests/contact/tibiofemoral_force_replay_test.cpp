@@ -1,8 +1,8 @@
-// tools/TibiofemoralForces.h on a ball pressed into a flat insert fixed to a tilted "tibia": the compressive force
+// tools/TibiofemoralForceReplay.h on a ball pressed into a flat insert fixed to a tilted "tibia": the compressive force
 // along the tibia's long axis, per region (the contact's medial and lateral halves) and in total.
 #include "TestSupport.h"
 #include "geometry/MeshGenerators.h"
-#include "tools/TibiofemoralForces.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <catch2/catch.hpp>
 
@@ -76,7 +76,7 @@ Pressed press(const std::string& dir, double tilt, double zOffset) {
   SimTK::State s = model->initialState();
   s.setTime(1.25);
   model->system().realize(s, SimTK::Stage::Velocity);
-  const TibiofemoralForceProbe probe(*model, "knee_contact", "tibia_r");
+  const TibiofemoralForceProbe probe(*model, "knee_contact");
   Pressed p;
   p.probe = probe.at(s);
   for (const Force* f : model->forces()) {
@@ -118,12 +118,12 @@ TEST_CASE("ABallPressedOnTheLateralSideLoadsTheLateralCompartmentMore") {
   CHECK(lateral.probe.total == Approx(centred.probe.total).epsilon(0.02));  // the same depth, the same force
 }
 
-TEST_CASE("AProbeOnAModelWithoutTheContactOrTibiaNamesWhatIsMissing") {
+TEST_CASE("AProbeOfAContactTheModelLacksNamesTheContactsItHas") {
   const std::string dir = meshes();
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   auto model = test::modelFromXml(ballOnTiltedTibia(dir, 0, 0, 0.01), dir + "/tibia_ball.osim");
   model->build();
-  CHECK_THROWS_WITH(TibiofemoralForceProbe(*model, "tf_contact", "tibia_r"),
+  CHECK_THROWS_WITH(TibiofemoralForceProbe(*model, "tf_contact"),
                     Catch::Contains("no force 'tf_contact'") && Catch::Contains("knee_contact") && Catch::Contains("contact_force"));
-  CHECK_THROWS_WITH(TibiofemoralForceProbe(*model, "knee_contact", "tibia_l"), Catch::Contains("no body 'tibia_l'") && Catch::Contains("tibia_body"));
+  CHECK_THROWS_WITH(TibiofemoralForceProbe(*model, "knee_contact", SimTK::Vec3(0)), Catch::Contains("tibia_long_axis"));
 }

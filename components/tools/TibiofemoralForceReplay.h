@@ -1,17 +1,20 @@
 #pragma once
-// The tibiofemoral forces an instrumented tibial tray measures (issue 17), from a simulation's states: per state,
-// the compressive force on the tibial insert along the tibia's long axis, per compartment and in total,
-//   F_k = -f_k,G . (R_GT a_T),   k = medial, lateral;   F_total = F_medial + F_lateral
-// f_k,G: the contact force on the casting surface (the insert) over region k, in ground (an
-// ElasticFoundationContact's outputs REGION_force_x/_y/_z: its two regions by region_names, medial and
-// lateral); R_GT the tibia body's orientation; a_T its long axis in its own frame (OpenSim: +y, proximal).
-// Positive is compression: the femoral component pushes the insert distally, along -a.
+// The tibiofemoral forces an instrumented tibial tray measures (issue 17), replayed from a simulation's states:
+// per state, the compressive force on the tibial insert along the tibia's long axis, per compartment and in total,
+//   F_k = -f_k,B . a_B,   k = medial, lateral;   F_total = F_medial + F_lateral
+// f_k,B: the contact force on the casting surface (the insert) over region k, in the casting body's frame B (an
+// ElasticFoundationContact's outputs REGION_casting_force_x/_y/_z, its two regions by region_names, medial and
+// lateral); a_B the tibia's long axis in B (OpenSim: +y, proximal). This assumes, as DM.osim, Lenhart 2015 and the
+// JAM models do, that the insert (or tibial cartilage) is the casting mesh and is fixed to the tibia. Positive is
+// compression: the femoral component pushes the insert distally, along -a.
 //
 // TibiofemoralForcesTool writes them as CSV, one row per row of a states (or coordinates) file:
 //   time,medial_N,lateral_N,total_N
 // in the file's own time (the trial's, for CMC of a trial), each row handed to the OS as it is computed
 // (a failure keeps the rows before it). Run it as
 //   kneesim tool TibiofemoralForcesTool model_file=DM.osim states_file=RUN_states.sto results_directory=OUT
+// It needs only the states, so it also serves runs that wrote no force outputs; `kneesim knee-report` (tools/
+// KneeGaitReport.h) writes the same file from a run's NAME_forces.sto.
 #include "io/TextStreamWriter.h"
 #include "io/StorageTable.h"
 #include "model/Model.h"
@@ -28,20 +31,18 @@ struct TibiofemoralForceRow {
   double medial = 0, lateral = 0, total = 0;  // [N], compressive
 };
 
-// The forces of one contact on one tibia at a state (realized to Position or further).
+// The forces of one contact at a state (realized to Position or further).
 class TibiofemoralForceProbe {
  public:
-  // Throws InputError naming the model file and the fix when the model has no such force, the force has no
-  // medial/lateral force-vector outputs, or there is no such body. Needs a built model.
-  TibiofemoralForceProbe(const Model& model, const std::string& contactName, const std::string& tibiaBody,
-                         const SimTK::Vec3& longAxis_T = SimTK::Vec3(0, 1, 0));
+  // Throws InputError naming the model file and the fix when the model has no such force or the force has no
+  // medial/lateral casting-force outputs.
+  TibiofemoralForceProbe(const Model& model, const std::string& contactName, const SimTK::Vec3& longAxis_B = SimTK::Vec3(0, 1, 0));
   TibiofemoralForceRow at(const SimTK::State& s) const;
 
  private:
   const Force* contact_ = nullptr;
-  const SimTK::MobilizedBody* tibia_ = nullptr;
-  SimTK::UnitVec3 a_T_;
-  std::size_t medial_ = 0, lateral_ = 0;  // index of REGION_force_x among the contact's outputs
+  SimTK::UnitVec3 a_B_;
+  std::size_t medial_ = 0, lateral_ = 0;  // index of REGION_casting_force_x among the contact's outputs
   std::size_t outputCount_ = 0;
 };
 
@@ -71,8 +72,8 @@ class TibiofemoralForcesTool : public ModelTool {
   Property<std::string> statesFile{this, "states_file", Required{}, "",
                                    "States (.sto, e.g. CMC's NAME_states.sto) or coordinates (.mot), relative to the setup file"};
   Property<std::string> contactForce{this, "contact_force", "knee_contact", "", "The tibiofemoral contact force (an ElasticFoundationContact)"};
-  Property<std::string> tibiaBody{this, "tibia_body", "tibia_r", "", "The body the tibial insert is fixed to"};
-  Property<Vec3d> tibiaLongAxis{this, "tibia_long_axis", {0, 1, 0}, "", "The tibia's long axis in its body frame, pointing proximally (OpenSim: +y)"};
+  Property<Vec3d> tibiaLongAxis{this, "tibia_long_axis", {0, 1, 0}, "",
+                                "The tibia's long axis in the frame of the body the insert (casting mesh) is fixed to, proximally (OpenSim: +y)"};
   Property<std::string> outputFile{this, "output_file", "tibiofemoral_forces.csv", "", "The CSV, in results_directory"};
 
   void validate(DiagnosticList& out) const override;
