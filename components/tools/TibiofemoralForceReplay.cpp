@@ -64,7 +64,8 @@ TibiofemoralForcesCsv::TibiofemoralForcesCsv(const std::string& path) : file_(pa
 void TibiofemoralForcesCsv::write(const TibiofemoralForceRow& row) {
   // 10 significant digits: the trial's times (1/120 s) and forces to well below a millinewton.
   char line[160];
-  std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", row.time, row.medial, row.lateral, row.total);
+  // + 0.0 writes a region out of contact (-(0 . a) = -0) as 0, not -0.
+  std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", row.time, row.medial + 0.0, row.lateral + 0.0, row.total + 0.0);
   file_.write(line);
 }
 

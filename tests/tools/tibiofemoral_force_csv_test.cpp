@@ -18,15 +18,18 @@ TEST_CASE("TheForcesCsvHasTheAgreedHeaderAndOneRowPerStateOnDiskAtOnce") {
   // Before close: the row is the OS's already (a killed run keeps it).
   CHECK(test::readFileText(path) == "time,medial_N,lateral_N,total_N\n2.406667,812.25,401.5,1213.75\n");
   csv.write({2.416667, -0.001, 1e-12, 1234.567890123});
+  csv.write({2.425, -0.0, 0.0, -0.0});  // a compartment out of contact
   csv.close();
   std::istringstream lines(test::readFileText(path));
-  std::string header, first, second, extra;
+  std::string header, first, second, third, extra;
   std::getline(lines, header);
   std::getline(lines, first);
   std::getline(lines, second);
+  std::getline(lines, third);
   CHECK(header == std::string(TibiofemoralForcesCsv::kHeader));
   // 10 significant digits: a 1/120 s time and forces below a millinewton survive.
   CHECK(second == "2.416667,-0.001,1e-12,1234.56789");
+  CHECK(third == "2.425,0,0,0");  // no "-0"
   CHECK_FALSE(std::getline(lines, extra));
 }
 
