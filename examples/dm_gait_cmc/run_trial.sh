@@ -27,6 +27,7 @@
 #   --mode 6dof|tracked|auto  CMC with the 6-dof mode's prescribed/free/zero-acceleration coordinates (6dof), or,
 #                       for a CMCTool without it, the prescribed coordinates tracked by reserves (tracked); auto
 #                       (default): 6dof when kneesim's CMCTool has <prescribed_coordinates>
+#   --ik-setup FILE     the IK template instead of DM_Setup_IK.xml (a copy with other weights or tasks; same @...@ fields)
 #   --skip-ik           reuse OUT_FOLDER/TRIAL_NAME_ik.mot from an earlier run
 # Environment: KNEESIM, the kneesim executable (default: build/bin/kneesim of this project, else kneesim on PATH).
 set -u
@@ -35,12 +36,12 @@ root="$(cd "$here/../.." && pwd)"
 
 usage() {
   echo "usage: $(sed -n '6p' "${BASH_SOURCE[0]}" | sed 's/^#   //')" >&2
-  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --skip-ik (see the script's header)" >&2
+  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --skip-ik (see the script's header)" >&2
   exit 2
 }
 fail() { echo "run_trial.sh: $*" >&2; exit 1; }
 
-t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0
+t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0 ik_template=""
 positional=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -50,6 +51,7 @@ while [ $# -gt 0 ]; do
     --model) [ $# -ge 2 ] || usage; model="$2"; shift 2 ;;
     --reserves) [ $# -ge 2 ] || usage; reserves="$2"; shift 2 ;;
     --mode) [ $# -ge 2 ] || usage; mode="$2"; shift 2 ;;
+    --ik-setup) [ $# -ge 2 ] || usage; ik_template="$2"; shift 2 ;;
     --skip-ik) skip_ik=1; shift ;;
     -h|--help) usage ;;
     --*) echo "run_trial.sh: unknown option $1" >&2; usage ;;
@@ -61,7 +63,7 @@ trial_folder="${positional[0]}" trial="${positional[1]}" out="${positional[2]}"
 case "$mode" in 6dof|tracked|auto) ;; *) echo "run_trial.sh: --mode must be 6dof, tracked or auto, got '$mode'" >&2; usage ;; esac
 is_number() { [[ "$1" =~ ^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$ ]]; }
 for v in "$t0" "$tf" "$duration"; do [ -z "$v" ] || is_number "$v" || fail "'$v' is not a number of seconds"; done
-if [ -n "$t0" ] && [ -z "$tf" ] || [ -z "$t0" ] && [ -n "$tf" ]; then fail "give both --initial-time and --final-time, or neither (the gait cycle)"; fi
+if { [ -n "$t0" ] && [ -z "$tf" ]; } || { [ -z "$t0" ] && [ -n "$tf" ]; }; then fail "give both --initial-time and --final-time, or neither (the gait cycle)"; fi
 if [ -n "$t0" ] && ! awk -v a="$t0" -v b="$tf" 'BEGIN { exit !(b > a) }'; then fail "--final-time $tf is not after --initial-time $t0"; fi
 if [ -n "$duration" ] && ! awk -v d="$duration" 'BEGIN { exit !(d > 0) }'; then fail "--duration must be > 0 s, got $duration"; fi
 
@@ -80,6 +82,8 @@ done
 [ -n "$model" ] || model="$root/../shared/data/tka-grand-challenge-DM/DM.osim"
 [ -r "$model" ] || fail "$model: no such model file (give --model DM.osim)"
 model="$(cd "$(dirname "$model")" && pwd)/$(basename "$model")"
+[ -n "$ik_template" ] || ik_template="$here/DM_Setup_IK.xml"
+[ -r "$ik_template" ] || fail "$ik_template: no such IK setup template (give --ik-setup a copy of $here/DM_Setup_IK.xml)"
 [ -n "$reserves" ] || reserves="$(dirname "$model")/DM_reserve_actuators.xml"
 [ -r "$reserves" ] || fail "$reserves: no such reserve actuator file (give --reserves DM_reserve_actuators.xml)"
 reserves="$(cd "$(dirname "$reserves")" && pwd)/$(basename "$reserves")"
@@ -116,10 +120,10 @@ missing="" dropped=""
 while read -r name optional; do
   case "$trc_markers" in *" $name "*) continue ;; esac
   if [ "$optional" = optional ]; then dropped="$dropped $name"; else missing="$missing $name"; fi
-done < <(sed -n 's:.*<IKMarkerTask name="\([^"]*\)"><apply>true</apply>.*<!-- \(optional\) -->.*:\1 \2:p; s:.*<IKMarkerTask name="\([^"]*\)"><apply>true</apply>[^!]*$:\1:p' "$here/DM_Setup_IK.xml")
+done < <(sed -n 's:.*<IKMarkerTask name="\([^"]*\)"><apply>true</apply>.*<!-- \(optional\) -->.*:\1 \2:p; s:.*<IKMarkerTask name="\([^"]*\)"><apply>true</apply>[^!]*$:\1:p' "$ik_template")
 if [ -n "$missing" ]; then
   fail "$trc lacks $(echo $missing | wc -w) of the model's markers that the inverse kinematics tracks:$missing
-(line 4 of the .trc names its markers; $(basename "$model") names them as the Grand Challenge files do, e.g. R_Asis). Rename the .trc's columns to the model's names, or set <apply>false</apply> for them in a copy of $here/DM_Setup_IK.xml"
+(line 4 of the .trc names its markers; $(basename "$model") names them as the Grand Challenge files do, e.g. R_Asis). Rename the .trc's columns to the model's names, or set <apply>false</apply> for them in a copy of $ik_template and pass it as --ik-setup COPY"
 fi
 [ -z "$dropped" ] || say "note: $trc has no column for the static-trial marker(s)$dropped: their IK tasks are dropped"
 
@@ -155,7 +159,7 @@ esc() { printf '%s' "$1" | sed 's/[&|\\]/\\&/g'; }
 sed_drop=""
 for name in $dropped; do sed_drop="$sed_drop/<IKMarkerTask name=\"$name\">/d;"; done
 sed -e "$sed_drop" -e "s|@NAME@|$(esc "$trial")|g; s|@MODEL@|$(esc "$model")|g; s|@TRC@|$(esc "$trc")|g; s|@OUT@|$(esc "$out")|g" \
-    -e "s|@IK_T0@|$ik_t0|g; s|@IK_TF@|$ik_tf|g" "$here/DM_Setup_IK.xml" > "$ik_setup" || fail "$ik_setup: cannot write it"
+    -e "s|@IK_T0@|$ik_t0|g; s|@IK_TF@|$ik_tf|g" "$ik_template" > "$ik_setup" || fail "$ik_setup: cannot write it"
 if [ "$skip_ik" = 1 ] && [ -s "$ik_mot" ]; then
   say "== inverse kinematics: reusing $ik_mot (--skip-ik)"
 else

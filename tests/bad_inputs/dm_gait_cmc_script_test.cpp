@@ -91,8 +91,11 @@ std::vector<std::pair<std::string, std::string>> trial(const std::string& trcTex
   return files;
 }
 
-// The script with the stand-in (made executable first), in the case's folder; `env` adds variables.
-std::string script(const std::string& env = "") { return "chmod +x fake_kneesim && env KNEESIM=./fake_kneesim " + env + " bash " + kScript; }
+// The script with the stand-in (made executable first), in the case's folder; `env` adds variables. The runner
+// execs this and appends the arguments, so a small shell takes them as "$@".
+std::string script(const std::string& env = "") {
+  return "sh -c 'chmod +x fake_kneesim && exec env KNEESIM=./fake_kneesim " + env + " bash " + kScript + " \"$@\"' sh";
+}
 const std::string kArgs = "--model model/DM.osim trial T out";
 
 }  // namespace
@@ -116,7 +119,7 @@ TEST_CASE("TheDMPipelineScriptAnswersBadArgumentsAndTrialsWithTheFileAndTheFix")
        {"trial/DM_ngait_og2_new.trc: no such file", "TRIAL_NAME_grf.sto"}, {}, {"out"}},
       {"a trial without its external loads", noLoads, kArgs, 1, {"trial/T_external_loads.xml: no such file"}},
       {"a trial whose markers miss the model's names", trial(trc(lackingPelvis, 0.5, 2.0), grf(0.5, 2.0)), kArgs, 1,
-       {"trial/T_new.trc lacks 3 of the model's markers", "Sacral R_Asis R_Psis", "line 4 of the .trc", "<apply>false</apply>"}, {"== inverse"},
+       {"trial/T_new.trc lacks 3 of the model's markers", "Sacral R_Asis R_Psis", "line 4 of the .trc", "<apply>false</apply>", "--ik-setup"}, {"== inverse"},
        {"out/T_ik.mot"}},
       {"ground reactions that do not cover the times given", good, "--initial-time 1.0 --final-time 2.5 " + kArgs, 1,
        {"trial/T_grf.sto: the ground reactions cover 0.500000 to 2.000000 s, not the window 1.0 to 2.5 s", "--initial-time/--final-time within"},
@@ -192,4 +195,26 @@ TEST_CASE("TheDMPipelineScriptHandsTheOutputsToKneeReportWhereKneesimHasIt") {
                         Catch::Contains("--contact knee_contact"));
   CHECK_THAT(calls, !Catch::Contains("TibiofemoralForcesTool"));  // its csv is the one kept
   CHECK(kneesim::test::readFileText(dir + "/out/tibiofemoral_forces.csv") == "time,medial_N,lateral_N,total_N\n1,4,5,9\n");
+}
+
+TEST_CASE("TheDMPipelineScriptRunsATrialLackingAMarkerWithAnIKSetupThatLeavesItOut") {
+  const std::string dir = kneesim::test::tempDirectory("dm_script_ik_setup");
+  std::vector<std::string> noSacral = requiredMarkers();
+  noSacral.erase(noSacral.begin());
+  for (const auto& [path, text] : trial(trc(noSacral, 0.5, 2.0), grf(0.5, 2.0))) {
+    fs::create_directories(fs::path(dir + "/" + path).parent_path());
+    kneesim::test::writeFile(dir + "/" + path, text);
+  }
+  std::string ik = kneesim::test::readFileText(std::string(KNEESIM_SOURCE_DIR) + "/examples/dm_gait_cmc/DM_Setup_IK.xml");
+  const std::string task = "<IKMarkerTask name=\"Sacral\"><apply>true</apply>";
+  REQUIRE(ik.find(task) != std::string::npos);
+  ik.replace(ik.find(task), task.size(), "<IKMarkerTask name=\"Sacral\"><apply>false</apply>");
+  kneesim::test::writeFile(dir + "/my_ik.xml", ik);
+  const auto refused = kneesim::test::runCommand(script(), kArgs, dir);
+  CHECK(refused.exitCode == 1);
+  CHECK_THAT(refused.output, Catch::Contains("lacks 1 of the model's markers") && Catch::Contains("--ik-setup COPY"));
+  const auto r = kneesim::test::runCommand(script(), "--ik-setup my_ik.xml " + kArgs, dir);
+  INFO(r.output);
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(kneesim::test::readFileText(dir + "/out/T_Setup_IK.xml"), Catch::Contains("<IKMarkerTask name=\"Sacral\"><apply>false</apply>"));
 }

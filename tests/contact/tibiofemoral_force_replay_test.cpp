@@ -57,10 +57,14 @@ std::string ballOnTiltedTibia(const std::string& dir, double tilt, double zOffse
 <use_lumped_contact_model>true</use_lumped_contact_model></Smith2018ArticularContactForce></objects></ForceSet></Model></OpenSimDocument>)";
 }
 
-std::string meshes() {
-  const std::string dir = test::tempDirectory("tibiofemoral");
-  writeStl(dir + "/ball.stl", geometry::makeIcosphere(0.01, 5));
-  writeStl(dir + "/insert.stl", geometry::makeGridPatch(160, 160, 0.04, 0.04));
+// Written once for every case (the 160 x 160 grid takes a while).
+const std::string& meshes() {
+  static const std::string dir = [] {
+    const std::string d = test::tempDirectory("tibiofemoral");
+    writeStl(d + "/ball.stl", geometry::makeIcosphere(0.01, 5));
+    writeStl(d + "/insert.stl", geometry::makeGridPatch(160, 160, 0.04, 0.04));
+    return d;
+  }();
   return dir;
 }
 
@@ -94,7 +98,7 @@ Pressed press(const std::string& dir, double tilt, double zOffset) {
 }  // namespace
 
 TEST_CASE("APressedInsertIsInCompressionAlongTheTibiasAxisWhateverTheTibiasTilt") {
-  const std::string dir = meshes();
+  const std::string& dir = meshes();
   const Pressed level = press(dir, 0, 0), tilted = press(dir, 0.4, 0);
   INFO("level: medial " << level.probe.medial << " lateral " << level.probe.lateral << " N; tilted total " << tilted.probe.total);
   CHECK(level.probe.time == 1.25);
@@ -108,7 +112,7 @@ TEST_CASE("APressedInsertIsInCompressionAlongTheTibiasAxisWhateverTheTibiasTilt"
 }
 
 TEST_CASE("ABallPressedOnTheLateralSideLoadsTheLateralCompartmentMore") {
-  const std::string dir = meshes();
+  const std::string& dir = meshes();
   const Pressed centred = press(dir, 0, 0), lateral = press(dir, 0, 0.001);
   INFO("centred " << centred.probe.medial << " / " << centred.probe.lateral << " N, 1 mm lateral " << lateral.probe.medial << " / "
                   << lateral.probe.lateral << " N");
@@ -119,7 +123,7 @@ TEST_CASE("ABallPressedOnTheLateralSideLoadsTheLateralCompartmentMore") {
 }
 
 TEST_CASE("AProbeOfAContactTheModelLacksNamesTheContactsItHas") {
-  const std::string dir = meshes();
+  const std::string& dir = meshes();
   test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
   auto model = test::modelFromXml(ballOnTiltedTibia(dir, 0, 0, 0.01), dir + "/tibia_ball.osim");
   model->build();
