@@ -17,6 +17,7 @@
 #include "tools/MassDiagnosis.h"
 #include "tools/ModelLoading.h"
 #include "tools/PrescribedControls.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <chrono>
 #include <cmath>
@@ -310,6 +311,7 @@ void registerToolTypes(Registry& registry) {
   registerInverseKinematicsTypes(registry);
   registerCMCTypes(registry);
   registerCartilageFromBoneTypes(registry);
+  registerTibiofemoralForcesTypes(registry);
 }
 
 }  // namespace kneesim
