@@ -9,8 +9,10 @@
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/CMCActuatorSelection.h"
+#include "tools/CMCCoordinateRoles.h"
 #include "tools/CMCControlBounds.h"
 #include "tools/CMCOutputs.h"
+#include "tools/CMCPrescribedCoordinates.h"
 #include "tools/CMCTaskSet.h"
 #include "tools/CoordinateTrajectory.h"
 #include "tools/KneeCMCController.h"
@@ -37,13 +39,6 @@ void CMCTool::validate(DiagnosticList& out) const {
   if (maxIterations() < 1) out.error(maxIterations.location(), describe() + ": optimizer_max_iterations must be >= 1", "e.g. 1000");
 }
 
-void CMCTool::addToModel(Model& model, const Registry& registry, const ToolOptions&) const {
-  addForceSetFiles(model, forceSetFiles(), replaceForceSet(), registry, [&](const std::string& f) { return resolve(f); });
-  if (!externalLoadsFile().empty()) addExternalLoads(model, resolve(externalLoadsFile()), registry);
-}
-
-void CMCTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) { (void)simulate(registry, plugins, options); }
-
 namespace {
 
 // Passes of the initial-state computation (OpenSim's CMC::computeInitialStates does one; the second
@@ -69,7 +64,45 @@ std::vector<KneeCMCController::Task> readTasks(const std::string& file, const Re
   return tasks;
 }
 
+// The desired kinematics file as a table, with an error naming the setup's element.
+io::StorageTable readDesiredKinematics(const CMCTool& tool, const std::string& path) {
+  try {
+    return io::readStorage(path);
+  } catch (const io::FileAccessError& e) {
+    throw InputError(tool.desiredKinematicsFile.location().str() + ": desired_kinematics_file: " + e.what() +
+                     "\n(the coordinates to track over time: the output of inverse kinematics, RRA or a forward run; "
+                     "a relative path is relative to the setup file)");
+  }
+}
+
+// The coordinates' roles from the setup's three lists and the tasks (tools/CMCCoordinateRoles.h).
+CMCCoordinateRoles coordinateRoles(const CMCTool& tool, const Model& model, const std::vector<KneeCMCController::Task>& tasks) {
+  auto list = [&](const Property<std::vector<std::string>>& p) {
+    return CMCCoordinateList{p(), p.location().known() ? p.location() : tool.location(), p.name()};
+  };
+  std::vector<std::size_t> tracked;
+  for (const KneeCMCController::Task& task : tasks) tracked.push_back(task.coordinate);
+  return resolveCoordinateRoles(model, tracked, list(tool.prescribedCoordinates), list(tool.freeCoordinates), list(tool.zeroAccelerationCoordinates));
+}
+
 }  // namespace
+
+void CMCTool::addToModel(Model& model, const Registry& registry, const ToolOptions&) const {
+  addForceSetFiles(model, forceSetFiles(), replaceForceSet(), registry, [&](const std::string& f) { return resolve(f); });
+  if (!externalLoadsFile().empty()) addExternalLoads(model, resolve(externalLoadsFile()), registry);
+  // Prescribed coordinates follow the desired kinematics (tools/CMCPrescribedCoordinates.h): their functions are set
+  // before the model is built. The joints assign their coordinates' motion types now (build does it again), so that
+  // the desired kinematics convert the rotations given in degrees; the roles are checked here first.
+  if (prescribedCoordinates().empty()) return;
+  for (const Joint* joint : model.joints()) joint->assignMotionTypes();
+  const CMCCoordinateRoles roles = coordinateRoles(*this, model, readTasks(resolve(taskSetFile()), registry, model));
+  const io::StorageTable table = readDesiredKinematics(*this, resolve(desiredKinematicsFile()));
+  auto desired = std::make_shared<const CoordinateTrajectory>(table, model, lowpassCutoff(), [](const std::string&) {});  // notes: said by simulate
+  prescribeDesiredKinematics(model, desired, roles.prescribed);
+}
+
+void CMCTool::run(Registry& registry, PluginLoader& plugins, const ToolOptions& options) { (void)simulate(registry, plugins, options); }
+
 
 CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const ToolOptions& options) {
   const auto wallStart = std::chrono::steady_clock::now();
@@ -82,15 +115,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   const std::vector<AuxiliaryState> auxiliary = model.auxiliaryStates();
   const double t0 = initialTime(), tf = finalTime(), T = window();
   const std::string kinematicsPath = resolve(desiredKinematicsFile());
-  const io::StorageTable table = [&] {
-    try {
-      return io::readStorage(kinematicsPath);
-    } catch (const io::FileAccessError& e) {
-      throw InputError(desiredKinematicsFile.location().str() + ": desired_kinematics_file: " + e.what() +
-                       "\n(the coordinates to track over time: the output of inverse kinematics, RRA or a forward run; "
-                       "a relative path is relative to the setup file)");
-    }
-  }();
+  const io::StorageTable table = readDesiredKinematics(*this, kinematicsPath);
   for (const auto& w : table.warnings) say("warning: " + w);
   const CoordinateTrajectory desired(table, model, lowpassCutoff(), say);
   const auto& times = desired.sampleTimes();
@@ -102,6 +127,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   if (times.back() < tf - 1e-12)
     say("note: the desired kinematics end at " + std::to_string(times.back()) + " s, before final_time; the spline is extrapolated");
   const std::vector<KneeCMCController::Task> tasks = readTasks(resolve(taskSetFile()), registry, model);
+  const CMCCoordinateRoles roles = coordinateRoles(*this, model, tasks);
   const auto actuators = model.actuators();
 
   // Actuators excluded from CMC, and the control bounds over time (tools/CMCControlBounds.h).
@@ -149,6 +175,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   settings.fastTarget = useFastTarget();
   settings.bounds = [bounds](double t, std::vector<double>& lo, std::vector<double>& hi) { bounds->at(t, lo, hi); };
   settings.excluded = excluded;
+  for (std::size_t i : roles.zeroAcceleration) settings.zeroAcceleration.push_back(coords[i]->name());
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 
@@ -226,6 +253,16 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
             (hasConstraints ? "control bounds: " + constraintsPath + "\n" : std::string("control bounds: the actuators' min_control, max_control\n")) +
             (excludedCount ? "excluded from CMC (control 0): " + excludedNames + "\n" : std::string()) +
             "on_failure: " + onFailure.text() + "\n");
+  {
+    auto names = [&](const std::vector<std::size_t>& indices) {
+      std::string out;
+      for (std::size_t i : indices) out += " " + coords[i]->name();
+      return out.empty() ? std::string(" (none)") : out;
+    };
+    log.write("prescribed (follow the desired kinematics exactly):" + names(roles.prescribed) + "\nfree (declared):" + names(roles.free) + "\n" +
+              (roles.sixDof() ? "6-dof mode: q_x held at zero acceleration in the potentials (thesis Eq. 8-11):" + names(roles.zeroAcceleration) + "\n"
+                              : std::string("6-dof mode: off (zero_acceleration_coordinates empty)\n")));
+  }
   for (const std::string& unused : bounds->unusedControls()) log.write("note: constraints_file control '" + unused + "' names no actuator of the model\n");
   if (!ignored.empty()) {
     log.write("ignored (not implemented): " + ignored + "\n");

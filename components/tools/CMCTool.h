@@ -10,6 +10,9 @@
 //      window (twice), with the fibre lengths put in equilibrium at initial_time;
 //   3. per window of cmc_time_window T: the controller computes the controls at t, one row of every
 //      output is written at t, and the model is integrated to t+T with those controls held.
+// Coordinates (tools/CMCCoordinateRoles.h): tracked (the tasks), prescribed (prescribed_coordinates: they follow the
+// desired kinematics exactly, tools/CMCPrescribedCoordinates.h), free (free_coordinates and every other one); a
+// non-empty zero_acceleration_coordinates switches on the 6-dof mode (thesis Eq. 8-11, tools/KneeCMCController.h).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation
@@ -73,6 +76,13 @@ class CMCTool : public ModelTool {
   Property<std::vector<std::string>> actuatorsToExclude{this, "actuators_to_exclude", std::vector<std::string>{}, "",
                                                         "Actuators (names, ForceSet group names or Muscles) CMC does not control"};
   Property<std::string> constraintsFile{this, "constraints_file", "", "", "ControlSet of control bounds over time, relative to the setup file"};
+  // The coordinates' roles (tools/CMCCoordinateRoles.h): names or globs, space-separated; tracked = the active tasks.
+  Property<std::vector<std::string>> prescribedCoordinates{this, "prescribed_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: coordinates that follow the desired kinematics exactly (prescribed motion; e.g. the pelvis and upper body)"};
+  Property<std::vector<std::string>> freeCoordinates{this, "free_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: coordinates neither tracked nor prescribed, driven by the loads (e.g. knee_add_r knee_rot_r knee_t?_r pf_*_r)"};
+  Property<std::vector<std::string>> zeroAccelerationCoordinates{this, "zero_acceleration_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: the free coordinates held at zero acceleration in the potentials (q_x, thesis Eq. 8-11); non-empty: 6-dof mode"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),
                                        "KneeSim: a window whose optimisation fails stops the run (stop) or keeps the previous controls (hold)"};
   IgnoredProperty desiredPointsFile{this, "desired_points_file", "point tasks are not implemented"};

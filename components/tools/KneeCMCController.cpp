@@ -115,13 +115,40 @@ class SlowTarget : public SimTK::OptimizerSystem {
   const AffineAccelerations& acc_;
 };
 
+// The accelerations a generalized force causes with the model's constraints acting (the header):
+//   u' = y - M^-1 G^T (G M^-1 G^T)^-1 G y,  y = M^-1 tau.
+class ConstrainedResponse {
+ public:
+  ConstrainedResponse(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
+    matter.calcG(s, G_);
+    const int m = G_.nrow(), nu = G_.ncol();
+    MInvGt_.resize(nu, m);
+    SimTK::Vector column(nu), out;
+    for (int c = 0; c < m; ++c) {
+      column = ~G_[c];
+      matter.multiplyByMInv(s, column, out);
+      MInvGt_(c) = out;
+    }
+    const SimTK::Matrix W = G_ * MInvGt_;
+    factor_ = SimTK::FactorQTZ(W);
+  }
+  void apply(SimTK::Vector& udot) const {
+    if (G_.nrow() == 0) return;
+    const SimTK::Vector violation = G_ * udot;
+    SimTK::Vector lambda;
+    factor_.solve(violation, lambda);
+    udot -= MInvGt_ * lambda;
+  }
+
+ private:
+  SimTK::Matrix G_, MInvGt_;
+  SimTK::FactorQTZ factor_;
+};
+
 }  // namespace
 
 KneeCMCController::KneeCMCController(const Model& model, const CoordinateTrajectory& desired, std::vector<Task> tasks, Settings settings)
     : model_(model), desired_(desired), tasks_(std::move(tasks)), settings_(settings), actuators_(model.actuators()) {
-  if (model.matter().getNumConstraints() > 0)
-    throw InputError(model.location().str() + ": " + model.describe() +
-                     " has constraints; computed muscle control of constrained models is not implemented yet (issue 16, gait2354 part)");
   if (tasks_.empty()) throw InputError("computed muscle control: no task is tracked; give CMC_Joint tasks with <on>true</on> and <active>true ...");
   // Weights: muscle volumes over their mean, 1 for the other actuators (the header).
   const SimTK::State s0 = model.initialState();
@@ -150,6 +177,7 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     levels_[i] = actuators_[i]->activationLevel(s);
     controls_[i] = levels_[i];
   }
+  if (!settings_.zeroAcceleration.empty()) secondary_ = cmc::secondaryCoordinates(model, s, settings_.zeroAcceleration);
 }
 
 double activationAfterWindow(const SimTK::State& s, const Actuator& act, double a0, double u, double window) {
@@ -226,6 +254,12 @@ KneeCMCController::WindowProblem KneeCMCController::potentials(const SimTK::Stat
   p.controlMax.resize(n);
   for (std::size_t i = 0; i < n; ++i) p.controlMin[i] = actuators_[i]->minControl(), p.controlMax[i] = actuators_[i]->maxControl();
   if (settings_.bounds) settings_.bounds(s.getTime(), p.controlMin, p.controlMax);
+  // The potentials' constrained response (models with constraints) and the 6-dof mode's projection (the header).
+  std::unique_ptr<ConstrainedResponse> constrained;
+  if (matter.getNumConstraints() > 0) constrained = std::make_unique<ConstrainedResponse>(matter, e);
+  std::unique_ptr<cmc::ZeroTranslationProjection> zeroTranslation;
+  if (secondary_.size() > 0)
+    zeroTranslation = std::make_unique<cmc::ZeroTranslationProjection>(cmc::accelerationSensitivity(model_, e, secondary_), secondary_, s.getTime());
   SimTK::Vector tau(s.getNU()), udot;
   for (std::size_t i = 0; i < n; ++i) {
     if (excluded(i)) {
@@ -236,6 +270,8 @@ KneeCMCController::WindowProblem KneeCMCController::potentials(const SimTK::Stat
     tau = 0;
     act.addUnitGeneralizedForces(e, tau);
     matter.multiplyByMInv(e, tau, udot);
+    if (constrained) constrained->apply(udot);
+    if (zeroTranslation) udot = zeroTranslation->project(udot);
     const Actuator::ForceLine line = act.forceLine(s);
     p.gain[i] = line.gain;
     p.bias[i] = line.bias;
@@ -355,7 +391,19 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     for (std::size_t k = 0; k < tasks_.size(); ++k) plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
   }
   // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
-  const WindowProblem problem = potentials(s, desired_qdd_);
+  WindowProblem problem;
+  try {
+    problem = potentials(s, desired_qdd_);
+  } catch (const InputError& e) {
+    // The 6-dof mode's q_x met no stiffness at this window (ZeroTranslationProjection): a failed window that says
+    // when and which coordinates; the previous controls are kept.
+    report.converged = false;
+    report.status = e.what();
+    report.diagnosis = e.what();
+    report.seconds = report.optimiseSeconds = since(start);
+    return report;
+  }
+  report.sensitivityRealizations = 2 * static_cast<int>(secondary_.size());
   // 3. Static optimisation (Eq. 13), fast or slow target.
   const bool ok = optimise(problem, levels_, report);
   report.optimiseSeconds = since(start);

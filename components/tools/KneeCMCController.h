@@ -30,11 +30,31 @@
 // The bounds of steps 3 to 5 are the window's (Settings::bounds: constraints_file, tools/CMCControlBounds.h);
 // excluded actuators (Settings::excluded) are not optimised. A failed optimisation says which tracked
 // coordinate's acceleration is out of reach within the bounds (WindowReport::diagnosis).
-// Limitations: models with constraints (the unit-force map would need the constrained accelerations).
+// Constraints (locked coordinates, couplers, the prescribed coordinates of tools/CMCPrescribedCoordinates.h): a
+// potential is the constrained response to the unit force, u'_i = M^-1 tau_i - M^-1 G^T (G M^-1 G^T)^-1 G M^-1 tau_i
+// (G the constraint Jacobian at the state; the constraints' bias terms are the same with and without the unit force,
+// so they cancel). A prescribed coordinate's potentials are then 0: its acceleration is given, not optimised.
+// G M^-1 G^T is factored once per window (rank-revealing QTZ, so redundant constraints are allowed); m + 1 products
+// by M^-1 for m constraint equations. Models without constraints take M^-1 tau_i alone, as before.
+// 6-dof mode (Settings::zeroAcceleration non-empty, thesis Eq. 8-11, tools/ZeroTranslationPotentials.h): a muscle
+// proximal to a 6-dof knee cannot accelerate the segments distal to it instantly, so each potential is taken with the
+// secondary coordinates q_x (e.g. the knee's translations) held at zero acceleration: on the window's state at t+T
+//   S_x = d(u')/d(q_x)   by central differences of the model's accelerations (every contact, ligament, muscle and
+//                        load evaluated at q_x +- h, the speeds, controls and muscle states held; h = 1 um for a
+//                        translation, 1e-5 rad for a rotation: below 1 % of a loaded knee's 0.1-1 mm cartilage
+//                        penetration, so both sides stay in one contact configuration, and far above the step at
+//                        which the accelerations' rounding dominates; ZeroTranslationPotentials.h says more),
+//   u'^_i = u'_i + S_x dq_x,i  with  (u'^_i)_x = 0  (the k x k block of S_x on the q_x rows factored once per window),
+// and steps 2-5 go on with u'^_i as the potentials (q''_cur, the present accelerations, as they are: Eq. 12).
+// Cost per window: 2 k realizations to Acceleration (k = number of q_x; each one evaluation of the contacts and
+// ligaments), against ~500 for the window's force predictions (forcesAfterWindow: 40 RK4 steps, at least 3 times):
+// under 2 % for the thesis' k = 4. Secondary coordinates that meet no stiffness at a window (no contact, slack
+// ligaments) make the block singular: the window fails, and WindowReport::diagnosis names the time and coordinates.
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/CoordinateTrajectory.h"
+#include "tools/ZeroTranslationPotentials.h"
 
 #include <functional>
 #include <memory>
@@ -76,6 +96,8 @@ class KneeCMCController : public ControlSource {
     // Per actuator (empty: none): excluded from CMC (actuators_to_exclude): not optimised, control 0,
     // its force counted with the model's other forces.
     std::vector<bool> excluded;
+    // The 6-dof mode's q_x (coordinate names; empty: off): held at zero acceleration in the potentials (the header).
+    std::vector<std::string> zeroAcceleration;
   };
   // One window's static optimisation problem at s (steps 2 and 3): the tracked accelerations are
   //   q''_k = rhs_k + sum_i A_ki f_i  ... written as  q''_k(a) - q''_des,k = sum_i A_ki (gain_i a_i + bias_i) - rhs_k,
@@ -103,9 +125,11 @@ class KneeCMCController : public ControlSource {
     int optimiserIterations = 0; // step 3's IPOPT iterations (its gradient evaluations)
     double optimiseSeconds = 0;  // steps 1-3
     double excitationSeconds = 0;  // steps 4-5
+    int sensitivityRealizations = 0;  // 6-dof mode: realizations to Acceleration for S_x (2 per q_x)
   };
 
-  // Throws InputError for a model CMC cannot drive yet (constraints, actuator types without forceLine).
+  // Throws InputError for a model CMC cannot drive yet (actuator types without forceLine), or q_x that the model lacks
+  // or locks (ZeroTranslationPotentials.h).
   KneeCMCController(const Model& model, const CoordinateTrajectory& desired, std::vector<Task> tasks, Settings settings);
 
   double control(int actuatorIndex, const SimTK::State&) const override { return controls_[actuatorIndex]; }
@@ -152,6 +176,7 @@ class KneeCMCController : public ControlSource {
   bool excluded(std::size_t i) const { return !settings_.excluded.empty() && settings_.excluded[i]; }
   void setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const;
   std::unique_ptr<simulation::StepIntegrator> windowIntegrator_;
+  cmc::SecondaryCoordinates secondary_;  // the 6-dof mode's q_x (empty: off)
 };
 
 }  // namespace kneesim

@@ -2,6 +2,9 @@
 // analytic value, and the zero-translation potentials against those of the same leg with a pin knee.
 #include "TestSupport.h"
 #include "model/ModelBuildContext.h"
+#include "io/StorageTable.h"
+#include "tools/CoordinateTrajectory.h"
+#include "tools/KneeCMCController.h"
 #include "tools/ZeroTranslationPotentials.h"
 
 #include <Simbody.h>
@@ -14,7 +17,8 @@ namespace {
 // A two-segment leg hanging from a hip pin: thigh (8 kg) and shank (4 kg), knee 0.4 m below the hip. The
 // knee is either a pin (flex) or a CustomJoint with flex about Z and free translations tx (X) and ty (Y),
 // each held by a linear spring of `stiffness` N/m about zero.
-std::string legXml(bool sixDofKnee, double stiffness, double gravity) {
+// `actuators`: more ForceSet entries.
+std::string legXml(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "") {
   const std::string frames = R"(<frames><PhysicalOffsetFrame name="knee_on_thigh"><socket_parent>/bodyset/thigh</socket_parent>
 <translation>0 -0.4 0</translation></PhysicalOffsetFrame></frames>)";
   std::string knee;
@@ -48,7 +52,7 @@ std::string legXml(bool sixDofKnee, double stiffness, double gravity) {
 <coordinates><Coordinate name="hip_flex"><default_value>-0.3</default_value></Coordinate></coordinates></PinJoint>
 )" + knee + R"(
 </objects></JointSet>
-<ForceSet name="forceset"><objects>)" + springs + R"(</objects></ForceSet>
+<ForceSet name="forceset"><objects>)" + springs + actuators + R"(</objects></ForceSet>
 </Model></OpenSimDocument>)";
 }
 
@@ -57,8 +61,8 @@ struct Leg {
   SimTK::State state;
 };
 
-Leg buildLeg(bool sixDofKnee, double stiffness, double gravity) {
-  Leg leg{test::modelFromXml(legXml(sixDofKnee, stiffness, gravity), "leg.osim"), {}};
+Leg buildLeg(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "") {
+  Leg leg{test::modelFromXml(legXml(sixDofKnee, stiffness, gravity, actuators), "leg.osim"), {}};
   leg.model->build();
   leg.state = leg.model->initialState();
   leg.model->system().realize(leg.state, SimTK::Stage::Acceleration);
@@ -167,4 +171,103 @@ TEST_CASE("SecondaryCoordinatesThatNoForceHoldsAreAnErrorNamingThemAndTheTime") 
   CHECK_THROWS_WITH(cmc::ZeroTranslationProjection(cmc::accelerationSensitivity(*leg.model, leg.state, x), x, 0.25),
                     Catch::Contains("t = 0.25 s") && Catch::Contains("tx, ty") && Catch::Contains("no stiffness"));
   CHECK_THROWS_WITH(cmc::secondaryCoordinates(*leg.model, leg.state, {"tz"}), Catch::Contains("no coordinate 'tz'"));
+}
+
+namespace {
+
+// The leg's actuators for CMC: hip and knee torques, and a force on the shank 0.1 m below the knee along (1, 0.3, 0)
+// in ground (a muscle crossing the knee pulls its translations too); controls within +-1000, 1 N or N m per unit.
+const std::string kLegActuators = R"(<CoordinateActuator name="hip_torque"><coordinate>hip_flex</coordinate><min_control>-1000</min_control><max_control>1000</max_control></CoordinateActuator>
+<CoordinateActuator name="knee_torque"><coordinate>flex</coordinate><min_control>-1000</min_control><max_control>1000</max_control></CoordinateActuator>
+<PointActuator name="shank_pull"><body>shank</body><point>0 -0.1 0</point><direction>0.957826 0.287348 0</direction><force_is_global>true</force_is_global>
+<min_control>-1000</min_control><max_control>1000</max_control></PointActuator>)";
+
+// Desired kinematics from rest at t = 0: hip_flex = -0.3 + 0.5 t^2, flex = 0.4 + 1.0 t^2 (1 and 2 rad/s^2), the
+// translations (when the knee has them) at 0.
+io::StorageTable legKinematics(bool sixDofKnee) {
+  io::StorageTable table;
+  table.labels = {"time", "hip_flex", "flex"};
+  if (sixDofKnee) table.labels.insert(table.labels.end(), {"tx", "ty"});
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.01 * i;
+    std::vector<double> row{t, -0.3 + 0.5 * t * t, 0.4 + 1.0 * t * t};
+    if (sixDofKnee) row.insert(row.end(), {0.0, 0.0});
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+// The controls of CMC's first window at t = 0 (the leg at rest on its desired kinematics), tracking hip_flex and flex.
+std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::vector<std::string> zeroAcceleration) {
+  const Model& model = *leg.model;
+  const CoordinateTrajectory desired(legKinematics(sixDofKnee), model, -1, [](const std::string&) {});
+  std::vector<KneeCMCController::Task> tasks;
+  const auto coords = model.coordinates();
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    if (coords[i]->name() == "hip_flex" || coords[i]->name() == "flex") tasks.push_back({i, 100, 20, 1, coords[i]->name(), 1});
+  KneeCMCController::Settings settings;
+  settings.window = 0.01;
+  settings.zeroAcceleration = std::move(zeroAcceleration);
+  KneeCMCController controller(model, desired, tasks, settings);
+  SimTK::State s = leg.state;
+  for (std::size_t i = 0; i < coords.size(); ++i) {
+    model.setCoordinateValue(s, *coords[i], desired.value(i, 0));
+    model.setCoordinateSpeed(s, *coords[i], desired.speed(i, 0));
+  }
+  model.system().realize(s, SimTK::Stage::Acceleration);
+  const KneeCMCController::WindowReport report = controller.computeControls(s);
+  INFO(report.status);
+  REQUIRE(report.converged);
+  CHECK(report.sensitivityRealizations == 2 * static_cast<int>(settings.zeroAcceleration.size()));
+  return controller.controls();
+}
+
+}  // namespace
+
+TEST_CASE("SixDofCMCOnAStiffKneeGivesTheControlsOfThePinKneeAndPlainCMCDoesNot") {
+  // The controller-level version of the equality above: the leg's first CMC window with its free knee held by 1e6 N/m
+  // springs, in the 6-dof mode (q_x = tx, ty), against the same leg with a pin knee in plain CMC. No gravity (the
+  // springs are then the only q_x-dependent force, so the potentials are equal). The two windows' problems still
+  // differ by the present accelerations at t+T, where the plan's speeds (0.01, 0.02 rad/s) make velocity terms that
+  // the pin's reaction carries and the free knee's unstretched springs do not: ~m w^2 r / (I a) ~ 1e-4 of the torques.
+  const double k = 1.0e6;  // N/m
+  Leg free = buildLeg(true, k, 0.0, kLegActuators), pin = buildLeg(false, 0.0, 0.0, kLegActuators);
+  const std::vector<double> sixDof = firstWindowControls(free, true, {"tx", "ty"});
+  const std::vector<double> constrained = firstWindowControls(pin, false, {});
+  const std::vector<double> plain = firstWindowControls(free, true, {});
+  REQUIRE(sixDof.size() == 3);
+  double largest = 0, worst = 0, plainWorst = 0;
+  for (std::size_t i = 0; i < 3; ++i) largest = std::max(largest, std::abs(constrained[i]));
+  for (std::size_t i = 0; i < 3; ++i) {
+    worst = std::max(worst, std::abs(sixDof[i] - constrained[i]) / largest);
+    plainWorst = std::max(plainWorst, std::abs(plain[i] - constrained[i]) / largest);
+  }
+  INFO("controls: 6-dof " << sixDof[0] << " " << sixDof[1] << " " << sixDof[2] << ", pin " << constrained[0] << " " << constrained[1] << " "
+                          << constrained[2] << ", plain " << plain[0] << " " << plain[1] << " " << plain[2]);
+  INFO("largest difference over the largest control: 6-dof " << worst << ", plain " << plainWorst);
+  CHECK(largest > 0.01);  // the window asks for real torques
+  CHECK(worst < 1e-3);
+  // Plain CMC of the free knee: a unit force accelerates the translations instead of the tracked rotations.
+  CHECK(plainWorst > 0.05);
+}
+
+TEST_CASE("AFreeKneeWhoseTranslationsMeetNoStiffnessFailsTheWindowNamingTheTimeAndTheCoordinates") {
+  // No springs: S_x's q_x block is zero, so no virtual shift holds tx, ty; the window fails (the previous controls kept)
+  // and says when and which coordinates, for CMCTool to stop or hold with that message.
+  Leg leg = buildLeg(true, 0.0, 0.0, kLegActuators);
+  const Model& model = *leg.model;
+  const CoordinateTrajectory desired(legKinematics(true), model, -1, [](const std::string&) {});
+  const auto coords = model.coordinates();
+  std::vector<KneeCMCController::Task> tasks;
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    if (coords[i]->name() == "flex") tasks.push_back({i, 100, 20, 1, "flex", 1});
+  KneeCMCController::Settings settings;
+  settings.zeroAcceleration = {"tx", "ty"};
+  KneeCMCController controller(model, desired, tasks, settings);
+  SimTK::State s = leg.state;
+  s.setTime(0.03);
+  model.system().realize(s, SimTK::Stage::Acceleration);
+  const KneeCMCController::WindowReport report = controller.computeControls(s);
+  CHECK_FALSE(report.converged);
+  CHECK_THAT(report.diagnosis, Catch::Contains("t = 0.03 s") && Catch::Contains("tx, ty") && Catch::Contains("no stiffness"));
 }
