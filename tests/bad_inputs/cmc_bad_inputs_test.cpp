@@ -57,7 +57,67 @@ std::string tasks(const std::string& coordinate) {
          "<coordinate>" + coordinate + "</coordinate></CMC_Joint>\n</objects>\n</CMC_TaskSet>\n</OpenSimDocument>\n";
 }
 
+// A 6-dof-mode test model: one body on a CustomJoint "knee" with flex (about z) and translations tx, ty (locked when
+// `lockedTranslations`), each translation on a 1e4 N/m spring; coordinates on the model file's line 12.
+std::string kneeModel(bool lockedTranslations) {
+  const std::string locked = lockedTranslations ? "<locked>true</locked>" : "";
+  auto axis = [](const std::string& tag, const std::string& coord, const std::string& dir) {
+    return "<TransformAxis name=\"" + tag + "\"><coordinates>" + coord + "</coordinates><axis>" + dir + "</axis>" +
+           (coord.empty() ? "<Constant><value>0</value></Constant>" : "<LinearFunction><coefficients>1 0</coefficients></LinearFunction>") + "</TransformAxis>";
+  };
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSimDocument Version=\"40000\">\n<Model name=\"m\">\n<Ground name=\"ground\"/>\n"
+         "<BodySet name=\"bodyset\"><objects>\n<Body name=\"b\"><mass>1</mass><inertia>0.1 0.1 0.1 0 0 0</inertia></Body>\n</objects></BodySet>\n"
+         "<JointSet name=\"jointset\"><objects>\n"
+         "<CustomJoint name=\"knee\"><socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/b</socket_child_frame>\n"
+         "<coordinates><Coordinate name=\"flex\"/><Coordinate name=\"tx\">" + locked + "</Coordinate><Coordinate name=\"ty\">" + locked +
+         "</Coordinate></coordinates>\n<SpatialTransform>" + axis("rotation1", "flex", "0 0 1") + axis("rotation2", "", "1 0 0") +
+         axis("rotation3", "", "0 1 0") + axis("translation1", "tx", "1 0 0") + axis("translation2", "ty", "0 1 0") + axis("translation3", "", "0 0 1") +
+         "</SpatialTransform></CustomJoint>\n</objects></JointSet>\n<ForceSet name=\"forceset\"><objects>"
+         "<SpringGeneralizedForce name=\"sx\"><coordinate>tx</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>"
+         "<SpringGeneralizedForce name=\"sy\"><coordinate>ty</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>"
+         "<CoordinateActuator name=\"act\"><coordinate>flex</coordinate><min_control>-100</min_control><max_control>100</max_control></CoordinateActuator>"
+         "</objects></ForceSet>\n</Model>\n</OpenSimDocument>\n";
+}
+
+// flex(t), tx, ty at 10 rows from 0 every 0.01 s.
+std::string kneeKinematics() {
+  std::string rows;
+  for (int i = 0; i < 10; ++i) rows += std::to_string(0.01 * i) + "\t" + std::to_string(0.1 * i) + "\t0\t0\n";
+  return "q\nversion=1\nnRows=10\nnColumns=4\ninDegrees=no\nendheader\ntime\tflex\ttx\tty\n" + rows;
+}
+
 }  // namespace
+
+TEST_CASE("BadSixDofCMCSetupsNameTheListAndTheCoordinateWithNoOutputs") {
+  const std::string run = "run setup.xml";
+  auto knee = [](bool locked, const std::string& extra) {
+    return std::vector<std::pair<std::string, std::string>>{
+        {"model.osim", kneeModel(locked)}, {"setup.xml", cmcSetup("0.01", extra)}, {"q.sto", kneeKinematics()}, {"tasks.xml", tasks("flex")}};
+  };
+  const std::vector<BadInputCase> cases = {
+      {"a knee whose secondary coordinates are all locked while the 6-dof mode is asked for",
+       knee(true, "<free_coordinates>tx ty</free_coordinates><zero_acceleration_coordinates>t?</zero_acceleration_coordinates>"), run, 1,
+       {"setup.xml:11", "<zero_acceleration_coordinates>", "6-dof mode", "(tx, ty) are all locked", "model.osim", "<locked>false</locked>"}, {"done:"}},
+      {"a zero-acceleration coordinate that is not free", knee(false, "<zero_acceleration_coordinates>tx ty</zero_acceleration_coordinates>"), run, 1,
+       {"setup.xml:11", "tx, ty is not among the free coordinates", "add it to <free_coordinates>"}, {"done:"}},
+      {"a prescribed coordinate that names no coordinate", knee(false, "<prescribed_coordinates>pelvis_tx</prescribed_coordinates>"), run, 1,
+       {"setup.xml:11", "<prescribed_coordinates>", "'pelvis_tx'", "matches no coordinate"}, {"done:"}},
+      {"a free-coordinate glob that matches no coordinate", knee(false, "<free_coordinates>knee_t?_r</free_coordinates>"), run, 1,
+       {"setup.xml:11", "<free_coordinates>", "'knee_t?_r'", "matches no coordinate", "globs"}, {"done:"}},
+      {"a tracked coordinate listed as free", knee(false, "<free_coordinates>flex tx</free_coordinates>"), run, 1,
+       {"setup.xml:11", "flex is tracked", "drop it from <free_coordinates>"}, {"done:"}},
+      {"a tracked coordinate listed as prescribed", knee(false, "<prescribed_coordinates>flex</prescribed_coordinates>"), run, 1,
+       {"setup.xml:11", "flex is tracked", "and prescribed", "drop it from <prescribed_coordinates>"}, {"done:"}},
+      {"a coordinate both prescribed and free", knee(false, "<prescribed_coordinates>tx</prescribed_coordinates><free_coordinates>t?</free_coordinates>"),
+       run, 1, {"setup.xml:11", "tx is prescribed", "and free", "one role"}, {"done:"}},
+      {"a free coordinate that the model locks", knee(true, "<free_coordinates>tx</free_coordinates>"), run, 1,
+       {"setup.xml:11", "tx is locked in the model", "model.osim", "unlock it"}, {"done:"}},
+  };
+  for (auto c : cases) {
+    c.mustNotExist = {"out"};
+    kneesim::test::checkBadInput(c, KNEESIM_BINARY);
+  }
+}
 
 TEST_CASE("BadCMCSetupsAreErrorsNamingTheFileAndElementWithNoOutputs") {
   const std::string run = "run setup.xml";
