@@ -226,7 +226,10 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
                   (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
   }
-  // Bounds that leave a tracked acceleration out of reach at t0: an input error, before any output.
+  // Secondary coordinates that nothing holds at t0 (6-dof mode), or bounds that leave a tracked acceleration out of
+  // reach at t0: input errors, before any output.
+  if (!firstReport.converged && firstReport.unheldSecondary)
+    throw InputError(zeroAccelerationCoordinates.location().str() + ": <zero_acceleration_coordinates> at initial_time: " + firstReport.diagnosis);
   if (!firstReport.converged && !firstReport.diagnosis.empty()) {
     std::ostringstream msg;
     msg << (hasConstraints ? constraintsFile.location().str() + ": constraints_file " + constraintsPath : location().str() + ": the actuators' min/max_control")
@@ -298,6 +301,11 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
         ++result.failedWindows;
         if (onFailure() == CMCOnFailure::Stop) {
           log.write("stopped (on_failure stop): results up to t = " + std::to_string(report.time) + " s are kept\n");
+          // The first window: the state at initial_time is the one row (the report reads the files back).
+          if (k == 0) {
+            s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+            outputs.record(s, controller->controls());
+          }
           outputs.close(result.windows, result.failedWindows);
           log.close();
           throw InputError("computed muscle control failed at t = " + std::to_string(report.time) + " s: " + report.status +

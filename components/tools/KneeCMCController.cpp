@@ -247,7 +247,12 @@ KneeCMCController::WindowProblem KneeCMCController::potentials(const SimTK::Stat
   SimTK::State e = s;
   setPlannedKinematics(e, s, settings_.window);
   model_.system().realize(e, SimTK::Stage::Acceleration);
-  const SimTK::Vector& udotNow = e.getUDot();
+  // 6-dof mode: the projection that holds q_x at zero acceleration (the header), applied to the present
+  // accelerations as to each potential.
+  std::unique_ptr<cmc::ZeroTranslationProjection> zeroTranslation;
+  if (secondary_.size() > 0)
+    zeroTranslation = std::make_unique<cmc::ZeroTranslationProjection>(cmc::accelerationSensitivity(model_, e, secondary_), secondary_, s.getTime());
+  const SimTK::Vector udotNow = zeroTranslation ? zeroTranslation->project(e.getUDot()) : e.getUDot();
   for (std::size_t k = 0; k < m; ++k) p.rhs[k] = qddDesired[k] - udotNow[uIndex_[k]];
   // The window's control bounds (constraints_file), at its start t; an excluded actuator's control is 0.
   p.controlMin.resize(n);
@@ -257,9 +262,6 @@ KneeCMCController::WindowProblem KneeCMCController::potentials(const SimTK::Stat
   // The potentials' constrained response (models with constraints) and the 6-dof mode's projection (the header).
   std::unique_ptr<ConstrainedResponse> constrained;
   if (matter.getNumConstraints() > 0) constrained = std::make_unique<ConstrainedResponse>(matter, e);
-  std::unique_ptr<cmc::ZeroTranslationProjection> zeroTranslation;
-  if (secondary_.size() > 0)
-    zeroTranslation = std::make_unique<cmc::ZeroTranslationProjection>(cmc::accelerationSensitivity(model_, e, secondary_), secondary_, s.getTime());
   SimTK::Vector tau(s.getNU()), udot;
   for (std::size_t i = 0; i < n; ++i) {
     if (excluded(i)) {
@@ -400,6 +402,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     report.converged = false;
     report.status = e.what();
     report.diagnosis = e.what();
+    report.unheldSecondary = true;
     report.seconds = report.optimiseSeconds = since(start);
     return report;
   }

@@ -45,7 +45,13 @@
 //                        penetration, so both sides stay in one contact configuration, and far above the step at
 //                        which the accelerations' rounding dominates; ZeroTranslationPotentials.h says more),
 //   u'^_i = u'_i + S_x dq_x,i  with  (u'^_i)_x = 0  (the k x k block of S_x on the q_x rows factored once per window),
-// and steps 2-5 go on with u'^_i as the potentials (q''_cur, the present accelerations, as they are: Eq. 12).
+// and steps 2-5 go on with u'^_i as the potentials. The present accelerations q''_cur of Eq. 12 are projected the
+// same way (Eq. 10-11 applied to the sum of the present forces, as to each unit force): the accelerations are then
+// one linear model, all with q_x held. Unprojected, q''_cur carries the knee translations' own instantaneous
+// acceleration (a 4 kg shank on a 1e5 N/m knee that starts 0.4 mm off its sag: 11 m/s^2 of free fall), which
+// oscillates about zero at the knee's natural frequency within a window; on the test leg under gravity (tests/tools/
+// zero_translation_potentials_test.cpp) it asked 54 N m of the knee where the pin knee needs -4.5, and the next
+// window was infeasible. Projected, the window's problem is the pin knee's to O(m g / k).
 // Cost per window: 2 k realizations to Acceleration (k = number of q_x; each one evaluation of the contacts and
 // ligaments), against ~500 for the window's force predictions (forcesAfterWindow: 40 RK4 steps, at least 3 times):
 // under 2 % for the thesis' k = 4. Secondary coordinates that meet no stiffness at a window (no contact, slack
@@ -126,6 +132,7 @@ class KneeCMCController : public ControlSource {
     double optimiseSeconds = 0;  // steps 1-3
     double excitationSeconds = 0;  // steps 4-5
     int sensitivityRealizations = 0;  // 6-dof mode: realizations to Acceleration for S_x (2 per q_x)
+    bool unheldSecondary = false;     // 6-dof mode: failed because q_x met no stiffness (diagnosis: when and which)
   };
 
   // Throws InputError for a model CMC cannot drive yet (actuator types without forceLine), or q_x that the model lacks

@@ -59,7 +59,7 @@ std::string tasks(const std::string& coordinate) {
 
 // A 6-dof-mode test model: one body on a CustomJoint "knee" with flex (about z) and translations tx, ty (locked when
 // `lockedTranslations`), each translation on a 1e4 N/m spring; coordinates on the model file's line 12.
-std::string kneeModel(bool lockedTranslations) {
+std::string kneeModel(bool lockedTranslations, bool springs = true) {
   const std::string locked = lockedTranslations ? "<locked>true</locked>" : "";
   auto axis = [](const std::string& tag, const std::string& coord, const std::string& dir) {
     return "<TransformAxis name=\"" + tag + "\"><coordinates>" + coord + "</coordinates><axis>" + dir + "</axis>" +
@@ -73,8 +73,8 @@ std::string kneeModel(bool lockedTranslations) {
          "</Coordinate></coordinates>\n<SpatialTransform>" + axis("rotation1", "flex", "0 0 1") + axis("rotation2", "", "1 0 0") +
          axis("rotation3", "", "0 1 0") + axis("translation1", "tx", "1 0 0") + axis("translation2", "ty", "0 1 0") + axis("translation3", "", "0 0 1") +
          "</SpatialTransform></CustomJoint>\n</objects></JointSet>\n<ForceSet name=\"forceset\"><objects>"
-         "<SpringGeneralizedForce name=\"sx\"><coordinate>tx</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>"
-         "<SpringGeneralizedForce name=\"sy\"><coordinate>ty</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>"
+         + std::string(springs ? "<SpringGeneralizedForce name=\"sx\"><coordinate>tx</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>"
+                                 "<SpringGeneralizedForce name=\"sy\"><coordinate>ty</coordinate><stiffness>1e4</stiffness></SpringGeneralizedForce>" : "") +
          "<CoordinateActuator name=\"act\"><coordinate>flex</coordinate><min_control>-100</min_control><max_control>100</max_control></CoordinateActuator>"
          "</objects></ForceSet>\n</Model>\n</OpenSimDocument>\n";
 }
@@ -90,9 +90,9 @@ std::string kneeKinematics() {
 
 TEST_CASE("BadSixDofCMCSetupsNameTheListAndTheCoordinateWithNoOutputs") {
   const std::string run = "run setup.xml";
-  auto knee = [](bool locked, const std::string& extra) {
+  auto knee = [](bool locked, const std::string& extra, bool springs = true) {
     return std::vector<std::pair<std::string, std::string>>{
-        {"model.osim", kneeModel(locked)}, {"setup.xml", cmcSetup("0.01", extra)}, {"q.sto", kneeKinematics()}, {"tasks.xml", tasks("flex")}};
+        {"model.osim", kneeModel(locked, springs)}, {"setup.xml", cmcSetup("0.01", extra)}, {"q.sto", kneeKinematics()}, {"tasks.xml", tasks("flex")}};
   };
   const std::vector<BadInputCase> cases = {
       {"a knee whose secondary coordinates are all locked while the 6-dof mode is asked for",
@@ -110,6 +110,10 @@ TEST_CASE("BadSixDofCMCSetupsNameTheListAndTheCoordinateWithNoOutputs") {
        {"setup.xml:11", "flex is tracked", "and prescribed", "drop it from <prescribed_coordinates>"}, {"done:"}},
       {"a coordinate both prescribed and free", knee(false, "<prescribed_coordinates>tx</prescribed_coordinates><free_coordinates>t?</free_coordinates>"),
        run, 1, {"setup.xml:11", "tx is prescribed", "and free", "one role"}, {"done:"}},
+      {"secondary coordinates that nothing holds at initial_time (no spring, contact or ligament)",
+       knee(false, "<free_coordinates>tx ty</free_coordinates><zero_acceleration_coordinates>tx ty</zero_acceleration_coordinates>", false), run, 1,
+       {"setup.xml:11", "<zero_acceleration_coordinates> at initial_time", "t = 0 s", "(tx, ty) meet no stiffness", "contact surfaces touch"},
+       {"done:", "control bounds"}},
       {"a free coordinate that the model locks", knee(true, "<free_coordinates>tx</free_coordinates>"), run, 1,
        {"setup.xml:11", "tx is locked in the model", "model.osim", "unlock it"}, {"done:"}},
   };

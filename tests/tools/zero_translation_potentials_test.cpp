@@ -2,13 +2,18 @@
 // analytic value, and the zero-translation potentials against those of the same leg with a pin knee.
 #include "TestSupport.h"
 #include "model/ModelBuildContext.h"
+#include "io/StorageReader.h"
 #include "io/StorageTable.h"
+#include "tools/Tool.h"
 #include "tools/CoordinateTrajectory.h"
 #include "tools/KneeCMCController.h"
 #include "tools/ZeroTranslationPotentials.h"
 
 #include <Simbody.h>
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
 
 using namespace kneesim;
 
@@ -18,7 +23,7 @@ namespace {
 // knee is either a pin (flex) or a CustomJoint with flex about Z and free translations tx (X) and ty (Y),
 // each held by a linear spring of `stiffness` N/m about zero.
 // `actuators`: more ForceSet entries.
-std::string legXml(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "") {
+std::string legXml(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "", double viscosity = 0) {
   const std::string frames = R"(<frames><PhysicalOffsetFrame name="knee_on_thigh"><socket_parent>/bodyset/thigh</socket_parent>
 <translation>0 -0.4 0</translation></PhysicalOffsetFrame></frames>)";
   std::string knee;
@@ -41,7 +46,7 @@ std::string legXml(bool sixDofKnee, double stiffness, double gravity, const std:
   if (sixDofKnee)
     for (const char* c : {"tx", "ty"})
       springs += std::string("<SpringGeneralizedForce name=\"spring_") + c + "\"><coordinate>" + c + "</coordinate><stiffness>" +
-                 std::to_string(stiffness) + "</stiffness></SpringGeneralizedForce>";
+                 std::to_string(stiffness) + "</stiffness><viscosity>" + std::to_string(viscosity) + "</viscosity></SpringGeneralizedForce>";
   return R"(<OpenSimDocument Version="40000"><Model name="leg"><gravity>0 )" + std::to_string(-gravity) + R"( 0</gravity><Ground name="ground"/>
 <BodySet name="bodyset"><objects>
 <Body name="thigh"><mass>8</mass><mass_center>0 -0.2 0</mass_center><inertia>0.1 0.02 0.1 0 0 0</inertia></Body>
@@ -61,8 +66,8 @@ struct Leg {
   SimTK::State state;
 };
 
-Leg buildLeg(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "") {
-  Leg leg{test::modelFromXml(legXml(sixDofKnee, stiffness, gravity, actuators), "leg.osim"), {}};
+Leg buildLeg(bool sixDofKnee, double stiffness, double gravity, const std::string& actuators = "", double viscosity = 0) {
+  Leg leg{test::modelFromXml(legXml(sixDofKnee, stiffness, gravity, actuators, viscosity), "leg.osim"), {}};
   leg.model->build();
   leg.state = leg.model->initialState();
   leg.model->system().realize(leg.state, SimTK::Stage::Acceleration);
@@ -270,4 +275,84 @@ TEST_CASE("AFreeKneeWhoseTranslationsMeetNoStiffnessFailsTheWindowNamingTheTimeA
   const KneeCMCController::WindowReport report = controller.computeControls(s);
   CHECK_FALSE(report.converged);
   CHECK_THAT(report.diagnosis, Catch::Contains("t = 0.03 s") && Catch::Contains("tx, ty") && Catch::Contains("no stiffness"));
+}
+
+namespace {
+
+struct LegRun {
+  std::vector<double> hipError, flexError, tx, ty;  // per row of the results [rad, m]
+  std::string log;
+};
+
+// CMC of the leg over 0.2 s under gravity, hip_flex prescribed, flex tracked (kp 100, kv 20) by the knee torque and
+// the shank pull, from desired kinematics hip_flex = -0.3 + 0.4 sin(2 pi t), flex = 0.4 + 0.5 sin(2 pi t). The
+// 6-dof leg's knee translations are on damped springs (1e5 N/m, 100 N s/m: the 4 kg shank sags 0.4 mm, damping
+// ratio 0.08), free and held at zero acceleration in the potentials.
+LegRun runLegCMC(bool sixDofKnee) {
+  const std::string dir = test::tempDirectory(sixDofKnee ? "cmc_six_dof_leg" : "cmc_pin_leg");
+  test::writeFile(dir + "/leg.osim", legXml(sixDofKnee, 1e5, 9.80665, kLegActuators, 100));
+  auto hipOf = [](double t) { return -0.3 + 0.4 * std::sin(2 * SimTK::Pi * t); };
+  auto flexOf = [](double t) { return 0.4 + 0.5 * std::sin(2 * SimTK::Pi * t); };
+  std::string rows;
+  int n = 0;
+  for (double t = 0; t <= 0.3 + 1e-9; t += 0.005, ++n) {
+    std::ostringstream row;
+    row.precision(12);
+    row << t << "\t" << hipOf(t) << "\t" << flexOf(t) << (sixDofKnee ? "\t0\t0\n" : "\n");
+    rows += row.str();
+  }
+  test::writeFile(dir + "/q.sto", "q\nversion=1\nnRows=" + std::to_string(n) + "\nnColumns=" + (sixDofKnee ? "5" : "3") +
+                                      "\ninDegrees=no\nendheader\ntime\thip_flex\tflex" + (sixDofKnee ? "\ttx\tty\n" : "\n") + rows);
+  test::writeFile(dir + "/tasks.xml", "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><CMC_TaskSet name=\"t\"><objects>"
+                                      "<CMC_Joint name=\"flex\"><active>true false false</active><kp>100 1 1</kp><kv>20 1 1</kv></CMC_Joint>"
+                                      "</objects></CMC_TaskSet></OpenSimDocument>\n");
+  test::writeFile(dir + "/setup.xml", std::string("<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><CMCTool name=\"run\"><model_file>leg.osim</model_file>"
+                                      "<results_directory>out</results_directory><initial_time>0</initial_time><final_time>0.2</final_time>"
+                                      "<desired_kinematics_file>q.sto</desired_kinematics_file><task_set_file>tasks.xml</task_set_file>"
+                                      "<prescribed_coordinates>hip_*</prescribed_coordinates>") +
+                                      (sixDofKnee ? "<free_coordinates>t?</free_coordinates><zero_acceleration_coordinates>tx ty</zero_acceleration_coordinates>" : "") +
+                                      "</CMCTool></OpenSimDocument>\n");
+  ToolOptions options;
+  options.quiet = true;
+  options.log = [](const std::string&) {};
+  runToolSetup(dir + "/setup.xml", test::registry(), test::pluginLoader(), options);
+  const io::StorageTable q = io::readStorage(dir + "/out/run_Kinematics_q.sto");  // rotations in degrees
+  LegRun run;
+  run.log = test::readFileText(dir + "/out/run_log.txt");
+  const std::vector<double> t = q.time(), hip = q.column("hip_flex"), flex = q.column("flex");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    run.hipError.push_back(std::abs(hip[i] * SimTK::Pi / 180 - hipOf(t[i])));
+    run.flexError.push_back(std::abs(flex[i] * SimTK::Pi / 180 - flexOf(t[i])));
+  }
+  if (sixDofKnee) run.tx = q.column("tx"), run.ty = q.column("ty");
+  return run;
+}
+
+double largestOf(const std::vector<double>& v) {
+  double out = 0;
+  for (double x : v) out = std::max(out, std::abs(x));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("SixDofCMCTracksTheKneeAsThePinKneeDoesFollowsThePrescribedHipExactlyAndLeavesTheTranslationsFreeAndBounded") {
+  const LegRun free = runLegCMC(true), pin = runLegCMC(false);
+  CHECK_THAT(free.log, Catch::Contains("prescribed (follow the desired kinematics exactly): hip_flex"));
+  CHECK_THAT(free.log, Catch::Contains("6-dof mode: q_x held at zero acceleration in the potentials (thesis Eq. 8-11): tx ty"));
+  CHECK_THAT(free.log, Catch::Contains("windows: 20, failed: 0"));
+  REQUIRE(free.flexError.size() == 21);
+  INFO("largest errors: hip " << largestOf(free.hipError) << " rad (pin knee " << largestOf(pin.hipError) << "), flex " << largestOf(free.flexError)
+                              << " rad (pin knee " << largestOf(pin.flexError) << "); largest |tx| " << largestOf(free.tx) << " m, |ty| "
+                              << largestOf(free.ty) << " m");
+  // Prescribed: the constraint, projected to the integrator's tolerance (1e-5), and the file's 8 digits (measured 7e-10).
+  CHECK(largestOf(free.hipError) < 1e-6);
+  // Tracked: as well as CMC tracks the same leg with a pin knee (0.0040 rad at 0.2 s, where the desired acceleration
+  // is largest: CMC's lag over 0.01 s windows at kp 100), within 5e-4 rad (measured 0.0042).
+  CHECK(largestOf(free.flexError) < largestOf(pin.flexError) + 5e-4);
+  CHECK(largestOf(pin.flexError) < 5e-3);
+  // Free: the translations moved with the loads (the sag under the shank's weight is 0.4 mm), and stayed bounded.
+  CHECK(largestOf(free.ty) > 1e-4);
+  CHECK(largestOf(free.tx) < 2e-3);
+  CHECK(largestOf(free.ty) < 2e-3);
 }
