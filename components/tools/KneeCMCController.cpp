@@ -381,20 +381,22 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   SimTK::State s = state;
   model_.system().realize(s, SimTK::Stage::Acceleration);
 
-  // 1. Desired accelerations (Eq. 7), and the plan of every coordinate over the window (forcesAfterWindow).
+  // 1. Desired accelerations (Eq. 7), and the plan of every coordinate over the window (forcesAfterWindow): the
+  // untracked ones at their accelerations at s, in the 6-dof mode with q_x held (the header).
   desired_qdd_ = desiredAccelerations(s);
   plannedAcceleration_.resize(model_.coordinates().size());
-  {
+  WindowProblem problem;
+  try {
+    SimTK::Vector udotPlan = s.getUDot();
+    if (secondary_.size() > 0)
+      udotPlan = cmc::ZeroTranslationProjection(cmc::accelerationSensitivity(model_, s, secondary_), secondary_, s.getTime()).project(udotPlan);
     const auto coords = model_.coordinates();
     for (std::size_t j = 0; j < coords.size(); ++j) {
       const CoordinateAddress a = model_.buildContext().address(*coords[j]);
-      plannedAcceleration_[j] = model_.matter().getMobilizedBody(a.mobod).getOneUDot(s, a.u);
+      plannedAcceleration_[j] = udotPlan[model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u];
     }
     for (std::size_t k = 0; k < tasks_.size(); ++k) plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
-  }
-  // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
-  WindowProblem problem;
-  try {
+    // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
     problem = potentials(s, desired_qdd_);
   } catch (const InputError& e) {
     // The 6-dof mode's q_x met no stiffness at this window (ZeroTranslationProjection): a failed window that says
@@ -406,7 +408,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     report.seconds = report.optimiseSeconds = since(start);
     return report;
   }
-  report.sensitivityRealizations = 2 * static_cast<int>(secondary_.size());
+  report.sensitivityRealizations = 4 * static_cast<int>(secondary_.size());  // S_x at s (the plan) and at t+T
   // 3. Static optimisation (Eq. 13), fast or slow target.
   const bool ok = optimise(problem, levels_, report);
   report.optimiseSeconds = since(start);

@@ -52,9 +52,13 @@
 // oscillates about zero at the knee's natural frequency within a window; on the test leg under gravity (tests/tools/
 // zero_translation_potentials_test.cpp) it asked 54 N m of the knee where the pin knee needs -4.5, and the next
 // window was infeasible. Projected, the window's problem is the pin knee's to O(m g / k).
-// Cost per window: 2 k realizations to Acceleration (k = number of q_x; each one evaluation of the contacts and
-// ligaments), against ~500 for the window's force predictions (forcesAfterWindow: 40 RK4 steps, at least 3 times):
-// under 2 % for the thesis' k = 4. Secondary coordinates that meet no stiffness at a window (no contact, slack
+// The window's plan (forcesAfterWindow's kinematics, and the state at t+T where the potentials are taken) moves the
+// untracked coordinates with their accelerations at s projected the same way (so S_x is also taken at s): a
+// patella pressed into its groove at a state out of equilibrium accelerates at ~600 m/s^2, which extrapolated over
+// 0.01 s put it 30 mm off the groove at t+T (the generated knee's first window asked 1600 rad/s^2 of the muscles).
+// Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
+// evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
+// 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness at a window (no contact, slack
 // ligaments) make the block singular: the window fails, and WindowReport::diagnosis names the time and coordinates.
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
@@ -131,7 +135,7 @@ class KneeCMCController : public ControlSource {
     int optimiserIterations = 0; // step 3's IPOPT iterations (its gradient evaluations)
     double optimiseSeconds = 0;  // steps 1-3
     double excitationSeconds = 0;  // steps 4-5
-    int sensitivityRealizations = 0;  // 6-dof mode: realizations to Acceleration for S_x (2 per q_x)
+    int sensitivityRealizations = 0;  // 6-dof mode: realizations to Acceleration for S_x (4 per q_x: at s and at t+T)
     bool unheldSecondary = false;     // 6-dof mode: failed because q_x met no stiffness (diagnosis: when and which)
   };
 

@@ -223,7 +223,7 @@ std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::ve
   const KneeCMCController::WindowReport report = controller.computeControls(s);
   INFO(report.status);
   REQUIRE(report.converged);
-  CHECK(report.sensitivityRealizations == 2 * static_cast<int>(settings.zeroAcceleration.size()));
+  CHECK(report.sensitivityRealizations == 4 * static_cast<int>(settings.zeroAcceleration.size()));
   return controller.controls();
 }
 
@@ -356,3 +356,4 @@ TEST_CASE("SixDofCMCTracksTheKneeAsThePinKneeDoesFollowsThePrescribedHipExactlyA
   CHECK(largestOf(free.tx) < 2e-3);
   CHECK(largestOf(free.ty) < 2e-3);
 }
+
