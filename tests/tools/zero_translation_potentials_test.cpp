@@ -358,3 +358,4 @@ TEST_CASE("SixDofCMCTracksTheKneeAsThePinKneeDoesFollowsThePrescribedHipExactlyA
   CHECK(largestOf(free.ty) < 2e-3);
 }
 
+
