@@ -3,6 +3,8 @@
 #include "functions/ScalarFunction.h"
 #include "model/Function.h"
 
+#include <algorithm>
+
 namespace kneesim {
 
 namespace {
@@ -16,9 +18,16 @@ class DesiredCoordinateFunction final : public functions::ScalarFunction {
   std::unique_ptr<ScalarFunction> clone() const override { return std::make_unique<DesiredCoordinateFunction>(*this); }
 
  protected:
-  double calcValue(const double* t) const override { return desired_->value(coordinate_, *t); }
+  // Outside the file's time range the end value is held (the spline may not be evaluated there: Simbody's GCVSPL
+  // asserts); only the model's default state, projected at t = 0, asks there.
+  double calcValue(const double* t) const override { return desired_->value(coordinate_, clamped(*t)); }
   double calcDerivative(const int*, int order, const double* t) const override {
+    if (clamped(*t) != *t) return 0;
     return order == 1 ? desired_->speed(coordinate_, *t) : desired_->acceleration(coordinate_, *t);
+  }
+  double clamped(double t) const {
+    const std::vector<double>& times = desired_->sampleTimes();
+    return std::clamp(t, times.front(), times.back());
   }
 
  private:

@@ -7,8 +7,9 @@
 // at every time are the spline's (given, not optimised: the acceleration-level constraint q'' = f''(t)), and its
 // generalized force is the constraint's multiplier, whatever it takes. The controller's potentials are the
 // constrained accelerations (tools/KneeCMCController.h). Before the run starts the model's default state is
-// projected at t = 0, where the spline is extrapolated: only the default pose of the prescribed coordinates is
-// affected (the knee's ligament slack lengths are fixed by the knee's own coordinates).
+// projected at t = 0, usually outside the file's time range: there the function holds the file's end value (the
+// spline is not evaluated outside its data); only the default pose of the prescribed coordinates is affected (the
+// knee's ligament slack lengths are fixed by the knee's own coordinates).
 #include "model/Model.h"
 #include "tools/CoordinateTrajectory.h"
 

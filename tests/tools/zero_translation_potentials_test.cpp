@@ -285,17 +285,19 @@ struct LegRun {
 };
 
 // CMC of the leg over 0.2 s under gravity, hip_flex prescribed, flex tracked (kp 100, kv 20) by the knee torque and
-// the shank pull, from desired kinematics hip_flex = -0.3 + 0.4 sin(2 pi t), flex = 0.4 + 0.5 sin(2 pi t). The
+// the shank pull, from desired kinematics hip_flex = -0.3 + 0.4 sin(2 pi t'), flex = 0.4 + 0.5 sin(2 pi t'), t' = t - 1 s
+// (a trial's time: the prescribed functions are asked outside the file at the default state's t = 0). The
 // 6-dof leg's knee translations are on damped springs (1e5 N/m, 100 N s/m: the 4 kg shank sags 0.4 mm, damping
 // ratio 0.08), free and held at zero acceleration in the potentials.
 LegRun runLegCMC(bool sixDofKnee) {
   const std::string dir = test::tempDirectory(sixDofKnee ? "cmc_six_dof_leg" : "cmc_pin_leg");
   test::writeFile(dir + "/leg.osim", legXml(sixDofKnee, 1e5, 9.80665, kLegActuators, 100));
-  auto hipOf = [](double t) { return -0.3 + 0.4 * std::sin(2 * SimTK::Pi * t); };
-  auto flexOf = [](double t) { return 0.4 + 0.5 * std::sin(2 * SimTK::Pi * t); };
+  const double t0 = 1.0;  // s
+  auto hipOf = [&](double t) { return -0.3 + 0.4 * std::sin(2 * SimTK::Pi * (t - t0)); };
+  auto flexOf = [&](double t) { return 0.4 + 0.5 * std::sin(2 * SimTK::Pi * (t - t0)); };
   std::string rows;
   int n = 0;
-  for (double t = 0; t <= 0.3 + 1e-9; t += 0.005, ++n) {
+  for (double t = t0; t <= t0 + 0.3 + 1e-9; t += 0.005, ++n) {
     std::ostringstream row;
     row.precision(12);
     row << t << "\t" << hipOf(t) << "\t" << flexOf(t) << (sixDofKnee ? "\t0\t0\n" : "\n");
@@ -307,7 +309,7 @@ LegRun runLegCMC(bool sixDofKnee) {
                                       "<CMC_Joint name=\"flex\"><active>true false false</active><kp>100 1 1</kp><kv>20 1 1</kv></CMC_Joint>"
                                       "</objects></CMC_TaskSet></OpenSimDocument>\n");
   test::writeFile(dir + "/setup.xml", std::string("<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"30000\"><CMCTool name=\"run\"><model_file>leg.osim</model_file>"
-                                      "<results_directory>out</results_directory><initial_time>0</initial_time><final_time>0.2</final_time>"
+                                      "<results_directory>out</results_directory><initial_time>1</initial_time><final_time>1.2</final_time>"
                                       "<desired_kinematics_file>q.sto</desired_kinematics_file><task_set_file>tasks.xml</task_set_file>"
                                       "<prescribed_coordinates>hip_*</prescribed_coordinates>") +
                                       (sixDofKnee ? "<free_coordinates>t?</free_coordinates><zero_acceleration_coordinates>tx ty</zero_acceleration_coordinates>" : "") +
