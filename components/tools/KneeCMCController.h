@@ -58,8 +58,12 @@
 // 0.01 s put it 30 mm off the groove at t+T (the generated knee's first window asked 1600 rad/s^2 of the muscles).
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
-// 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness at a window (no contact, slack
-// ligaments) make the block singular: the window fails, and WindowReport::diagnosis names the time and coordinates.
+// 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
+// at a window (no contact, slack ligaments) make the block singular: the window fails, and WindowReport::diagnosis
+// names the time and coordinates (at initial_time CMCTool makes it an input error). Stiffness means the slope of the
+// forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
+// whose patellar ligament is at zero strain at the reference pose, the quadriceps have no potential to extend the
+// knee until the ligament is stretched.
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
