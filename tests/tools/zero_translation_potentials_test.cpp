@@ -1,5 +1,6 @@
 // The 6-dof knee's actuator potentials (thesis Eq. 8-11): the acceleration sensitivity S_x against its
 // analytic value, and the zero-translation potentials against those of the same leg with a pin knee.
+#include "KneeGenerator.h"
 #include "TestSupport.h"
 #include "model/ModelBuildContext.h"
 #include "io/StorageReader.h"
@@ -124,6 +125,35 @@ TEST_CASE("TheAccelerationSensitivityOfSpringHeldTranslationsIsMinusMInverseTime
       CHECK(S(r, static_cast<int>(j)) == Approx(expected[r]).epsilon(1e-6).margin(1e-6));
     }
   }
+}
+
+TEST_CASE("OnTheGeneratedKneeTheAccelerationSensitivityAgreesWithAFiveTimesSmallerDifferenceStep") {
+  // The generated knee at its reference pose (tibiofemoral and patellofemoral cartilage touching, ligaments at their
+  // Table 3 reference strains): S_x's q_x block (the knee's translations and the patella's two coordinates) by
+  // central differences of 1 um / 1e-5 rad against the same with steps 5 times smaller. Within one contact
+  // configuration (a ray's depth is linear in the pose within its triangle) the two agree to the curvature terms
+  // (h^2) and the rounding (1e-16 of ~1e6 m/s^2 per m terms over h); measured worst 2.7e-4 of the block's largest entry.
+  for (const char* p : {"libkneesim_contact.so", "libkneesim_ligaments.so"}) test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/" + p);
+  const std::string dir = test::tempDirectory("sx_generated_knee");
+  knee::KneeGeneratorOptions options;
+  options.elementSize = 0.004;  // coarse: seconds to build; the derivative's agreement does not depend on it
+  const auto written = knee::generateKnee(dir, options);
+  auto model = test::modelFromXml(test::readFileText(written.modelFile), written.modelFile);
+  model->build();
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Acceleration);
+  auto x = cmc::secondaryCoordinates(*model, s, {"knee_tx_r", "knee_ty_r", "knee_tz_r", "pf_flex_r", "pf_lift_r"});
+  const SimTK::Matrix S = cmc::accelerationSensitivity(*model, s, x);
+  for (double& h : x.steps) h /= 5;
+  const SimTK::Matrix reference = cmc::accelerationSensitivity(*model, s, x);
+  double largest = 0, worst = 0;
+  for (int r = 0; r < static_cast<int>(x.size()); ++r)
+    for (int c = 0; c < static_cast<int>(x.size()); ++c) largest = std::max(largest, std::abs(reference(x.u[r], c)));
+  for (int r = 0; r < S.nrow(); ++r)
+    for (int c = 0; c < S.ncol(); ++c) worst = std::max(worst, std::abs(S(r, c) - reference(r, c)));
+  INFO("largest q_x-block entry " << largest << ", worst difference " << worst);
+  CHECK(largest > 1e5);  // contact and ligaments hold the translations: ~1e6-1e7 (m/s^2)/m
+  CHECK(worst < 1e-3 * largest);
 }
 
 TEST_CASE("ZeroTranslationPotentialsEqualThePinKneePotentialsWhenOnlySpringsHoldTheTranslations") {
