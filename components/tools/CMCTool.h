@@ -13,6 +13,9 @@
 // Coordinates (tools/CMCCoordinateRoles.h): tracked (the tasks), prescribed (prescribed_coordinates: they follow the
 // desired kinematics exactly, tools/CMCPrescribedCoordinates.h), free (free_coordinates and every other one); a
 // non-empty zero_acceleration_coordinates switches on the 6-dof mode (thesis Eq. 8-11, tools/KneeCMCController.h).
+// The free coordinates start, like the others, from the desired kinematics at initial_time: for a 6-dof knee that
+// pose must be near static equilibrium (contact and ligaments balanced), which an IK with the secondary coordinates
+// locked at the model's defaults is not (DM og1 from such an IK: the tibia moved 44 mm and 20 deg in the first window).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation
