@@ -1,5 +1,5 @@
 # The kneesim host executable.
-add_executable(kneesim main.cpp BatchCommand.cpp CommandLine.cpp GaitCycleCommand.cpp HostSession.cpp InspectCommand.cpp ListTypesCommand.cpp SegmentCommand.cpp ToolCommand.cpp)
+add_executable(kneesim main.cpp BatchCommand.cpp CommandLine.cpp GaitCycleCommand.cpp HostSession.cpp InspectCommand.cpp KneeReportCommand.cpp ListTypesCommand.cpp SegmentCommand.cpp ToolCommand.cpp)
 # kneesim_contact_backend: --broadphase is parsed by its parseContactBackend.
 target_link_libraries(kneesim PRIVATE kneesim_tools kneesim_batch kneesim_batch_cluster kneesim_contact_backend)
 target_compile_definitions(kneesim PRIVATE KNEESIM_VERSION="${PROJECT_VERSION}")

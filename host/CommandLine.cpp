@@ -24,6 +24,17 @@ commands:
                        one foot's first gait cycle from its force plates (heel strike at 20 N)
                        and markers (Zeni 2008), as initial_time=, final_time=, toe_off= lines;
                        defaults calcn_r R_Heel R_Psis,L_Psis
+  knee-report RESULTS [--measured FORCES.csv] [--fluoroscopy KINEMATICS.sto] [--cycle T0 T1]
+              [--toe-off T] [--body-weight N | --mass KG | --model MODEL.osim] [--contact NAME]
+              [--out DIR] [--title TEXT]
+                       a knee co-simulation's outputs and report: from RESULTS (a folder holding
+                       one NAME_forces.sto, as CMCTool writes it, or that file) writes
+                       OUT/tibiofemoral_forces.csv (time,medial_N,lateral_N,total_N: compression
+                       on the tibial insert along the tibia's long axis) and OUT/knee_report.html
+                       (forces over % gait cycle against the implant's, RMS [BW], R^2, peaks,
+                       pressure maps at the peaks, ligament forces, secondary kinematics against
+                       fluoroscopy, tracking errors, excitations); OUT defaults to RESULTS' folder,
+                       the cycle to the results' time span, toe-off to 62 % of it
   batch BATCH.xml      run a batch study (a <BatchTool> setup; kneesim run BATCH.xml does the same):
                        every case not finished before, on -j N worker processes, then
                        summary.csv and report.html in its results directory
@@ -107,7 +118,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     else if (a == "--partition" || a == "--time" || a == "--cpus-per-task" || a == "--mem" || a == "--max-concurrent" ||
              a == "--sbatch-option")
       cl.slurmFlags.emplace_back(a, value(i, a));
-    else if (a.rfind("--", 0) == 0 && cl.command == "segment") cl.arguments.push_back(a);  // its own options
+    else if (a.rfind("--", 0) == 0 && (cl.command == "segment" || cl.command == "knee-report")) cl.arguments.push_back(a);  // its own options
     else if (a.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + a + " (see kneesim --help)");
     else if (cl.command.empty()) cl.command = a;
     else cl.arguments.push_back(a);

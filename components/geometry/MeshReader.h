@@ -48,6 +48,7 @@ struct MeshFileData {
   std::string format;                                     // e.g. "binary STL", "VTP (appended raw, zlib)"
   std::vector<std::string> notes;                         // observations worth a warning (ignored cells, normals)
   std::map<std::string, std::vector<double>> pointData;   // VTP one-component PointData arrays by Name, unscaled
+  std::map<std::string, std::vector<double>> cellData;    // VTP one-component CellData arrays by Name, one value per triangle
 };
 
 // Reads the file at path (which may contain spaces). Throws MeshError.

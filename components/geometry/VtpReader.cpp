@@ -468,8 +468,10 @@ std::size_t countAttribute(const std::string& path, const XmlElement& e, const c
 }
 
 // Reads the connectivity/offsets pair of Polys or Strips into per-cell index lists.
+// triangleCells gets, per appended triangle, its cell's index in the piece's CellData (cellBase + c).
 void readCells(VtpContext& ctx, const XmlElement& cells, std::size_t cellCount, std::size_t pointCount,
-               std::size_t vertexBase, bool strips, std::vector<Tri>& triangles) {
+               std::size_t vertexBase, bool strips, std::vector<Tri>& triangles, std::size_t cellBase,
+               std::vector<std::size_t>& triangleCells) {
   const XmlElement* conn = namedArray(ctx.doc, cells, "connectivity");
   const XmlElement* offs = namedArray(ctx.doc, cells, "offsets");
   if (!conn || !offs) fail(ctx.path, cells.line, "<" + cells.name + "> needs DataArrays named connectivity and offsets");
@@ -501,6 +503,7 @@ void readCells(VtpContext& ctx, const XmlElement& cells, std::size_t cellCount, 
     }
     begin = end;
     if (cell.size() < 3) continue;  // a degenerate cell carries no area
+    const std::size_t trianglesBefore = triangles.size();
     if (!strips) {
       appendFan(cell.data(), cell.size(), triangles);
     } else {
@@ -510,6 +513,7 @@ void readCells(VtpContext& ctx, const XmlElement& cells, std::size_t cellCount, 
         else triangles.emplace_back(cell[k + 1], cell[k], cell[k + 2]);
       }
     }
+    triangleCells.resize(triangleCells.size() + (triangles.size() - trianglesBefore), cellBase + c);
   }
 }
 
@@ -543,8 +547,13 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
     const std::size_t nPoints = countAttribute(path, piece, "NumberOfPoints");
     const std::size_t nPolys = countAttribute(path, piece, "NumberOfPolys");
     const std::size_t nStrips = countAttribute(path, piece, "NumberOfStrips");
-    ignoredVerts += countAttribute(path, piece, "NumberOfVerts");
-    ignoredLines += countAttribute(path, piece, "NumberOfLines");
+    const std::size_t nVertsHere = countAttribute(path, piece, "NumberOfVerts");
+    const std::size_t nLinesHere = countAttribute(path, piece, "NumberOfLines");
+    ignoredVerts += nVertsHere;
+    ignoredLines += nLinesHere;
+    const std::size_t cellCountHere = nVertsHere + nLinesHere + nPolys + nStrips;
+    std::vector<std::size_t> triangleCells;  // per triangle of this piece, its cell
+    const std::size_t triangleBase = mesh.triangles.size();
     const std::size_t vertexBase = mesh.vertices_B.size();
     if (nPoints > std::size_t(INT32_MAX) - vertexBase) {
       fail(path, piece.line,
@@ -575,12 +584,13 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
     if (nPolys > 0) {
       const XmlElement* polys = child(doc, piece, "Polys");
       if (!polys) fail(path, piece.line, "NumberOfPolys > 0 but no <Polys>");
-      readCells(ctx, *polys, nPolys, nPoints, vertexBase, false, mesh.triangles);
+      readCells(ctx, *polys, nPolys, nPoints, vertexBase, false, mesh.triangles, nVertsHere + nLinesHere, triangleCells);
     }
     if (nStrips > 0) {
       const XmlElement* strips = child(doc, piece, "Strips");
       if (!strips) fail(path, piece.line, "NumberOfStrips > 0 but no <Strips>");
-      readCells(ctx, *strips, nStrips, nPoints, vertexBase, true, mesh.triangles);
+      readCells(ctx, *strips, nStrips, nPoints, vertexBase, true, mesh.triangles, nVertsHere + nLinesHere + nPolys,
+                triangleCells);
     }
     // One-component point data (e.g. a "thickness" map).
     if (const XmlElement* pd = child(doc, piece, "PointData")) {
@@ -597,8 +607,24 @@ MeshFileData readVtp(const std::string& path, const std::string& bytes) {
         all.insert(all.end(), values.begin(), values.end());
       }
     }
+    // One-component cell data (e.g. a "pressure_Pa" map), per triangle: a polygon's value on each of its triangles.
+    if (const XmlElement* cd = child(doc, piece, "CellData")) {
+      for (std::size_t k : cd->children) {
+        const XmlElement& a = doc.elements[k];
+        if (a.name != "DataArray" || a.attributeOr("NumberOfComponents", "1") != "1") continue;
+        const std::string name = a.attributeOr("Name", "");
+        VtkType type;
+        if (name.empty() || !parseVtkType(a.attributeOr("type", ""), type)) continue;
+        const std::vector<double> values = readDataArray<double>(ctx, a);
+        if (values.size() != cellCountHere) continue;
+        std::vector<double>& all = data.cellData[name];
+        all.resize(triangleBase, std::nan(""));  // pieces without this array
+        for (std::size_t cell : triangleCells) all.push_back(values[cell]);
+      }
+    }
   }
   for (auto& [name, values] : data.pointData) values.resize(mesh.vertices_B.size(), std::nan(""));
+  for (auto& [name, values] : data.cellData) values.resize(mesh.triangles.size(), std::nan(""));
   if (ignoredVerts + ignoredLines > 0) {
     data.notes.push_back("ignored " + std::to_string(ignoredVerts) + " vertex and " + std::to_string(ignoredLines) +
                          " line cells (only polygons and strips make surface)");

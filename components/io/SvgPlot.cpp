@@ -41,7 +41,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-void writeSvg(const Plot& plot, const std::string& path, int width, int height) {
+std::string svgText(const Plot& plot, int width, int height) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& s : plot.series)
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
@@ -104,7 +104,9 @@ void writeSvg(const Plot& plot, const std::string& path, int width, int height) 
       << "\">" << esc(s.name) << "</text>\n";
   }
   o << "</svg>\n";
-  io::writeWholeFile(path, o.str());
+  return o.str();
 }
+
+void writeSvg(const Plot& plot, const std::string& path, int width, int height) { io::writeWholeFile(path, svgText(plot, width, height)); }
 
 }  // namespace kneesim::io

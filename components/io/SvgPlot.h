@@ -26,5 +26,7 @@ struct Plot {
 
 // Writes the plot as an SVG file (width x height pixels). Throws std::runtime_error on I/O failure.
 void writeSvg(const Plot& plot, const std::string& path, int width = 640, int height = 400);
+// The same SVG as text, e.g. to inline in a self-contained HTML page.
+std::string svgText(const Plot& plot, int width = 640, int height = 400);
 
 }  // namespace kneesim::io

@@ -38,7 +38,7 @@ CMCRunResult filesOf(const std::string& base) {
   CMCRunResult r;
   r.controlsFile = base + "_controls.sto", r.statesFile = base + "_states.sto", r.actuationFile = base + "_Actuation_force.sto";
   r.pErrFile = base + "_pErr.sto", r.kinematicsFile = base + "_Kinematics_q.sto", r.logFile = base + "_log.txt";
-  r.controlsXmlFile = base + "_controls.xml", r.reportFile = base + "_report.html";
+  r.controlsXmlFile = base + "_controls.xml", r.reportFile = base + "_report.html", r.forcesFile = base + "_forces.sto";
   return r;
 }
 
@@ -60,6 +60,7 @@ CMCOutputs::CMCOutputs(const std::string& base, const std::string& title, const 
       actuation_(files_.actuationFile, actuatorLabels(model), writerOptions("Actuation_force", precision)),
       pErr_(files_.pErrFile, taskLabels(tasks), writerOptions("Position Error", precision)),
       q_(files_.kinematicsFile, coordinateLabels(model), writerOptions("Coordinates", precision, true)),
+      forceOutputs_(model),
       log_(files_.logFile),
       stateRow_(2 * coords_.size() + auxiliary_.size()),
       forceRow_(actuators_.size()),
@@ -82,6 +83,14 @@ CMCOutputs::CMCOutputs(const std::string& base, const std::string& title, const 
   for (const auto& task : tasks)
     if (coords_[task.coordinate]->motionType() != Coordinate::MotionType::Translational) report_.rotationalTasks.push_back(task.name);
   report_.groups = groups;
+  if (forceOutputs_.labels().empty()) {
+    files_.forcesFile.clear();
+  } else {
+    std::vector<std::string> labels{"time"};
+    labels.insert(labels.end(), forceOutputs_.labels().begin(), forceOutputs_.labels().end());
+    forces_ = std::make_unique<io::StorageStreamWriter>(files_.forcesFile, labels, writerOptions("Force outputs", precision));
+  }
+  base_ = base;
 }
 
 void CMCOutputs::record(const SimTK::State& s, const std::vector<double>& controls) {
@@ -102,6 +111,14 @@ void CMCOutputs::record(const SimTK::State& s, const std::vector<double>& contro
   pErr_.appendRow(t, pErrRow_);
   q_.appendRow(t, qRow_);
   for (auto* f : {&controls_, &states_, &actuation_, &pErr_, &q_}) f->flush();
+  if (forces_) {
+    forceOutputs_.compute(s, outputRow_);
+    forces_->appendRow(t, outputRow_);
+    forces_->flush();
+  }
+  if (pressureMapInterval_ > 0 && rows_ % pressureMapInterval_ == 0)
+    for (const Force* f : forceOutputs_.forces()) f->writeFrame(s, base_);
+  ++rows_;
 }
 
 void CMCOutputs::window(double windowEnd, const std::vector<double>& controls) {
@@ -113,6 +130,7 @@ void CMCOutputs::close(int windows, int failedWindows) {
   if (closed_) return;
   closed_ = true;
   for (auto* f : {&controls_, &states_, &actuation_, &pErr_, &q_}) f->close();
+  if (forces_) forces_->close();
   writeControlsXml(files_.controlsXmlFile, timeline_, precision_);
   report_.windows = windows;
   report_.failedWindows = failedWindows;

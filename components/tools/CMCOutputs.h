@@ -10,9 +10,11 @@
 #include "tools/CMCControlsFile.h"
 #include "tools/CMCReport.h"
 #include "tools/CoordinateTrajectory.h"
+#include "tools/ForceOutputs.h"
 #include "tools/KneeCMCController.h"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ namespace kneesim {
 
 struct CMCRunResult {
   std::string controlsFile, statesFile, actuationFile, pErrFile, kinematicsFile, logFile, controlsXmlFile, reportFile;
+  // NAME_forces.sto: every force's outputs (contact forces per region, ligament forces, muscle states; tools/ForceOutputs.h),
+  // "" when no force of the model has outputs. Beside it the contacts' pressure maps, NAME_CONTACT.pvd (writeFrame).
+  std::string forcesFile;
   int windows = 0, failedWindows = 0;
   double reachedTime = 0, wallSeconds = 0;
   // Where the time went (the main windows, not the initial-state passes) [s], and each window's IPOPT iterations.
@@ -36,8 +41,12 @@ class CMCOutputs {
 
   const CMCRunResult& files() const { return files_; }
   io::TextStreamWriter& log() { return log_; }
-  // One row of every .sto at s (realized here to Dynamics) with `controls`, flushed.
+  // One row of every .sto at s (realized here to Dynamics) with `controls`, flushed; a pressure map frame of
+  // every contact each pressureMapInterval-th row.
   void record(const SimTK::State& s, const std::vector<double>& controls);
+  // Rows between two pressure map (VTP) frames; 0: none. Default 1: every window, so the knee report
+  // (tools/KneeGaitReport.h) finds a frame within a window of each force peak.
+  void setPressureMapInterval(int rows) { pressureMapInterval_ = rows; }
   // The controls held from the window's start to windowEnd.
   void window(double windowEnd, const std::vector<double>& controls);
   // Closes the .sto files, writes NAME_controls.xml and the report. Once.
@@ -53,10 +62,14 @@ class CMCOutputs {
   int precision_;
   CMCRunResult files_;
   io::StorageStreamWriter controls_, states_, actuation_, pErr_, q_;
+  const ForceOutputs forceOutputs_;
+  std::unique_ptr<io::StorageStreamWriter> forces_;  // none when no force has outputs
+  int pressureMapInterval_ = 1, rows_ = 0;
+  std::string base_;
   io::TextStreamWriter log_;
   ControlsTimeline timeline_;
   CMCReportInput report_;
-  std::vector<double> stateRow_, forceRow_, pErrRow_, qRow_;
+  std::vector<double> stateRow_, forceRow_, pErrRow_, qRow_, outputRow_;
   bool closed_ = false;
 };
 

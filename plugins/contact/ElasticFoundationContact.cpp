@@ -126,6 +126,7 @@ class ContactForceElement : public SimTK::Force::Custom::Implementation, public 
 
   SimTK::Transform X_GM_casting(const SimTK::State& s) const { return castingBody_.getBodyTransform(s) * X_BM_casting_; }
   SimTK::Transform X_GM_target(const SimTK::State& s) const { return targetBody_.getBodyTransform(s) * X_BM_target_; }
+  const SimTK::Rotation& R_GB_casting(const SimTK::State& s) const { return castingBody_.getBodyRotation(s); }
 
   // The contact at this state, from the state's cache.
   const geometry::ContactResult& result(const SimTK::State& s) const {
@@ -265,6 +266,11 @@ std::vector<std::string> ElasticFoundationContact::outputNames() const {
                                  "top5_mean_pressure", "triangles_in_contact", "potential_energy"};
   for (const auto& region : regionNames())
     for (const char* q : {"_force", "_area", "_cop_x", "_cop_y", "_cop_z"}) names.push_back(region + q);
+  // The force on the casting body expressed in its own frame B: along B's y for a tibial insert on the tibia
+  // (OpenSim's long axis), so the compressive load on the insert is -casting_force_y (tools/TibiofemoralForces.h).
+  for (const char* q : {"casting_force_x", "casting_force_y", "casting_force_z"}) names.push_back(q);
+  for (const auto& region : regionNames())
+    for (const char* q : {"_casting_force_x", "_casting_force_y", "_casting_force_z"}) names.push_back(region + q);
   return names;
 }
 
@@ -290,6 +296,13 @@ void ElasticFoundationContact::computeOutputs(const SimTK::State& s, double* v) 
     *out++ = g.area;
     for (int i = 0; i < 3; ++i) *out++ = g.centreOfPressure_G[i];
   }
+  const SimTK::Rotation& R_GB = element.R_GB_casting(s);
+  auto inB = [&](const geometry::Vec3& F_G) {
+    const SimTK::Vec3 F_B = ~R_GB * SimTK::Vec3(F_G[0], F_G[1], F_G[2]);
+    for (int i = 0; i < 3; ++i) *out++ = F_B[i];
+  };
+  inB(r.onCasting.force_G);
+  for (std::size_t k = 0; k < 2; ++k) inB(k < r.regions.size() ? r.regions[k].force_G : geometry::Vec3::Zero());
 }
 
 }  // namespace kneesim::contact

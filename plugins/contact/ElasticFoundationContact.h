@@ -13,7 +13,10 @@
 // Outputs (per state, in ground): force and moment on the casting body, contact area, centre of
 // pressure, mean/max/top-5% pressure, and force, area and centre of pressure per region (two
 // regions split by a plane; by default normal to the casting body's z axis, through the surface's
-// area centroid, which for a right knee in OpenSim axes puts medial at z < 0 and lateral at z > 0).
+// area centroid, which for a right knee in OpenSim axes puts medial at z < 0 and lateral at z > 0);
+// and the force on the casting body, total and per region, in the casting body's own frame
+// (casting_force_x/y/z, REGION_casting_force_x/y/z: for a tibial insert, -y is the compression along the
+// tibia's long axis).
 //
 // State: the component holds declarations only. Its Simbody element (made in addToSystem) holds
 // the evaluator, the two bodies and mesh poses X_BM, and per-State lazy cache entries (Position

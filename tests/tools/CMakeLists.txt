@@ -3,3 +3,5 @@ kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_te
 # The real models load whole: their muscles need the ligaments (GeometryPath) and muscles plugins.
 add_dependencies(tools_tests kneesim_ligaments kneesim_muscles)
 add_dependencies(ik_real_data_tests kneesim_ligaments kneesim_muscles)
+# The knee co-simulation's outputs and report on a synthetic results folder (seconds).
+kneesim_add_test(NAME knee_report_tests SOURCES knee_report_test.cpp SyntheticKneeResults.cpp LIBS kneesim_test_support)

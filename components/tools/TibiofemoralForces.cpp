@@ -1,0 +1,79 @@
+#include "tools/TibiofemoralForces.h"
+
+#include "framework/Diagnostics.h"
+#include "io/WholeFile.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace kneesim {
+
+namespace {
+
+const char* const kMedial = "medial";
+const char* const kLateral = "lateral";
+
+std::string column(const std::string& contact, const std::string& region) { return contact + "." + region + "_casting_force_y"; }
+
+std::string source(const io::StorageTable& t) { return t.sourceFile.empty() ? std::string("the force outputs") : t.sourceFile; }
+
+}  // namespace
+
+std::string tibiofemoralContactName(const io::StorageTable& forces, const std::string& preferred) {
+  std::vector<std::string> candidates;
+  for (const std::string& label : forces.labels) {
+    const std::string suffix = std::string(".") + kMedial + "_casting_force_y";
+    if (label.size() <= suffix.size() || label.compare(label.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string name = label.substr(0, label.size() - suffix.size());
+    if (forces.columnIndex(column(name, kLateral)) >= 0) candidates.push_back(name);
+  }
+  auto list = [&] {
+    std::string s;
+    for (const std::string& c : candidates) s += (s.empty() ? "" : ", ") + c;
+    return s.empty() ? std::string("none") : s;
+  };
+  if (!preferred.empty()) {
+    if (std::find(candidates.begin(), candidates.end(), preferred) != candidates.end()) return preferred;
+    throw InputError(source(forces) + ": no contact '" + preferred + "' with columns " + column(preferred, kMedial) + " and " +
+                     column(preferred, kLateral) + " (contacts with them: " + list() +
+                     "); the columns are ElasticFoundationContact's outputs with region_names medial lateral");
+  }
+  if (candidates.size() == 1) return candidates.front();
+  std::vector<std::string> knee;
+  for (const std::string& c : candidates)
+    if (c.find("knee") != std::string::npos || c.find("tf") != std::string::npos || c.find("tibi") != std::string::npos) knee.push_back(c);
+  if (knee.size() == 1) return knee.front();
+  if (candidates.empty())
+    throw InputError(source(forces) + ": no contact with medial and lateral casting-force columns (CONTACT.medial_casting_force_y, "
+                     "CONTACT.lateral_casting_force_y): the table was not written by a KneeSim run of a model with an "
+                     "ElasticFoundationContact (Smith2018ArticularContactForce) whose region_names are medial lateral");
+  throw InputError(source(forces) + ": several contacts could be the tibiofemoral one (" + list() + "); name it (--contact NAME)");
+}
+
+gait::KneeForces tibiofemoralForces(const io::StorageTable& forces, const std::string& contact) {
+  for (const std::string& c : {column(contact, kMedial), column(contact, kLateral), contact + ".casting_force_y"})
+    if (forces.columnIndex(c) < 0)
+      throw InputError(source(forces) + ": no column '" + c + "' (ElasticFoundationContact's output, in the NAME_forces.sto that CMCTool and ForwardTool write)");
+  gait::KneeForces out;
+  out.time = forces.time();
+  const auto medial = forces.column(column(contact, kMedial)), lateral = forces.column(column(contact, kLateral)),
+             total = forces.column(contact + ".casting_force_y");
+  for (std::size_t i = 0; i < out.time.size(); ++i) {
+    out.medial.push_back(-medial[i]);  // the force on the tibia along -y is compression
+    out.lateral.push_back(-lateral[i]);
+    out.total.push_back(-total[i]);
+  }
+  return out;
+}
+
+void writeTibiofemoralForcesCsv(const std::string& path, const gait::KneeForces& f) {
+  std::string text = "time,medial_N,lateral_N,total_N\n";
+  char line[160];
+  for (std::size_t i = 0; i < f.time.size(); ++i) {
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", f.time[i], f.medial[i], f.lateral[i], f.total[i]);
+    text += line;
+  }
+  io::writeWholeFile(path, text);
+}
+
+}  // namespace kneesim
