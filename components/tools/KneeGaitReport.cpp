@@ -47,22 +47,32 @@ struct RunFiles {
   std::string base, forces, kinematics, states, pErr, controls;
 };
 
+// A run's force outputs: NAME_forces.sto (CMCTool, ForwardTool), else NAME_outputs.sto (JointMechanicsTool).
+const char* const kForceTables[] = {"_forces.sto", "_outputs.sto"};
+
 RunFiles findRunFiles(const std::string& results) {
   RunFiles f;
   std::error_code ec;
+  std::string suffix;
   if (fs::is_regular_file(results, ec)) {
-    if (!endsWith(results, "_forces.sto"))
+    for (const char* s : kForceTables)
+      if (endsWith(results, s)) suffix = s;
+    if (suffix.empty())
       throw InputError(results + ": not a NAME_forces.sto; give the results folder or its NAME_forces.sto (written by CMCTool and ForwardTool)");
     f.forces = results;
   } else if (fs::is_directory(results, ec)) {
     std::vector<std::string> found;
-    for (const auto& e : fs::directory_iterator(results, ec))
-      if (e.is_regular_file() && endsWith(e.path().filename().string(), "_forces.sto")) found.push_back(e.path().string());
+    for (const char* s : kForceTables) {
+      for (const auto& e : fs::directory_iterator(results, ec))
+        if (e.is_regular_file() && endsWith(e.path().filename().string(), s)) found.push_back(e.path().string());
+      suffix = s;
+      if (!found.empty()) break;
+    }
     std::sort(found.begin(), found.end());
     if (found.empty())
       throw InputError(results + ": no NAME_forces.sto in this folder: the force outputs (contact forces per region, ligament forces) that "
-                       "CMCTool and ForwardTool write beside NAME_states.sto; run the co-simulation "
-                       "(examples/dm_gait_cmc/run_trial.sh, or kneesim run CMC_SETUP.xml) and give its results folder");
+                       "CMCTool and ForwardTool write beside NAME_states.sto (JointMechanicsTool: NAME_outputs.sto); run the "
+                       "co-simulation (examples/dm_gait_cmc/run_trial.sh, or kneesim run CMC_SETUP.xml) and give its results folder");
     if (found.size() > 1) {
       std::string list;
       for (const auto& p : found) list += "\n  " + p;
@@ -72,9 +82,9 @@ RunFiles findRunFiles(const std::string& results) {
   } else {
     throw InputError(results + ": no such folder or file (give the co-simulation's results folder)");
   }
-  f.base = f.forces.substr(0, f.forces.size() - std::string("_forces.sto").size());
-  auto sibling = [&](const char* suffix) {
-    const std::string p = f.base + suffix;
+  f.base = f.forces.substr(0, f.forces.size() - suffix.size());
+  auto sibling = [&](const char* s) {
+    const std::string p = f.base + s;
     return fs::is_regular_file(p, ec) ? p : std::string();
   };
   f.kinematics = sibling("_Kinematics_q.sto");
@@ -85,17 +95,6 @@ RunFiles findRunFiles(const std::string& results) {
 }
 
 std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
-
-// Linear interpolation of f(t) at `at` (held at the ends).
-double interpolate(const std::vector<double>& t, const std::vector<double>& f, double at) {
-  if (t.empty()) return NAN;
-  const auto hi = std::lower_bound(t.begin(), t.end(), at);
-  if (hi == t.begin()) return f.front();
-  if (hi == t.end()) return f.back();
-  const std::size_t j = static_cast<std::size_t>(hi - t.begin());
-  const double w = (at - t[j - 1]) / (t[j] - t[j - 1]);
-  return f[j - 1] + w * (f[j] - f[j - 1]);
-}
 
 // The samples of (t, f) inside the cycle, as (% cycle, f * scale).
 io::PlotSeries overCycle(const std::string& name, const std::vector<double>& t, const std::vector<double>& f, const gait::GaitCycle& cycle,
@@ -275,6 +274,14 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
                           {"lateral (recomputed split)", predicted.lateral, measured.recomputed.time, measured.recomputed.lateral},
                           {"medial (published split)", predicted.medial, measured.published.time, measured.published.medial},
                           {"lateral (published split)", predicted.lateral, measured.published.time, measured.published.lateral}};
+    double covered = 0;  // the measured samples' share of the cycle
+    for (double t : measured.recomputed.time) covered += (t >= cycle.start && t <= cycle.end) ? 1 : 0;
+    if (measured.recomputed.time.size() > 1) {
+      const double dt = (measured.recomputed.time.back() - measured.recomputed.time.front()) / double(measured.recomputed.time.size() - 1);
+      if (covered * dt < 0.8 * cycle.duration())
+        result.notes.push_back(fileName(opt.measuredFile) + " covers " + num(100 * covered * dt / cycle.duration(), 0) + " % of the cycle " +
+                               num(cycle.start) + ".." + num(cycle.end) + " s: are the results in the trial's own time (--cycle T0 T1)?");
+    }
     try {
       for (const Pair& p : pairs)
         result.agreement.push_back({p.name, gait::compareKneeForces(predicted.time, p.p, p.t, p.m, cycle, result.toeOff, bw)});
@@ -288,7 +295,7 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << esc(opt.title) << " knee report</title>\n"
        << "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse;margin:6px 0}"
           "td,th{border:1px solid #ccc;padding:3px 7px;text-align:right}td:first-child,th:first-child{text-align:left}"
-          ".note{color:#8a5a00}svg{display:block;margin:8px 0}</style></head><body>\n";
+          ".note{color:#8a5a00}svg{display:block;margin:8px 0}table.small{font-size:13px}</style></head><body>\n";
   const std::string title = !opt.title.empty() ? opt.title : fs::path(files.forces).parent_path().filename().string();
   html << "<h1>" << esc(title) << ": knee co-simulation</h1>\n<p>Results <code>" << esc(files.forces) << "</code>; contact <code>" << esc(contact)
        << "</code>; gait cycle " << num(cycle.start) << " to " << num(cycle.end) << " s (" << esc(cycle.startFrom) << ", " << esc(cycle.endFrom)
@@ -315,8 +322,8 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
     io::Plot plot{std::string(c.name) + " tibiofemoral force", "gait cycle [%]", "force [BW]", {}, {}};
     plot.series.push_back(overCycle("predicted", predicted.time, c.predicted, cycle, 1 / bw));
     if (c.recomputed)
-      plot.series.push_back(overCycle(c.published ? "measured (recomputed split)" : "measured", measured.recomputed.time, *c.recomputed, cycle, 1 / bw, true));
-    if (c.published) plot.series.push_back(overCycle("measured (published split)", measured.published.time, *c.published, cycle, 1 / bw, true));
+      plot.series.push_back(overCycle(c.published ? "measured, recomputed" : "measured", measured.recomputed.time, *c.recomputed, cycle, 1 / bw, true));
+    if (c.published) plot.series.push_back(overCycle("measured, published", measured.published.time, *c.published, cycle, 1 / bw, true));
     html << io::svgText(plot, 900, 360);
   }
   {
@@ -339,16 +346,18 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
   } else if (result.agreement.empty()) {
     html << "<p class=\"note\">" << esc(result.notes.back()) << "</p>\n";
   } else {
-    html << "<table><tr><th>force</th><th>samples</th><th>RMS error [BW]</th><th>R&sup2;</th><th>1st peak predicted [BW]</th><th>measured [BW]</th>"
-            "<th>error</th><th>at [% cycle] pred. / meas.</th><th>2nd peak predicted [BW]</th><th>measured [BW]</th><th>error</th>"
-            "<th>at [% cycle] pred. / meas.</th></tr>\n";
+    html << "<table class=\"small\"><tr><th>force</th><th>samples</th><th>RMS error [BW]</th><th>R&sup2;</th>"
+            "<th>1st peak [BW] predicted / measured</th><th>error</th><th>at [% cycle] predicted / measured</th>"
+            "<th>2nd peak [BW] predicted / measured</th><th>error</th><th>at [% cycle] predicted / measured</th></tr>\n";
+    auto peak = [](double v) { return v >= 0 ? num(v, 2) : std::string("&ndash;"); };  // < 0: no sample in that half of stance
     for (const KneeForceAgreementRow& r : result.agreement) {
       const gait::ForceAgreement& a = r.agreement;
-      html << "<tr><td>" << esc(r.name) << "</td><td>" << a.samples << "</td><td>" << num(a.rmsErrorBW) << "</td><td>" << num(a.r2) << "</td><td>"
-           << num(a.first.predicted, 2) << "</td><td>" << num(a.first.measured, 2) << "</td><td>" << num(100 * a.first.relativeError(), 1)
-           << " %</td><td>" << num(a.first.predictedPercent, 1) << " / " << num(a.first.measuredPercent, 1) << "</td><td>"
-           << num(a.second.predicted, 2) << "</td><td>" << num(a.second.measured, 2) << "</td><td>" << num(100 * a.second.relativeError(), 1)
-           << " %</td><td>" << num(a.second.predictedPercent, 1) << " / " << num(a.second.measuredPercent, 1) << "</td></tr>\n";
+      html << "<tr><td>" << esc(r.name) << "</td><td>" << a.samples << "</td><td>" << num(a.rmsErrorBW) << "</td><td>" << num(a.r2) << "</td>";
+      for (const gait::PeakAgreement* p : {&a.first, &a.second})
+        html << "<td>" << peak(p->predicted) << " / " << peak(p->measured) << "</td><td>"
+             << (p->measured > 0 && p->predicted >= 0 ? (p->relativeError() >= 0 ? "+" : "") + num(100 * p->relativeError(), 1) + " %" : "&ndash;")
+             << "</td><td>" << num(p->predictedPercent, 1) << " / " << num(p->measuredPercent, 1) << "</td>";
+      html << "</tr>\n";
     }
     html << "</table>\n<p>Over the measured samples of the cycle, the prediction interpolated linearly; R&sup2; is the squared Pearson "
             "correlation; peaks are the largest forces of the first and second half of stance. Measured: <code>"
@@ -408,7 +417,7 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
         if (forces.columnIndex(cop + "x") < 0 || row >= time.size()) continue;
         const geometry::Vec3 p(forces.rows[row][forces.columnIndex(cop + "x")], forces.rows[row][forces.columnIndex(cop + "y")],
                                forces.rows[row][forces.columnIndex(cop + "z")]);
-        if (p.norm() > 0) markers.push_back({p, std::string(region) + " centre of pressure"});
+        if (p.norm() > 0) markers.push_back({p, std::string(region) + " COP"});
       }
       PressureMapPicture pic = pressureMapPicture(s.data.mesh, s.data.cellData.at("pressure_Pa"), topView(s.data.mesh), pMax, markers);
       std::ostringstream t;
@@ -424,7 +433,7 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
       html << "<div>" << svg << "</div>\n";
     }
     html << "</div>\n<p>Top view along the insert's mean surface normal (the tibia's long axis), casting triangles coloured by pressure; "
-            "the same colour bar for both. Frames: <code>"
+            "the same colour bar for both; circles: the regions' centres of pressure (COP). Frames: <code>"
          << esc(fileName(pvd)) << "</code> (" << frames.size() << " frames), the nearest to each peak.</p>\n";
   }
 

@@ -1,5 +1,7 @@
 #include "tools/PressureMapPicture.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +29,7 @@ std::string esc(const std::string& s) {
 }
 
 // The colour of bar level k of kLevels (quantised so that one path holds each colour).
-constexpr int kLevels = 64;
+constexpr int kLevels = 65;  // 64 steps: 0, 1/4, 1/2 and 3/4 are levels (the anchors)
 
 }  // namespace
 

@@ -16,7 +16,7 @@ struct SyntheticKneeRun {
   double start = 1.0, end = 2.2;  // the cycle [s]
   double toeOff = 1.72;           // 60 % of it
   double bodyWeight = 700;        // [N]
-  int rows = 121;                 // results samples over the cycle
+  int rows = 145;                 // results samples over the cycle: at the measured 120 Hz samples (interpolation exact)
   bool pressureMaps = true;
 };
 

@@ -51,7 +51,7 @@ TEST_CASE("TibiofemoralForcesAreTheCompressionAlongTheTibiasAxisInTheAgreedCsv")
   const std::string contact = tibiofemoralContactName(table);
   CHECK(contact == "knee_contact");
   const gait::KneeForces f = tibiofemoralForces(table, contact);
-  REQUIRE(f.time.size() == 121);
+  REQUIRE(f.time.size() == 145);
   for (std::size_t i = 0; i < f.time.size(); ++i) {
     CHECK(f.total[i] > 0);  // the femur pushes the tibia along -y: compression is positive
     CHECK(f.medial[i] + f.lateral[i] == Approx(f.total[i]));
@@ -64,9 +64,9 @@ TEST_CASE("TibiofemoralForcesAreTheCompressionAlongTheTibiasAxisInTheAgreedCsv")
   std::getline(in, header);
   CHECK(header == "time,medial_N,lateral_N,total_N");
   const io::StorageTable back = io::readCsv(csv);
-  REQUIRE(back.rowCount() == 121);
+  REQUIRE(back.rowCount() == 145);
   CHECK(back.column("total_N")[18] == Approx(f.total[18]).epsilon(1e-9));
-  CHECK(back.column("time")[120] == Approx(run.end));
+  CHECK(back.column("time")[144] == Approx(run.end));
 }
 
 TEST_CASE("TheTibiofemoralContactIsTheKneesNotThePatellasAndAmbiguityNamesTheFix") {
