@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,31 @@ TEST_CASE("BallRestsWhereTheFoundationForceBalancesItsWeight") {
   INFO("analytic force " << F << " N, mass " << mass << " kg, acceleration " << udot);
   // The mesh resolves the contact patch (radius 2 mm) with triangles of ~0.25 mm: 2% of g.
   CHECK(std::abs(udot) < 0.02 * 9.80665);
+}
+
+TEST_CASE("TheForceOnTheCastingBodyInItsFrameIsTheBallsWeightSplitByRegion") {
+  test::pluginLoader().load(std::string(KNEESIM_PLUGIN_DIR) + "/libkneesim_contact.so");
+  const std::string dir = makeMeshes(0.01);
+  auto model = test::modelFromXml(ballOnPlate(dir, 0.5, 0.01 - 2e-4, "linear"), dir + "/ball.osim");
+  model->build();
+  SimTK::State s = model->initialState();
+  model->system().realize(s, SimTK::Stage::Velocity);
+  const Force& contact = *model->forces().front();
+  const auto names = contact.outputNames();
+  std::vector<double> v(names.size());
+  contact.computeOutputs(s, v.data());
+  auto value = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    REQUIRE(it != names.end());
+    return v[static_cast<std::size_t>(it - names.begin())];
+  };
+  // The plate is the casting mesh on ground (its body frame is ground's): the ball pushes it down, along -y,
+  // and the regions (split at the plate's centroid, the ball's centre above it) share that force.
+  CHECK(value("casting_force_y") < 0);
+  CHECK(value("casting_force_y") == Approx(value("force_y")));
+  CHECK(value("medial_casting_force_y") + value("lateral_casting_force_y") == Approx(value("casting_force_y")));
+  CHECK(value("medial_casting_force_y") < 0);
+  CHECK(value("lateral_casting_force_y") < 0);
 }
 
 TEST_CASE("DroppedBallKeepsItsEnergyOnTheElasticLayer") {

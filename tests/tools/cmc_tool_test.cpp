@@ -220,6 +220,10 @@ TEST_CASE("TheControlsXmlGivesBackTheControlsAppliedInEachWindowAndTheReportSumm
   CHECK_THAT(html, Catch::Contains("none failed"));
   CHECK_THAT(html, Catch::Contains("Residual forces and reserve torques"));
   for (const char* plot : {"errors", "excitations", "muscle_forces"}) CHECK(fs::exists(run.base + "_report_" + std::string(plot) + ".svg"));
+  // NAME_forces.sto: the forces' outputs (here the muscle's), one row per window as the other files.
+  const io::StorageTable forces = io::readStorage(run.base + "_forces.sto");
+  CHECK(forces.rowCount() == t.size());
+  CHECK(forces.columnIndex("muscle.activation") > 0);
 }
 
 TEST_CASE("ResidualsAndReservesAreRecognisedByTheirOpenSimNamesAndGroups") {
