@@ -498,3 +498,31 @@ std::vector<BadInputCase> gaitCycleCases() {
 }  // namespace
 
 TEST_CASE("BadGaitCycleInputsNameTheFileAndWhatIsMissing") { checkAll(gaitCycleCases()); }
+
+namespace {
+
+// kneesim knee-report: a results folder "r" with a run's force outputs (r/run_forces.sto), three rows.
+std::vector<BadInputCase> kneeReportCases() {
+  const std::string forces =
+      "Force outputs\nversion=1\nnRows=3\nnColumns=4\ninDegrees=no\nendheader\n"
+      "time\tknee_contact.casting_force_y\tknee_contact.medial_casting_force_y\tknee_contact.lateral_casting_force_y\n"
+      "0\t-1000\t-600\t-400\n0.5\t-1500\t-900\t-600\n1\t-1000\t-600\t-400\n";
+  const std::string noContact = "Force outputs\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tMCL.force\n0\t10\n";
+  return {
+      {"knee-report of a folder without force outputs", {{"empty/notes.txt", "x"}}, "knee-report empty --body-weight 700", 1,
+       {"empty", "no NAME_forces.sto", "CMCTool"}},
+      {"knee-report of a run without a contact's region outputs", {{"r/run_forces.sto", noContact}}, "knee-report r --body-weight 700", 1,
+       {"run_forces.sto", "region_names are medial lateral"}},
+      {"knee-report without the body weight", {{"r/run_forces.sto", forces}}, "knee-report r", 1, {"--body-weight N, --mass KG or --model"}},
+      {"knee-report with a cycle that is not a number", {{"r/run_forces.sto", forces}}, "knee-report r --cycle a 1 --body-weight 700", 2,
+       {"--cycle needs a number, got 'a'"}},
+      {"knee-report with measured forces lacking the implant's columns", {{"r/run_forces.sto", forces}, {"m.csv", "a,b\n1,2\n"}},
+       "knee-report r --measured m.csv --body-weight 700", 1, {"m.csv", "no column 't_jam_s'"}},
+      {"knee-report with an option it does not know", {{"r/run_forces.sto", forces}}, "knee-report r --bodyweight 700", 2,
+       {"unknown option --bodyweight"}},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("BadKneeReportInputsNameTheFileAndWhatWritesIt") { checkAll(kneeReportCases()); }
