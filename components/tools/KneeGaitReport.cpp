@@ -454,9 +454,9 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
     if (order.empty()) {
       html << "<p class=\"note\">No ligament bundles (Blankevoort1991Ligament: NAME.strain, NAME.force) in " << esc(fileName(files.forces)) << ".</p>\n";
     } else {
-      io::Plot plot{"ligament forces (bundles summed)", "gait cycle [%]", "force [N]", {}, {}};
       std::ostringstream table;
       table << "<table><tr><th>ligament</th><th>bundles</th><th>peak [N]</th><th>at [% cycle]</th><th>mean [N]</th></tr>\n";
+      std::vector<std::pair<double, io::PlotSeries>> series;  // peak, curve
       for (const std::string& lig : order) {
         std::vector<double> sum(time.size(), 0.0);
         for (const std::string& col : ligaments[lig]) {
@@ -471,9 +471,25 @@ KneeGaitReportResult writeKneeGaitReport(const KneeGaitReportOptions& opt) {
         }
         table << "<tr><td>" << esc(lig) << "</td><td>" << ligaments[lig].size() << "</td><td>" << num(peak, 1) << "</td><td>" << num(at, 1)
               << "</td><td>" << num(mean, 1) << "</td></tr>\n";
-        plot.series.push_back(std::move(s));
+        series.emplace_back(peak, std::move(s));
       }
-      html << io::svgText(plot, 900, std::max(420, 60 + 14 * static_cast<int>(order.size()))) << table.str() << "</table>\n";
+      // Ligaments far stronger than the rest (DM's patellar tendon: ten times the collaterals) get a plot of their own,
+      // so the others stay readable: the (at most 3) largest peaks, when the next is under a quarter of the last of them.
+      std::vector<double> peaks;
+      for (const auto& [peak, s] : series) peaks.push_back(peak);
+      std::sort(peaks.rbegin(), peaks.rend());
+      double split = 1e300;
+      for (std::size_t k = 0; k < 3 && k + 1 < peaks.size(); ++k)
+        if (peaks[k] > 4 * peaks[k + 1]) {
+          split = peaks[k + 1];
+          break;
+        }
+      io::Plot strong{"ligament forces (bundles summed): the strongest", "gait cycle [%]", "force [N]", {}, {}};
+      io::Plot plot{"ligament forces (bundles summed)", "gait cycle [%]", "force [N]", {}, {}};
+      for (auto& [peak, s] : series) (peak > split ? strong : plot).series.push_back(std::move(s));
+      for (const io::Plot* p : {&strong, &plot})
+        if (!p->series.empty()) html << io::svgText(*p, 900, std::max(420, 60 + 14 * static_cast<int>(p->series.size())));
+      html << table.str() << "</table>\n";
     }
   }
 
