@@ -16,6 +16,7 @@
 //     6. tracking errors (NAME_pErr.sto) and muscle excitations (NAME_controls.sto).
 //   OUT/knee_report_pressure_peak1.svg, _peak2.svg: the two pictures also as files.
 // Only NAME_forces.sto is required; a section whose file is absent says which file and what writes it.
+#include "tools/FluoroscopicKinematics.h"
 #include "tools/KneeForceAgreement.h"
 
 #include <cmath>
@@ -61,23 +62,6 @@ struct KneeGaitReportResult {
 // (as compareKneeForces splits them). NaN where a half holds no sample.
 void stancePeaks(const std::vector<double>& t, const std::vector<double>& f, const gait::GaitCycle& cycle, double toeOff,
                  KneeStancePeak& first, KneeStancePeak& second);
-
-// Fluoroscopic knee kinematics mapped to the model's coordinates, over % gait cycle. The Grand Challenge
-// DM file ("Fluoroscopic Gait Data.sto": time 0..100 % cycle; knee_ant_r, knee_sup_r, knee_lat_r in m;
-// three angles in rad) holds its angles under shifted labels: the column labelled knee_rot_r reaches
-// -53 deg in swing (it is minus the flexion), the one labelled knee_flex_r stays within +-2 deg (the
-// adduction) and the one labelled knee_add_r spans +-10 deg (the rotation). The mapping is recognised by
-// the column of largest excursion; a file whose knee_flex_r has it is read by its labels. Angles in deg,
-// translations in mm; `mapping` says which columns became which coordinate.
-struct FluoroscopicKinematics {
-  std::vector<double> percent;
-  std::vector<std::string> coordinates;       // knee_flex_r, knee_add_r, knee_rot_r, knee_tx_r, knee_ty_r, knee_tz_r
-  std::vector<std::vector<double>> values;    // per coordinate
-  std::vector<std::string> mapping;           // "knee_flex_r = -[knee_rot_r]" ...
-};
-// `cycle`: for a file whose time is the trial's [s] instead of 0..100 %. Throws InputError naming the file
-// and the columns it lacks.
-FluoroscopicKinematics readFluoroscopicKinematics(const std::string& path, const gait::GaitCycle& cycle);
 
 // Writes the csv, the report and its pictures. Throws InputError naming a missing or unusable input file
 // and what produces it, io::FileAccessError when an output cannot be written.
