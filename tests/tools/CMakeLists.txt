@@ -5,3 +5,5 @@ add_dependencies(tools_tests kneesim_ligaments kneesim_muscles kneesim_contact)
 add_dependencies(ik_real_data_tests kneesim_ligaments kneesim_muscles)
 kneesim_add_test(NAME cartilage_tool_tests SOURCES cartilage_from_bone_tool_test.cpp LIBS kneesim_test_support)
 add_dependencies(cartilage_tool_tests kneesim_ligaments kneesim_muscles kneesim_contact)
+# The knee co-simulation's outputs and report on a synthetic results folder (seconds).
+kneesim_add_test(NAME knee_report_tests SOURCES knee_report_test.cpp SyntheticKneeResults.cpp LIBS kneesim_test_support)
