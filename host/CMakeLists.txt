@@ -1,5 +1,5 @@
 # The kneesim host executable.
-add_executable(kneesim main.cpp BatchCommand.cpp CommandLine.cpp GaitCycleCommand.cpp HostSession.cpp InspectCommand.cpp ListTypesCommand.cpp SegmentCommand.cpp ToolCommand.cpp)
+add_executable(kneesim main.cpp BatchCommand.cpp CommandLine.cpp GaitCycleCommand.cpp HostSession.cpp InspectCommand.cpp ListTypesCommand.cpp MrModelCommand.cpp SegmentCommand.cpp ToolCommand.cpp)
 # kneesim_contact_backend: --broadphase is parsed by its parseContactBackend.
 target_link_libraries(kneesim PRIVATE kneesim_tools kneesim_batch kneesim_batch_cluster kneesim_contact_backend)
 target_compile_definitions(kneesim PRIVATE KNEESIM_VERSION="${PROJECT_VERSION}")
@@ -7,7 +7,8 @@ target_compile_definitions(kneesim PRIVATE KNEESIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(kneesim kneesim_opensim_basics)
 # The MR segmentation (SegmentationTool, kneesim segment) where imaging is built.
 if(TARGET kneesim_segmentation)
-  target_link_libraries(kneesim PRIVATE kneesim_segmentation)
+  # kneesim mr-model builds the generated knee around the segmented cartilage (models/generated_knee).
+  target_link_libraries(kneesim PRIVATE kneesim_segmentation kneesim_knee_generator)
   target_compile_definitions(kneesim PRIVATE KNEESIM_HAVE_SEGMENTATION=1)
 endif()
 kneesim_warnings(kneesim)

@@ -44,6 +44,12 @@ commands:
                        slices, where clicks record three points per key slice and cartilage
                        (anterior start, bone centre, posterior end) and a button saves them as
                        a points file (physical LPS mm); IMAGE: a DICOM folder, .nii(.gz), .nrrd, .mha
+  mr-model SEGMENT_SETUP.xml OUT_FOLDER [--into MODEL.osim] [--femoral-mesh NAME] [--tibial-mesh NAME]
+           [--flexion-end DEG] [--flexion-step DEG] [--passive PASSIVE_SETUP.xml]
+                       from an MR image to a knee model: segment (the setup's points must cover the
+                       femoral and tibial cartilage), place the segmented cartilage and its thickness
+                       maps in the generated knee (or MODEL.osim) by the femoral condyles' knee frame,
+                       write OUT_FOLDER/mr_knee.osim and run its passive flexion (default 0-90 deg)
   list-types [TYPE]    list every registered component type and its plugin; with TYPE, its
                        properties (types, allowed values, defaults, units) and sockets
   --version            print the version
@@ -107,7 +113,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     else if (a == "--partition" || a == "--time" || a == "--cpus-per-task" || a == "--mem" || a == "--max-concurrent" ||
              a == "--sbatch-option")
       cl.slurmFlags.emplace_back(a, value(i, a));
-    else if (a.rfind("--", 0) == 0 && cl.command == "segment") cl.arguments.push_back(a);  // its own options
+    else if (a.rfind("--", 0) == 0 && (cl.command == "segment" || cl.command == "mr-model")) cl.arguments.push_back(a);  // their own options
     else if (a.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + a + " (see kneesim --help)");
     else if (cl.command.empty()) cl.command = a;
     else cl.arguments.push_back(a);

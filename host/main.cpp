@@ -6,6 +6,7 @@
 #include "HostSession.h"
 #include "InspectCommand.h"
 #include "ListTypesCommand.h"
+#include "MrModelCommand.h"
 #include "SegmentCommand.h"
 #ifdef KNEESIM_HAVE_IMAGING
 #include "PickCommand.h"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     }
     if (cl.command == "gait-cycle") return host::printGaitCycle(cl.arguments, session, std::cout);
     if (cl.command == "segment") return host::runSegmentCommand(session, cl);
+    if (cl.command == "mr-model") return host::runMrModelCommand(session, cl);
     if (cl.command == "joint-mechanics") return host::runToolCommand(session, "JointMechanicsTool", cl.arguments, cl);
     std::cerr << "kneesim: unknown command '" << cl.command << "' (see kneesim --help)\n";
     return 2;

@@ -98,6 +98,8 @@ SegmentationRunResult SegmentationTool::segment(const ToolOptions& options) cons
   for (const PropertyBase* p : properties())
     if (const auto* v = dynamic_cast<const ValuePropertyBase*>(p)) parameters.push_back(v->name() + " = " + v->text());
   result.logFile = writeSegmentationLog(folder, results, geometry, parameters);
+  result.geometry = geometry;
+  result.cartilages = std::move(results);
   char line[160];
   std::snprintf(line, sizeof line, "done: %d slices, %.3f s per slice; %s", result.slices,
                 result.slices ? result.sliceSeconds / result.slices : 0.0, result.summaryFile.c_str());

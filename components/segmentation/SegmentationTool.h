@@ -11,6 +11,7 @@
 // Every cartilage of the points file is segmented (CartilageSegmentation.h); the outputs are those of
 // SegmentationOutputs.h and thickness_summary.csv, in results_directory. Paths are relative to the setup file.
 #include "framework/EnumProperty.h"
+#include "segmentation/CartilageSegmentation.h"
 #include "segmentation/RadialBoundaries.h"
 #include "segmentation/ThicknessSummary.h"
 #include "tools/Tool.h"
@@ -26,6 +27,8 @@ struct SegmentationRunResult {
   std::vector<std::pair<std::string, std::vector<int>>> missedSlices;  // per cartilage
   int slices = 0;
   double sliceSeconds = 0;
+  std::string geometry;                    // SlicedVolume::geometryDescription() of the image
+  std::vector<CartilageResult> cartilages;  // in the points file's order: surfaces and thickness maps [mm, LPS]
 };
 
 class SegmentationTool : public Tool {
