@@ -6,7 +6,7 @@
 // thickness computed the same way from the labels (same iso-surface, smoothing, decimation and thickness map),
 // and symmetric surface distance, one table per SNR.
 //
-//   build/bin/phantom_bench [--labels FILE.nrrd] [--out DIR]
+//   build/bin/phantom_bench [--labels FILE.nrrd] [--out DIR] [--snr SNR (one of them; default 10, 20 and 40)]
 #include "imaging/DessPhantom.h"
 #include "imaging/ImageVolume.h"
 #include "imaging/SegmentationMetrics.h"
@@ -21,6 +21,9 @@
 #endif
 
 #include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -91,6 +94,32 @@ geometry::TriangleMesh referenceSurface(const imaging::Image3f& fraction, const 
   segmentation::decimateMesh(mesh, prm.targetTriangles);
   return mesh;
 }
+
+// The vertices on the edge of an open surface (on an edge of one triangle).
+std::vector<geometry::Vec3> boundaryVertices(const geometry::TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<char> on(m.vertices_B.size(), 0);
+  for (const auto& [e, n] : uses)
+    if (n == 1) on[static_cast<std::size_t>(e.first)] = on[static_cast<std::size_t>(e.second)] = 1;
+  std::vector<geometry::Vec3> out;
+  for (std::size_t i = 0; i < on.size(); ++i)
+    if (on[i]) out.push_back(m.vertices_B[i]);
+  return out;
+}
+
+// Per query point, the distance to the nearest of `targets` (brute force: a bench, tens of thousands of points).
+std::vector<double> nearestDistances(const std::vector<geometry::Vec3>& queries, const std::vector<geometry::Vec3>& targets) {
+  std::vector<double> d(queries.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    for (const auto& t : targets) d[i] = std::min(d[i], (t - queries[i]).squaredNorm());
+  for (double& x : d) x = std::sqrt(x);
+  return d;
+}
 #endif
 
 }  // namespace
@@ -98,10 +127,12 @@ geometry::TriangleMesh referenceSurface(const imaging::Image3f& fraction, const 
 int main(int argc, char** argv) {
   std::string labelsPath = std::string(KNEESIM_SHARED_DATA) + "/mri/pymskt/SAG_3D_DESS_RIGHT_bones_cart_men_fib-label.nrrd";
   std::string outDir = "phantoms";
+  std::vector<double> snrs = {10.0, 20.0, 40.0};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--labels") labelsPath = argv[i + 1];
     else if (a == "--out") outDir = argv[i + 1];
+    else if (a == "--snr") snrs = {std::atof(argv[i + 1])};
   }
   try {
     fs::create_directories(outDir);
@@ -131,7 +162,7 @@ int main(int argc, char** argv) {
                                  {"derived from " + labelsPath + " on every 5th slice of the phantom grid, and each "
                                   "cartilage's first and last slice (bench/phantoms/phantom_bench.cpp)",
                                   "image: phantom_snr*.nrrd, " + imaging::describeGeometry(gridVolume)});
-    for (const double snr : {10.0, 20.0, 40.0}) {
+    for (const double snr : snrs) {
       imaging::PhantomOptions o = base;
       o.snr = snr;
       const auto image = imaging::degrade(*clean, tissue.cartilage, o);
@@ -144,6 +175,8 @@ int main(int argc, char** argv) {
       const segmentation::SegmentationParameters prm;
       std::printf("\nSNR %.0f\n| cartilage | Dice | thickness MAE [mm] | thickness bias [mm] | ASSD [mm] | s/slice | missed slices |\n"
                   "|---|---|---|---|---|---|---|\n", snr);
+      std::map<std::string, segmentation::CartilageResult> segmented, reference;
+      std::map<std::string, std::vector<double>> errors;
       for (const auto& c : cartilages) {
         const auto r = segmentation::segmentCartilage(volume, kindOf(c.name), toKeys(points[c.name]), prm);
         segmentation::CartilageResult ref;
@@ -154,11 +187,37 @@ int main(int argc, char** argv) {
         const double dice = imaging::diceCoefficient(*imaging::voxelizeClosedSurface(r.surfaceMm, *image), *references[c.name]);
         const auto distance = imaging::symmetricSurfaceDistance(r.surfaceMm, ref.surfaceMm);
         const auto thickness = imaging::compareThickness(r.thickness.articular.vertices_B, r.thickness.nearest,
-                                                         ref.thickness.articular.vertices_B, ref.thickness.nearest, 1.0);
+                                                         ref.thickness.articular.vertices_B, ref.thickness.nearest, 1.0, &errors[c.name]);
         std::printf("| %s | %.3f | %.3f | %+.3f | %.3f | %.3f | %zu |\n", c.name, dice, thickness.meanAbsolute,
                     thickness.meanSigned, distance.symmetric, r.sliceSeconds / static_cast<double>(r.points.size()),
                     r.missedSlices.size());
+        segmented[c.name] = r;
+        reference[c.name] = std::move(ref);
       }
+      // Where the thickness error is: reference articular vertices within 1 mm of the other cartilage's articular
+      // surface (the layers touch: no tissue between them on the image), within 2 mm of the articular surface's
+      // edge (the rim, where thickness falls to 0), and the rest.
+      std::printf("\n| cartilage | where | vertices | thickness MAE [mm] | bias [mm] |\n|---|---|---|---|---|\n");
+      for (const auto& c : cartilages) {
+        const auto& ref = reference[c.name].thickness;
+        const auto& other = reference[c.name == std::string("femoral") ? "tibial" : "femoral"].thickness.articular.vertices_B;
+        const std::vector<geometry::Vec3> edge = boundaryVertices(ref.articular);
+        const std::vector<double> toOther = nearestDistances(ref.articular.vertices_B, other);
+        const std::vector<double> toEdge = nearestDistances(ref.articular.vertices_B, edge);
+        const char* names[3] = {"touching", "rim", "interior"};
+        double n[3] = {0, 0, 0}, abs[3] = {0, 0, 0}, sum[3] = {0, 0, 0};
+        const std::vector<double>& e = errors[c.name];
+        for (std::size_t i = 0; i < e.size(); ++i) {
+          if (!std::isfinite(e[i])) continue;
+          const int k = toOther[i] <= 1.0 ? 0 : toEdge[i] <= 2.0 ? 1 : 2;
+          n[k] += 1, abs[k] += std::abs(e[i]), sum[k] += e[i];
+        }
+        const double total = n[0] + n[1] + n[2];
+        for (int k = 0; k < 3; ++k)
+          std::printf("| %s | %s | %.0f %% | %.3f | %+.3f |\n", c.name, names[k], 100 * n[k] / std::max(1.0, total),
+                      n[k] > 0 ? abs[k] / n[k] : 0.0, n[k] > 0 ? sum[k] / n[k] : 0.0);
+      }
+      std::fflush(stdout);
 #endif
     }
 #ifndef KNEESIM_HAVE_SEGMENTATION

@@ -199,7 +199,9 @@ SurfaceDistance symmetricSurfaceDistance(const geometry::TriangleMesh& a, const 
 ThicknessError compareThickness(const std::vector<geometry::Vec3>& segmentedVertices,
                                 const std::vector<double>& segmentedThickness,
                                 const std::vector<geometry::Vec3>& referenceVertices,
-                                const std::vector<double>& referenceThickness, double maxMatchDistance) {
+                                const std::vector<double>& referenceThickness, double maxMatchDistance,
+                                std::vector<double>* perReferenceVertex) {
+  if (perReferenceVertex) perReferenceVertex->assign(referenceVertices.size(), std::numeric_limits<double>::quiet_NaN());
   if (segmentedVertices.size() != segmentedThickness.size() || referenceVertices.size() != referenceThickness.size())
     throw InputError("thickness comparison: a thickness per vertex is needed (counts differ)");
   ThicknessError out;
@@ -224,6 +226,7 @@ ThicknessError compareThickness(const std::vector<geometry::Vec3>& segmentedVert
       continue;
     }
     const double e = segmentedThickness[static_cast<std::size_t>(nearest)] - referenceThickness[r];
+    if (perReferenceVertex) (*perReferenceVertex)[r] = e;
     sumAbs += std::abs(e);
     sum += e;
     ++out.matched;

@@ -46,10 +46,12 @@ struct ThicknessError {
   std::size_t unmatched = 0;   // reference vertices without one (cartilage the segmentation missed)
 };
 
-// Per reference vertex, the segmented vertex nearest to it within `maxMatchDistance`.
+// Per reference vertex, the segmented vertex nearest to it within `maxMatchDistance`. perReferenceVertex, if given,
+// receives each reference vertex's error (segmented minus reference; NaN where unmatched), for breakdowns by region.
 ThicknessError compareThickness(const std::vector<geometry::Vec3>& segmentedVertices,
                                 const std::vector<double>& segmentedThickness,
                                 const std::vector<geometry::Vec3>& referenceVertices,
-                                const std::vector<double>& referenceThickness, double maxMatchDistance);
+                                const std::vector<double>& referenceThickness, double maxMatchDistance,
+                                std::vector<double>* perReferenceVertex = nullptr);
 
 }  // namespace kneesim::imaging
