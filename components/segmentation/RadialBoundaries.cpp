@@ -33,8 +33,24 @@ double stepPosition(const F& value, double a, double b, double step) {
   return a + integral * h / (vb - va);
 }
 
+// The same with the plateau values from the profile's mean over `plateau` at each end of [a, b]; NaN where they
+// differ by less than minContrast.
+template <class F>
+double stepPositionOnPlateaus(const F& value, double a, double b, double step, double plateau, double minContrast) {
+  const int m = std::max(1, static_cast<int>(std::lround(plateau / step)));
+  double va = 0, vb = 0;
+  for (int i = 0; i <= m; ++i) va += value(a + i * step), vb += value(b - i * step);
+  va /= m + 1, vb /= m + 1;
+  if (!(std::abs(vb - va) >= minContrast) || vb == va) return std::numeric_limits<double>::quiet_NaN();
+  const int n = std::max(2, static_cast<int>(std::ceil((b - a) / step)));
+  const double h = (b - a) / n;
+  double integral = 0;
+  for (int i = 0; i <= n; ++i) integral += (i == 0 || i == n ? 0.5 : 1.0) * (vb - value(a + i * h));
+  return a + integral * h / (vb - va);
+}
+
 RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Vector2d& c, double angle, double reach,
-                    const RayParameters& prm) {
+                    const RayParameters& prm, const SliceImage* intensity, double minContrast) {
   RayBoundary b;
   b.angle = angle;
   const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
@@ -61,8 +77,17 @@ RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Ve
           // Refine both by their areas, over 1.5 pixels each side but within the layer's half and the ray.
           const double px = std::max(m.spacingU, m.spacingV);
           const double w = std::min(1.5 * px, 0.5 * (to - tIn));
-          const double ri = stepPosition(value, std::max(0.0, tIn - 1.5 * px), tIn + w, step);
-          const double ro = stepPosition(value, to - w, std::min(reach, to + 1.5 * px), step);
+          double ri, ro;
+          if (intensity) {
+            auto level = [&](double t) { const Eigen::Vector2d q = c + t * d; return intensity->sample(q[0], q[1]); };
+            ri = stepPositionOnPlateaus(level, std::max(0.0, tIn - 1.5 * px), tIn + w, step, 0.5 * px, minContrast);
+            ro = stepPositionOnPlateaus(level, to - w, std::min(reach, to + 1.5 * px), step, 0.5 * px, minContrast);
+            if (!std::isfinite(ri)) ri = stepPosition(value, std::max(0.0, tIn - 1.5 * px), tIn + w, step);
+            if (!std::isfinite(ro)) ro = stepPosition(value, to - w, std::min(reach, to + 1.5 * px), step);
+          } else {
+            ri = stepPosition(value, std::max(0.0, tIn - 1.5 * px), tIn + w, step);
+            ro = stepPosition(value, to - w, std::min(reach, to + 1.5 * px), step);
+          }
           if (std::isfinite(ri) && std::abs(ri - tIn) < px) tIn = ri;
           if (std::isfinite(ro) && std::abs(ro - to) < px) to = ro;
           b.found = true;
@@ -81,12 +106,12 @@ RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Ve
 }
 
 RadialResult sweep(const SliceImage& m, const SliceMask& edges, const Eigen::Vector2d& c, double a1, double span, double reach,
-                   const RayParameters& prm) {
+                   const RayParameters& prm, const SliceImage* intensity, double minContrast) {
   RadialResult r;
   const int n = std::max(2, prm.rays);
   r.rays.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    r.rays.push_back(castOne(m, edges, c, a1 + span * i / (n - 1), reach, prm));
+    r.rays.push_back(castOne(m, edges, c, a1 + span * i / (n - 1), reach, prm, intensity, minContrast));
     r.hits += r.rays.back().found ? 1 : 0;
   }
   return r;
@@ -95,7 +120,8 @@ RadialResult sweep(const SliceImage& m, const SliceMask& edges, const Eigen::Vec
 }  // namespace
 
 RadialResult castRadialRays(const SliceImage& membership, const SliceMask& edges, const Eigen::Vector2d& anterior,
-                            const Eigen::Vector2d& centre, const Eigen::Vector2d& posterior, const RayParameters& prm) {
+                            const Eigen::Vector2d& centre, const Eigen::Vector2d& posterior, const RayParameters& prm,
+                            const SliceImage* intensity, double minContrast) {
   const Eigen::Vector2d e1 = anterior - centre, e3 = posterior - centre;
   const double reach = prm.reachFactor * std::max(e1.norm(), e3.norm());
   const double a1 = std::atan2(e1[1], e1[0]);
@@ -105,12 +131,12 @@ RadialResult castRadialRays(const SliceImage& membership, const SliceMask& edges
   const double cw = ccw - 2 * M_PI;  // the other arc, clockwise (negative)
   const double shortSpan = ccw <= M_PI ? ccw : cw, longSpan = ccw <= M_PI ? cw : ccw;
   switch (prm.arc) {
-    case SweepArc::Short: return sweep(membership, edges, centre, a1, shortSpan, reach, prm);
-    case SweepArc::Long: return sweep(membership, edges, centre, a1, longSpan, reach, prm);
+    case SweepArc::Short: return sweep(membership, edges, centre, a1, shortSpan, reach, prm, intensity, minContrast);
+    case SweepArc::Long: return sweep(membership, edges, centre, a1, longSpan, reach, prm, intensity, minContrast);
     case SweepArc::Auto: break;
   }
-  RadialResult s = sweep(membership, edges, centre, a1, shortSpan, reach, prm);
-  RadialResult l = sweep(membership, edges, centre, a1, longSpan, reach, prm);
+  RadialResult s = sweep(membership, edges, centre, a1, shortSpan, reach, prm, intensity, minContrast);
+  RadialResult l = sweep(membership, edges, centre, a1, longSpan, reach, prm, intensity, minContrast);
   return l.hits > s.hits ? l : s;
 }
 

@@ -6,6 +6,13 @@
 // every quarter pixel, linear between them), and each accepted only where a Canny edge lies within edgeTolerance of it.
 // A candidate layer thinner than minThickness is noise and the search goes on outwards; a ray whose first layer
 // is thicker than maxThickness, or that finds none, is a miss.
+// Where the slice's intensities are given, each boundary is then placed by the area under the intensity profile
+// rather than the membership's: the partial-volume model is linear in intensity (a pixel's value is the
+// fraction-weighted sum of its tissues'), not in the classes' membership, which saturates inside a class and moves
+// the membership's area step off the half-fraction point by a share of the ramp's width (ramps are wide where the
+// layer crosses the 1.5 mm slice obliquely). The window's plateau values are the intensity over half a pixel at
+// each end; a window whose ends differ by less than minContrast does not span a tissue boundary (where the
+// femoral and tibial layers touch), and the membership's step is kept.
 // All positions are in-slice [mm] (SliceImage.h).
 #include "segmentation/SliceImage.h"
 
@@ -38,8 +45,11 @@ struct RadialResult {
   int hits = 0;
 };
 
-// membership: the cartilage membership (0 in the bone); edges: Canny's edge mask (may be empty: no edge check).
+// membership: the cartilage membership (0 in the bone); edges: Canny's edge mask (may be empty: no edge check);
+// intensity: the slice's intensities on the same grid (null: boundaries placed on the membership alone), with
+// minContrast in its units.
 RadialResult castRadialRays(const SliceImage& membership, const SliceMask& edges, const Eigen::Vector2d& anterior,
-                            const Eigen::Vector2d& centre, const Eigen::Vector2d& posterior, const RayParameters& parameters);
+                            const Eigen::Vector2d& centre, const Eigen::Vector2d& posterior, const RayParameters& parameters,
+                            const SliceImage* intensity = nullptr, double minContrast = 0);
 
 }  // namespace kneesim::segmentation

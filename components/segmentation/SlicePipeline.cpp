@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kneesim::segmentation {
 
@@ -83,7 +84,15 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   const SliceMask edges = cannyEdges(membership, prm.edges);
 
   // 5. Rays from P2 between P1 and P3.
-  const RadialResult rays = castRadialRays(membership, edges, p1, p2, p3, prm.rays);
+  // Boundaries placed on the intensities (RadialBoundaries.h) where a window spans at least a quarter of the
+  // cartilage's contrast to its nearest class: a quarter, so that half-pixel plateau means at SNR 10 (noise a tenth
+  // of the cartilage's intensity) still tell a boundary from a layer's interior.
+  double contrast = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < prm.classes.classes; ++k)
+    if (k != cartilage) contrast = std::min(contrast, std::abs(classes.centres[static_cast<std::size_t>(k)] - classes.centres[static_cast<std::size_t>(cartilage)]));
+  const RadialResult rays = prm.intensityBoundaries && std::isfinite(contrast)
+                                ? castRadialRays(membership, edges, p1, p2, p3, prm.rays, &roi, 0.25 * contrast)
+                                : castRadialRays(membership, edges, p1, p2, p3, prm.rays);
   out.rays = static_cast<int>(rays.rays.size());
   out.hits = rays.hits;
   if (rays.hits < prm.minHitFraction * static_cast<double>(rays.rays.size())) {
@@ -95,6 +104,18 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   out.contours = cartilageContours(rays);
   out.coverage = SliceImage(roi.width, roi.height, roi.spacingU, roi.spacingV, 0.0f);
   fillCoverage(out.contours, out.coverage);
+  // Through-slice partial volume: where a slice cuts the layer's edge, its pixels hold cartilage and other tissue and
+  // are darker than cartilage. Coverage is at most the cartilage fraction of a mix with the darkest class (the
+  // smallest fraction a pixel of that intensity can hold), so the stacked label tapers at the layer's edges as the
+  // tissue does; inside the layer and at its in-plane boundaries (where the other tissue is brighter than the darkest
+  // class) the polygon's coverage stays.
+  if (prm.partialVolumeCoverage) {
+    const double dark = classes.centres.front(), bright = classes.centres[static_cast<std::size_t>(cartilage)];
+    if (bright > dark)
+      for (std::size_t i = 0; i < out.coverage.pixels.size(); ++i)
+        if (out.coverage.pixels[i] > 0)
+          out.coverage.pixels[i] = std::min(out.coverage.pixels[i], static_cast<float>(std::clamp((roi.pixels[i] - dark) / (bright - dark), 0.0, 1.0)));
+  }
   for (auto& polygon : out.contours)
     for (auto& q : polygon) q += offset;
   out.boundaries = rays.rays;

@@ -25,6 +25,8 @@ struct SliceParameters {
   CannyParameters edges;
   RayParameters rays;
   double minHitFraction = 0.2;    // fewer rays with cartilage than this: the slice has none
+  bool intensityBoundaries = true;  // boundaries by the area under the intensity profile (RadialBoundaries.h)
+  bool partialVolumeCoverage = true;  // coverage at most the pixel's cartilage fraction (SlicePipeline.cpp)
   double marginMm = 2.0;          // [mm] around the rays' reach in the crop
   double boneRimMm = 1.0;         // [mm] the rim of the contour's bone left uncleared (the contour may pass the
                                   //   edge by ~0.6 mm on a 0.3 mm grid: our synthetic slice test)
