@@ -1,7 +1,7 @@
 # Cartilage segmentation of MR images (thesis ch. 3): the per-slice pipeline (ITK's geodesic active contour and
 # Canny edges in SliceFilters.cpp only; fuzzy C-means, rays and contours our own), the stacked label's surface,
 # thickness maps and the SegmentationTool. Links imaging (ITK), geometry (meshes, writers) and tools (Tool).
-find_package(ITK REQUIRED COMPONENTS ITKCommon ITKImageFeature ITKImageGradient ITKImageIntensity ITKLevelSets ITKSmoothing)
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKImageFeature ITKImageGradient ITKImageIntensity ITKLevelSets ITKSmoothing ITKAnisotropicSmoothing)
 include(${ITK_USE_FILE})
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(kneesim_segmentation SHARED ${sources})

@@ -2,6 +2,7 @@
 
 #include <itkBinaryThresholdImageFilter.h>
 #include <itkCannyEdgeDetectionImageFilter.h>
+#include <itkCurvatureAnisotropicDiffusionImageFilter.h>
 #include <itkGeodesicActiveContourLevelSetImageFilter.h>
 #include <itkGradientMagnitudeRecursiveGaussianImageFilter.h>
 #include <itkImage.h>
@@ -38,6 +39,23 @@ float quantile(std::vector<float> values, double q) {
 }
 
 }  // namespace
+
+SliceImage smoothPreservingEdges(const SliceImage& s, const DiffusionParameters& prm) {
+  if (prm.iterations <= 0) return s;
+  auto filter = itk::CurvatureAnisotropicDiffusionImageFilter<Image2f, Image2f>::New();
+  filter->SetInput(toItk(s));
+  filter->SetNumberOfIterations(static_cast<unsigned>(prm.iterations));
+  // ITK's time step is in physical units: the stability limit 1/2^(N+1) holds for unit spacing, so it is scaled by
+  // the smallest spacing squared (ITK warns, and the scheme is unstable, above that).
+  const double h = std::min(s.spacingU, s.spacingV);
+  filter->SetTimeStep(prm.timeStep * h * h);
+  filter->SetConductanceParameter(prm.conductance);
+  filter->SetNumberOfWorkUnits(1);  // one slice per thread
+  filter->Update();
+  SliceImage out(s.width, s.height, s.spacingU, s.spacingV);
+  std::copy(filter->GetOutput()->GetBufferPointer(), filter->GetOutput()->GetBufferPointer() + out.pixels.size(), out.pixels.begin());
+  return out;
+}
 
 SliceMask boneByGeodesicActiveContour(const SliceImage& s, double qu, double qv, const GeodesicContourParameters& prm) {
   const Image2f::Pointer image = toItk(s);

@@ -51,7 +51,7 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   }
   out.u0 = u0;
   out.v0 = v0;
-  const SliceImage roi = crop(slice, u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  const SliceImage roi = smoothPreservingEdges(crop(slice, u0, v0, u1 - u0 + 1, v1 - v0 + 1), prm.smoothing);
   const Eigen::Vector2d offset(u0 * slice.spacingU, v0 * slice.spacingV);
   const Eigen::Vector2d p1 = points.q[0] - offset, p2 = c - offset, p3 = points.q[2] - offset;
 
@@ -104,18 +104,6 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   out.contours = cartilageContours(rays);
   out.coverage = SliceImage(roi.width, roi.height, roi.spacingU, roi.spacingV, 0.0f);
   fillCoverage(out.contours, out.coverage);
-  // Through-slice partial volume: where a slice cuts the layer's edge, its pixels hold cartilage and other tissue and
-  // are darker than cartilage. Coverage is at most the cartilage fraction of a mix with the darkest class (the
-  // smallest fraction a pixel of that intensity can hold), so the stacked label tapers at the layer's edges as the
-  // tissue does; inside the layer and at its in-plane boundaries (where the other tissue is brighter than the darkest
-  // class) the polygon's coverage stays.
-  if (prm.partialVolumeCoverage) {
-    const double dark = classes.centres.front(), bright = classes.centres[static_cast<std::size_t>(cartilage)];
-    if (bright > dark)
-      for (std::size_t i = 0; i < out.coverage.pixels.size(); ++i)
-        if (out.coverage.pixels[i] > 0)
-          out.coverage.pixels[i] = std::min(out.coverage.pixels[i], static_cast<float>(std::clamp((roi.pixels[i] - dark) / (bright - dark), 0.0, 1.0)));
-  }
   for (auto& polygon : out.contours)
     for (auto& q : polygon) q += offset;
   out.boundaries = rays.rays;

@@ -19,6 +19,7 @@
 namespace kneesim::segmentation {
 
 struct SliceParameters {
+  DiffusionParameters smoothing;  // before everything else (SliceFilters.h)
   GeodesicContourParameters bone;
   FuzzyCMeansParameters classes;
   int cartilageClassRank = 1;     // 1: the brightest class is cartilage; on DESS, whose fluid is brighter, 2
@@ -26,7 +27,6 @@ struct SliceParameters {
   RayParameters rays;
   double minHitFraction = 0.2;    // fewer rays with cartilage than this: the slice has none
   bool intensityBoundaries = true;  // boundaries by the area under the intensity profile (RadialBoundaries.h)
-  bool partialVolumeCoverage = true;  // coverage at most the pixel's cartilage fraction (SlicePipeline.cpp)
   double marginMm = 2.0;          // [mm] around the rays' reach in the crop
   double boneRimMm = 1.0;         // [mm] the rim of the contour's bone left uncleared (the contour may pass the
                                   //   edge by ~0.6 mm on a 0.3 mm grid: our synthetic slice test)
