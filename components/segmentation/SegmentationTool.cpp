@@ -30,6 +30,7 @@ void SegmentationTool::validate(DiagnosticList& out) const {
   if (!(fuzziness() > 1)) out.error(at(fuzziness), describe() + ": fcm_fuzziness must be > 1", "2 is the usual choice");
   if (cartilageClassRank() < 1 || cartilageClassRank() > classes())
     out.error(at(cartilageClassRank), describe() + ": cartilage_class_rank must be 1..fcm_classes", "1: the brightest class");
+  if (diffusionIterations() < 0) out.error(at(diffusionIterations), describe() + ": diffusion_iterations must be >= 0", "5, or 0 for none");
   if (!(gradientSigma() > 0)) out.error(at(gradientSigma), describe() + ": gradient_sigma must be > 0 mm", "about two pixels, e.g. 0.6");
   if (!(seedRadius() > 0)) out.error(at(seedRadius), describe() + ": bone_seed_radius must be > 0 mm", "a few mm, inside the bone");
   if (contourIterations() < 1) out.error(at(contourIterations), describe() + ": bone_contour_iterations must be >= 1", "400");
@@ -55,6 +56,7 @@ SegmentationRunResult SegmentationTool::segment(const ToolOptions& options) cons
   kneesim::createResultsDirectory(folder);
 
   SegmentationParameters prm;
+  prm.slice.smoothing.iterations = diffusionIterations();
   prm.slice.bone.gradientSigma = gradientSigma();
   prm.slice.bone.initialRadius = seedRadius();
   prm.slice.bone.iterations = contourIterations();

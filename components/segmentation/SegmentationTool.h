@@ -44,6 +44,8 @@ class SegmentationTool : public Tool {
   Property<int> classes{this, "fcm_classes", 3, "", "Fuzzy C-means classes: dark, soft tissue, cartilage (thesis ch. 3)"};
   Property<double> fuzziness{this, "fcm_fuzziness", 2.0, "", "Fuzzy C-means exponent m > 1 (Bezdek 1981: 2)"};
   Property<int> cartilageClassRank{this, "cartilage_class_rank", 1, "", "Cartilage is the n-th brightest class: 1 where it is brightest; 2 on DESS, whose fluid is brighter (pyKNEEr DESS slice 25)"};
+  Property<int> diffusionIterations{this, "diffusion_iterations", 5, "",
+                                    "Curvature anisotropic diffusion iterations before the classes and edges (ITK Software Guide example: 5; 0: none)"};
   Property<double> gradientSigma{this, "gradient_sigma", 0.6, "mm", "Gaussian of the active contour's gradient (about 2 pixels)"};
   Property<double> seedRadius{this, "bone_seed_radius", 2.0, "mm", "Seed disc of the bone's active contour, smaller than the bone (thesis)"};
   Property<int> contourIterations{this, "bone_contour_iterations", 400, "", "Active contour iterations (fills a 25 mm bone at 0.3 mm pixels)"};

@@ -23,7 +23,10 @@ TEST_CASE("FemoralCartilageOfARealDessSliceIsFoundOnNearlyEveryRay", "[segmentat
   prm.cartilageClassRank = 2;
   const SliceOutcome o = segmentSlice(volume.slice(25), points, prm);
   REQUIRE(o.found);
-  CHECK(o.hits >= 80);  // of 90
+  // Of 90: 85 without the noise smoothing (SliceParameters::smoothing, iterations 0), 79 with it (the ITK example's 5
+  // iterations), which also moves the mean ray thickness from 2.63 to 1.80 mm; without labels for this scan neither is
+  // known to be closer (on the phantoms of bench/README.md the smoothing is better at every SNR).
+  CHECK(o.hits >= 75);
   double sum = 0;
   int n = 0;
   for (const RayBoundary& b : o.boundaries)
