@@ -13,6 +13,7 @@
 #include "io/WholeFile.h"
 #include "model/ModelBuildContext.h"
 #include "segmentation/KneeFrameFit.h"
+#include "segmentation/PointsFile.h"
 #include "segmentation/SegmentationTool.h"
 #include "tools/ModelLoading.h"
 #include "tools/ResultsDirectory.h"
@@ -125,13 +126,19 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
   const MrModelArguments args = parseArguments(cl.arguments);
   const ToolOptions options = toolOptions(cl);
   const fs::path out = fs::absolute(args.out);
-  kneesim::createResultsDirectory(out.string());
 
   // 1. The segmentation, into OUT/segmentation.
   ReadResult read = XmlComponentReader(session.registry()).readFile(args.setup, "");
   if (read.diagnostics.hasErrors()) throw InputError("setup file " + args.setup + " has errors:", read.diagnostics);
   auto* tool = dynamic_cast<segmentation::SegmentationTool*>(read.root.get());
   if (!tool) throw InputError(args.setup + ": <" + read.root->sourceTag() + "> is not a <SegmentationTool> setup; " + kUsage);
+  // Both cartilages before anything is segmented (the points file names them).
+  const segmentation::PointsFile points = segmentation::readPointsFile(tool->resolve(tool->pointsFile()));
+  for (auto kind : {segmentation::CartilageKind::Femoral, segmentation::CartilageKind::Tibial})
+    if (!points.keySlices.count(kind) || points.keySlices.at(kind).empty())
+      throw InputError(points.path + ": no " + std::string(segmentation::cartilageName(kind)) +
+                       " key slices; mr-model needs the femoral and the tibial cartilage (add three points per key slice for both)");
+  kneesim::createResultsDirectory(out.string());
   ToolOptions segmentOptions = options;
   segmentOptions.resultsDirectoryOverride = (out / "segmentation").string();
   const segmentation::SegmentationRunResult seg = tool->segment(segmentOptions);

@@ -69,6 +69,13 @@ TEST_CASE("BadSegmentationInputsAreErrorsNamingTheFileLineAndFix", "[segmentatio
       {"an unknown knee side", with(image(), {{"setup.xml", setup("<knee_side>middle</knee_side>\n")}, {"points.csv", kHeader + kSlice1}}), run, 1,
        {"setup.xml:6", "middle"}},
       {"segment without a setup", {}, "segment", 1, {"usage: kneesim segment SETUP.xml"}},
+      // kneesim mr-model (host/MrModelCommand.h): checked before anything is segmented or written.
+      {"mr-model with femoral points only", with(image(), {{"setup.xml", setup()}, {"points.csv", kHeader + kSlice1}}), "mr-model setup.xml out", 1,
+       {"points.csv", "no tibial key slices", "femoral and the tibial"}, {}, {"out/mr_knee.osim"}},
+      {"mr-model without its output folder", with(image(), {{"setup.xml", setup()}, {"points.csv", kHeader + kSlice1}}), "mr-model setup.xml", 1,
+       {"usage: kneesim mr-model SEGMENT_SETUP.xml OUT_FOLDER"}},
+      {"mr-model with an unknown option", with(image(), {{"setup.xml", setup()}, {"points.csv", kHeader + kSlice1}}),
+       "mr-model setup.xml out --frobnicate 1", 1, {"unknown option --frobnicate"}},
   };
   for (const auto& c : cases) kneesim::test::checkBadInput(c, KNEESIM_BINARY);
 }
