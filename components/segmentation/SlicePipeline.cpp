@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kneesim::segmentation {
 
@@ -50,7 +51,7 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   }
   out.u0 = u0;
   out.v0 = v0;
-  const SliceImage roi = crop(slice, u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  const SliceImage roi = smoothPreservingEdges(crop(slice, u0, v0, u1 - u0 + 1, v1 - v0 + 1), prm.smoothing);
   const Eigen::Vector2d offset(u0 * slice.spacingU, v0 * slice.spacingV);
   const Eigen::Vector2d p1 = points.q[0] - offset, p2 = c - offset, p3 = points.q[2] - offset;
 
@@ -83,7 +84,15 @@ SliceOutcome segmentSlice(const SliceImage& slice, const SlicePoints& points, co
   const SliceMask edges = cannyEdges(membership, prm.edges);
 
   // 5. Rays from P2 between P1 and P3.
-  const RadialResult rays = castRadialRays(membership, edges, p1, p2, p3, prm.rays);
+  // Boundaries placed on the intensities (RadialBoundaries.h) where a window spans at least a quarter of the
+  // cartilage's contrast to its nearest class: a quarter, so that half-pixel plateau means at SNR 10 (noise a tenth
+  // of the cartilage's intensity) still tell a boundary from a layer's interior.
+  double contrast = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < prm.classes.classes; ++k)
+    if (k != cartilage) contrast = std::min(contrast, std::abs(classes.centres[static_cast<std::size_t>(k)] - classes.centres[static_cast<std::size_t>(cartilage)]));
+  const RadialResult rays = prm.intensityBoundaries && std::isfinite(contrast)
+                                ? castRadialRays(membership, edges, p1, p2, p3, prm.rays, &roi, 0.25 * contrast)
+                                : castRadialRays(membership, edges, p1, p2, p3, prm.rays);
   out.rays = static_cast<int>(rays.rays.size());
   out.hits = rays.hits;
   if (rays.hits < prm.minHitFraction * static_cast<double>(rays.rays.size())) {
