@@ -49,6 +49,7 @@ namespace {
 // Passes of the initial-state computation (OpenSim's CMC::computeInitialStates does one; the second
 // starts from muscle states already near equilibrium, where the first window's optimisation is feasible).
 constexpr int kInitialPasses = 2;
+constexpr double kInitialWindow = 0.03;
 
 // The tracked coordinates of a task file, checked against the model.
 std::vector<KneeCMCController::Task> readTasks(const std::string& file, const Registry& registry, const Model& model) {
@@ -185,6 +186,38 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   // first window failed). Without auxiliary states the first window is computed once, as the check below.
   std::string initialLog;
   KneeCMCController::WindowReport firstReport;
+  const double tInit = t0 - kInitialWindow;
+  if (!auxiliary.empty() && times.front() <= tInit + 1e-12) {
+    // PRE-ROLL
+    KneeCMCController::Settings initialSettings = settings;
+    initialSettings.window = kInitialWindow;
+    auto initial = std::make_shared<KneeCMCController>(model, desired, tasks, initialSettings);
+    model.setControlSource(initial);
+    SimTK::State si = s0;
+    si.setTime(tInit);
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      model.setCoordinateValue(si, *coords[i], desired.value(i, tInit));
+      model.setCoordinateSpeed(si, *coords[i], desired.speed(i, tInit));
+    }
+    for (int pass = 0; pass < kInitialPasses; ++pass) {
+      model.equilibrateAuxiliaryStates(si);
+      SimTK::State trial = si;
+      model.system().realize(trial, SimTK::Stage::Acceleration);
+      firstReport = initial->computeControls(trial);
+      initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
+                    (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
+      if (!firstReport.converged) break;
+      SimTK::State end = si;
+      initial->followDesiredKinematics(end, t0);
+      if (pass + 1 < kInitialPasses) {
+        for (const AuxiliaryState& a : auxiliary) a.setValue(si, a.value(end));
+      } else {
+        for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(end));
+      }
+    }
+    controller->setControls(initial->controls());
+    model.setControlSource(controller);
+  } else {
   for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
     if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
     SimTK::State trial = s0;
@@ -199,6 +232,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
                   (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
   }
+  if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+  }
   // Bounds that leave a tracked acceleration out of reach at t0: an input error, before any output.
   if (!firstReport.converged && !firstReport.diagnosis.empty()) {
     std::ostringstream msg;
@@ -207,10 +242,6 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
         << " Widen those bounds at initial_time, or check the desired kinematics there (" << kinematicsPath << ")";
     throw InputError(msg.str());
   }
-  // The fibre lengths carried from t0+T sit on the path of t0+T; with a stiff tendon (block: 30 kN/m)
-  // the 6e-5 m the path moved in one window is 1.8 N. They are put in equilibrium at t0 with the
-  // activations reached (OpenSim's equilibrateMuscles).
-  if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
 
   // 3. Outputs.
   CMCOutputs outputs(outputBase(options, "cmc"), name().empty() ? model.name() : name(), model, tasks, desired, t0, outputPrecision(), groups);

@@ -149,7 +149,15 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   for (std::size_t i = 0; i < actuators_.size(); ++i) {
     levels_[i] = actuators_[i]->activationLevel(s);
     controls_[i] = levels_[i];
+    ramped_.push_back(!actuators_[i]->isMuscle());
   }
+  rampFrom_ = controls_;
+}
+
+double KneeCMCController::control(int i, const SimTK::State& s) const {
+  if (!ramped_[i] || !(s.getTime() < windowStart_ + settings_.window)) return controls_[i];
+  const double f = std::max(0.0, (s.getTime() - windowStart_) / settings_.window);
+  return rampFrom_[i] + f * (controls_[i] - rampFrom_[i]);
 }
 
 double activationAfterWindow(const SimTK::State& s, const Actuator& act, double a0, double u, double window) {
@@ -340,6 +348,10 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   WindowReport report;
   report.time = state.getTime();
+  // The previous window's controls, at t (its end), start this window's ramps; until this window's controls are set,
+  // control() still returns them at every time (the potentials' state at t+T included).
+  rampFrom_ = controls_;
+  windowStart_ = state.getTime();
   SimTK::State s = state;
   model_.system().realize(s, SimTK::Stage::Acceleration);
 
@@ -352,7 +364,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       const CoordinateAddress a = model_.buildContext().address(*coords[j]);
       plannedAcceleration_[j] = model_.matter().getMobilizedBody(a.mobod).getOneUDot(s, a.u);
     }
-    for (std::size_t k = 0; k < tasks_.size(); ++k) plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
+    plannedFeedforward_.assign(coords.size(), 0.0);
+    for (std::size_t k = 0; k < tasks_.size(); ++k) {
+      plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
+      plannedFeedforward_[tasks_[k].coordinate] = tasks_[k].ka;
+    }
   }
   // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
   const WindowProblem problem = potentials(s, desired_qdd_);
@@ -475,10 +491,20 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
   w.setTime(s.getTime() + dt);
   for (std::size_t j = 0; j < coords.size(); ++j) {
     const Coordinate& c = *coords[j];
-    const double a = plannedAcceleration_[j];
     const double q = model_.coordinateValue(s, c), u = model_.coordinateSpeed(s, c);
-    model_.setCoordinateValue(w, c, q + dt * (u + 0.5 * dt * a));
-    model_.setCoordinateSpeed(w, c, u + dt * a);
+    const double ka = plannedFeedforward_[j];
+    if (ka == 0) {
+      const double a = plannedAcceleration_[j];
+      model_.setCoordinateValue(w, c, q + dt * (u + 0.5 * dt * a));
+      model_.setCoordinateSpeed(w, c, u + dt * a);
+      continue;
+    }
+    // A tracked coordinate accelerates as ka q''_exp(t') plus the window's constant feedback part, so that it reaches
+    // q''_des at t+T: a(t') = ka q''_exp(t') + (q''_des - ka q''_exp(t+T)).
+    const double t = s.getTime(), feedback = plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
+    const double qe = desired_.value(j, t), ue = desired_.speed(j, t);
+    model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
+    model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
   }
 }
 
@@ -531,6 +557,38 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   for (std::size_t i = 0; i < actuators_.size(); ++i) f[i] = actuators_[i]->actuation(w);
   controls_ = kept;
   return f;
+}
+
+void KneeCMCController::followDesiredKinematics(SimTK::State& s, double t1) {
+  // RK4 on the Z states as forcesAfterWindow, at its step (T / kWindowSteps) or shorter.
+  const auto coords = model_.coordinates();
+  const double t0 = s.getTime();
+  const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / settings_.window * kWindowSteps - 1e-9)));
+  const double h = (t1 - t0) / steps;
+  auto pose = [&](double t) {
+    s.setTime(t);
+    for (std::size_t j = 0; j < coords.size(); ++j) {
+      model_.setCoordinateValue(s, *coords[j], desired_.value(j, t));
+      model_.setCoordinateSpeed(s, *coords[j], desired_.speed(j, t));
+    }
+  };
+  SimTK::Vector z = s.getZ(), k1, k2, k3, k4;
+  auto rate = [&](double t, const SimTK::Vector& zAt, SimTK::Vector& out) {
+    pose(t);
+    s.updZ() = zAt;
+    model_.system().realize(s, SimTK::Stage::Acceleration);
+    out = s.getZDot();
+  };
+  for (int k = 0; k < steps; ++k) {
+    const double t = t0 + k * h;
+    rate(t, z, k1);
+    rate(t + 0.5 * h, z + (0.5 * h) * k1, k2);
+    rate(t + 0.5 * h, z + (0.5 * h) * k2, k3);
+    rate(t + h, z + h * k3, k4);
+    z += (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  pose(t1);
+  s.updZ() = z;
 }
 
 }  // namespace kneesim

@@ -108,9 +108,13 @@ class KneeCMCController : public ControlSource {
   // Throws InputError for a model CMC cannot drive yet (constraints, actuator types without forceLine).
   KneeCMCController(const Model& model, const CoordinateTrajectory& desired, std::vector<Task> tasks, Settings settings);
 
-  double control(int actuatorIndex, const SimTK::State&) const override { return controls_[actuatorIndex]; }
+  // A muscle's excitation is held over the window; a non-muscle actuator's control runs linearly from the previous
+  // window's value at t to its own at t+T (OpenSim's CMC: ControlLinear nodes at each t+T, use_steps for muscles only),
+  // so that every actuator's force meets the plan at t+T without jumping at t.
+  double control(int actuatorIndex, const SimTK::State& s) const override;
+  // The values at the window's end t+T (the control nodes).
   const std::vector<double>& controls() const { return controls_; }
-  void setControls(const std::vector<double>& c) { controls_ = c; }
+  void setControls(const std::vector<double>& c) { controls_ = c, rampFrom_ = c; }
 
   // Computes the controls for [t, t+T) at s (time t; the model's current controls are those of the
   // previous window) and keeps them for control(): the steps below, in order.
@@ -137,6 +141,9 @@ class KneeCMCController : public ControlSource {
   // The same from the whole model integrated over the window (the actual motion).
   std::vector<double> forwardForcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
   const std::vector<double>& levels() const { return levels_; }
+  // s carried to time t1 with the present controls held: the auxiliary (muscle) states integrated, the coordinates on the
+  // desired kinematics (OpenSim's CMC actuator subsystem with zero corrections); s ends at t1 on the desired q, q'.
+  void followDesiredKinematics(SimTK::State& s, double t1);
 
  private:
   const Model& model_;
@@ -146,8 +153,12 @@ class KneeCMCController : public ControlSource {
   std::vector<Actuator*> actuators_;
   std::vector<double> weights_;
   std::vector<double> controls_, levels_, desired_qdd_;
+  std::vector<double> rampFrom_;          // the non-muscle controls at the window's start (the previous window's)
+  std::vector<bool> ramped_;              // per actuator: not a muscle (control() says why)
+  double windowStart_ = SimTK::NaN;       // t of the window computed last
   std::vector<SimTK::UIndex> uIndex_;  // of each task's coordinate
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
+  std::vector<double> plannedFeedforward_;   // per coordinate: its task's ka, 0 if untracked
   SimTK::State windowState_;                 // forcesAfterWindow's work state
   bool excluded(std::size_t i) const { return !settings_.excluded.empty() && settings_.excluded[i]; }
   void setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const;
