@@ -74,10 +74,18 @@ TEST_CASE("CMCOnGait2354MeetsEveryWindowsAccelerationsAndMuscleForcesWhileTheGro
     INFO(r);
     CHECK(rms(run.actuation.column(r)) < 50);
   }
-  // The pelvis translations follow the RRA kinematics to within a millimetre over three windows.
-  for (const char* c : {"pelvis_tx", "pelvis_ty", "pelvis_tz"}) {
-    INFO(c << " RMS " << rms(run.pErr.column(c)) << " m");
-    CHECK(rms(run.pErr.column(c)) < 1e-3);
+  // From the first window on, every tracked coordinate follows the RRA kinematics (the muscles start on the forces
+  // of the desired accelerations, from the 0.03 s pre-roll before initial_time): rotations within 0.1 deg RMS over the
+  // three windows (measured 0.003-0.07 deg; 0.1-1.8 deg when the muscle states started in equilibrium at initial_time),
+  // translations within 0.1 mm (measured 0.01-0.03 mm). The mtp angles, driven by their reserves alone through toes
+  // of ~0.2 kg, are left aside as the issue leaves them (measured 0.03-0.13 deg here, up to 3 deg over 0.8-1.2 s).
+  for (std::size_t j = 1; j < run.pErr.labels.size(); ++j) {
+    const std::string& c = run.pErr.labels[j];
+    if (c.rfind("mtp_angle", 0) == 0) continue;
+    const bool translation = c == "pelvis_tx" || c == "pelvis_ty" || c == "pelvis_tz";
+    const double e = rms(run.pErr.column(c));
+    INFO(c << " RMS " << (translation ? e * 1e3 : e * 180 / M_PI) << (translation ? " mm" : " deg"));
+    CHECK(e < (translation ? 1e-4 : 0.1 * M_PI / 180));
   }
 }
 
