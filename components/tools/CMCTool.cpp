@@ -49,6 +49,7 @@ namespace {
 // Passes of the initial-state computation (OpenSim's CMC::computeInitialStates does one; the second
 // starts from muscle states already near equilibrium, where the first window's optimisation is feasible).
 constexpr int kInitialPasses = 2;
+// The initial-state window (OpenSim's CMC::computeInitialStates: 0.030 s).
 constexpr double kInitialWindow = 0.03;
 
 // The tracked coordinates of a task file, checked against the model.
@@ -174,7 +175,10 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   integratorSettings.maxSteps = maxSteps();
   auto integrator = simulation::makeIntegrator(options.integrator.value_or(this->integrator()), model.system(), integratorSettings);
 
-  // Initial auxiliary states as OpenSim's CMC::computeInitialStates: the first window is computed and
+  // Initial auxiliary states (CMCTool.h, step 2). With the desired kinematics from t0 - 0.03 s: the pre-roll over
+  // [t0 - 0.03, t0], whose muscle states follow the desired kinematics to t0 (starting them in equilibrium at t0
+  // instead, the first window's accelerations missed q''_des by up to 4000 rad/s^2 on gait2354's toes and the run
+  // never recovered: examples/cmc_gait2354/README.md). Otherwise the first window is computed and
   // integrated, and the muscle states it reaches at t0+T start the run at t0, with q and u from the
   // desired kinematics (a default fibre length out of equilibrium would otherwise jerk the first windows).
   // Before each pass the fibre lengths are put in equilibrium at t0 with the activations they have (OpenSim
@@ -188,7 +192,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   KneeCMCController::WindowReport firstReport;
   const double tInit = t0 - kInitialWindow;
   if (!auxiliary.empty() && times.front() <= tInit + 1e-12) {
-    // PRE-ROLL
+    // The pre-roll (CMCTool.h, step 2): its own controller with a 0.03 s window; the run's controller starts from
+    // the controls found (the non-muscle ramps of the first window start there).
     KneeCMCController::Settings initialSettings = settings;
     initialSettings.window = kInitialWindow;
     auto initial = std::make_shared<KneeCMCController>(model, desired, tasks, initialSettings);
@@ -218,27 +223,28 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     controller->setControls(initial->controls());
     model.setControlSource(controller);
   } else {
-  for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
-    if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
-    SimTK::State trial = s0;
-    model.system().realize(trial, SimTK::Stage::Acceleration);
-    firstReport = controller->computeControls(trial);
-    if (!auxiliary.empty()) {
-      trial.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-      integrator->initialize(trial);
-      integrator->stepTo(std::min(t0 + T, tf));
-      for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(integrator->getState()));
+    for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
+      if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+      SimTK::State trial = s0;
+      model.system().realize(trial, SimTK::Stage::Acceleration);
+      firstReport = controller->computeControls(trial);
+      if (!auxiliary.empty()) {
+        trial.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+        integrator->initialize(trial);
+        integrator->stepTo(std::min(t0 + T, tf));
+        for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(integrator->getState()));
+      }
+      initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
+                    (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
     }
-    initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
-                  (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
-  }
-  if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+    if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
   }
   // Bounds that leave a tracked acceleration out of reach at t0: an input error, before any output.
   if (!firstReport.converged && !firstReport.diagnosis.empty()) {
     std::ostringstream msg;
     msg << (hasConstraints ? constraintsFile.location().str() + ": constraints_file " + constraintsPath : location().str() + ": the actuators' min/max_control")
-        << ": at t = " << t0 << " s (initial_time) the control bounds make the tracking infeasible: " << firstReport.diagnosis << boundSources(firstReport.diagnosis)
+        << ": at t = " << firstReport.time << " s (" << (firstReport.time < t0 ? "the initial-state window before initial_time" : "initial_time")
+        << ") the control bounds make the tracking infeasible: " << firstReport.diagnosis << boundSources(firstReport.diagnosis)
         << " Widen those bounds at initial_time, or check the desired kinematics there (" << kinematicsPath << ")";
     throw InputError(msg.str());
   }

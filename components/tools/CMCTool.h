@@ -5,11 +5,15 @@
 //      kinematics as splines (CoordinateTrajectory, low-pass filtered at lowpass_cutoff_frequency), the
 //      tracked coordinates of task_set_file's CMC_Joint tasks;
 //   2. the initial coordinates and speeds from the desired kinematics at initial_time; the auxiliary
-//      (muscle) states at their defaults (or in equilibrium: solve_for_equilibrium_for_auxiliary_states),
-//      then, as OpenSim's CMC::computeInitialStates, those reached by computing and integrating the first
-//      window (twice), with the fibre lengths put in equilibrium at initial_time;
+//      (muscle) states as OpenSim's CMC::computeInitialStates makes them: the controls of one 0.03 s window
+//      computed twice (fibres in equilibrium before each), the muscle states integrated over that window along
+//      the desired kinematics. OpenSim then starts at initial_time + 0.03 s; we place the window before
+//      initial_time, [t0 - 0.03, t0], so the run covers [initial_time, final_time]. Where the desired kinematics
+//      do not reach back 0.03 s, the first window of T is computed and integrated at t0 (twice) instead, its
+//      muscle states carried back to t0 with the fibres put in equilibrium there;
 //   3. per window of cmc_time_window T: the controller computes the controls at t, one row of every
-//      output is written at t, and the model is integrated to t+T with those controls held.
+//      output is written at t, and the model is integrated to t+T (muscle excitations held, the other
+//      controls ramped, KneeCMCController::control).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation

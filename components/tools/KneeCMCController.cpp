@@ -483,10 +483,12 @@ void KneeCMCController::excitations(const SimTK::State& s, const WindowProblem& 
 }
 
 void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const {
-  // Every coordinate moves from its value and speed at t with a constant acceleration: q''_des for the tracked
-  // ones (the plan the optimisation meets), the acceleration at s for the others. (An acceleration ramping from
-  // the one at s to q''_des was tried: it predicts the block's force at t+T 7x better, 0.011 N against 0.075 N,
-  // but on gait2354 it extrapolates the first windows' large accelerations and the run diverges.)
+  // Every coordinate moves from its value and speed at t. A tracked one accelerates as the desired trajectory does
+  // plus the window's constant feedback part (below), reaching q''_des at t+T, where the optimisation asks it: OpenSim
+  // prescribes the desired trajectory plus the present error instead, which accelerates with q''_exp(t') as well; with a
+  // constant q''_des the trajectory's jerk was missed and gait2354's right knee tracked to 0.24 deg RMS, not 0.09
+  // (examples/cmc_gait2354/README.md). An untracked one keeps its acceleration at s. (Ramping from the actual
+  // acceleration at s instead was tried twice: it extrapolates every window's miss at t and the run diverges.)
   const auto coords = model_.coordinates();
   w.setTime(s.getTime() + dt);
   for (std::size_t j = 0; j < coords.size(); ++j) {
