@@ -22,18 +22,20 @@ constexpr double kActivationTolerance = 1e-7;
 // Step 5 stops when every muscle force at t+T is this close to its optimal force, relative to its force
 // line's gain (~F_max f_L f_V; 1e-6 of it is ~1e-4 N on the block's 100 N muscle), or after kForceIterations Newton steps.
 constexpr double kForceTolerance = 1e-6;
-// ... but no tighter than this [N]: the window integration's own error (integrator_error_tolerance 1e-5 on
-// gait2354) moves the forces at t+T by ~1e-3 N, which no excitation can remove.
-constexpr double kForceFloor = 0;
+// ... but no tighter than this [N]: OpenSim's CMC root solve for the excitations stops at 4e-3 N (CMC.cpp,
+// computeControls); the window integration's own error moves the forces at t+T by ~1e-3 N. (On gait2354 the
+// tracking is the same as with no floor, 0.01 deg or less per coordinate, with 6 % fewer force iterations.)
+constexpr double kForceFloor = 4e-3;
 double forceTolerance(double gain) { return std::max(kForceFloor, kForceTolerance * std::abs(gain)); }
 constexpr int kForceIterations = 20;
 // Excitation step of the finite-difference slope dF(t+T)/du.
 constexpr double kExcitationStep = 1e-4;
-// RK4 steps of the muscle states over one window in forcesAfterWindow: 0.25 ms at T = 10 ms, below the fastest
-// activation time constant (5 ms, as kSubsteps) and the fibre-length time constants of gait2354's Thelen muscles.
-// 20 steps were not enough at low activation, where the fibre dynamics is stiffest: with the muscle states in
-// equilibrium at initial_time, glut_max3_l's force at t+T jumped 0.76 N within 1e-7 of excitation (0.0456, 5 %
-// activation) and step 5 could not converge; at 40 and 80 steps it converges below 0.05 N.
+// RK4 steps per window T of the muscle states in followDesiredKinematics, and the first step (T / kWindowSteps)
+// that forcesAfterWindow's Dormand-Prince integration tries: 0.25 ms at T = 10 ms, below the fastest activation
+// time constant (5 ms, as kSubsteps) and the fibre-length time constants of gait2354's Thelen muscles. (RK4 with a
+// fixed step in forcesAfterWindow too, as before: 20 steps did not converge at low activation, glut_max3_l's force at
+// t+T jumping 0.76 N within 1e-7 of excitation; at 40 steps gait2354's left knee tracked to 0.16 deg RMS, at 80 to
+// 0.08 deg in twice the time: the error control below gives 0.07 deg in less time than 40 steps.)
 constexpr int kWindowSteps = 40;
 
 // The tracked accelerations as an affine function of the levels: q''(a) = B a + c, B_ki = A_ki gain_i,
@@ -114,6 +116,51 @@ class SlowTarget : public SimTK::OptimizerSystem {
   const std::vector<double>& W_;
   const AffineAccelerations& acc_;
 };
+
+// Dormand-Prince 5(4) with error control (Dormand & Prince 1980, J Comput Appl Math 6:19; Hairer, Norsett & Wanner,
+// Solving ODEs I, II.5): z' = rate(tau, z) from tau = 0 to T; `h` is the first step tried and comes back as the last
+// full step accepted. Each component's error is held below kZAbsolute + kZRelative |z|.
+// kZAbsolute: 1e-8 (of a fibre length in m, ~4e-4 N through the ~40 kN/m of an active fibre with its tendon; of an
+// activation, 1e-8 F_max); kZRelative 1e-6. Measured on gait2354 against RK4 at 40 and 80 steps: README.
+constexpr double kZAbsolute = 1e-8, kZRelative = 1e-6;
+template <class Rate>
+int integrateDormandPrince(const Rate& rate, SimTK::Vector& z, double T, double& h) {
+  static constexpr double a21 = 1.0 / 5, a31 = 3.0 / 40, a32 = 9.0 / 40, a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9,
+                          a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729,
+                          a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176, a65 = -5103.0 / 18656,
+                          b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84,
+                          e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+  SimTK::Vector k1, k2, k3, k4, k5, k6, k7, zNew;
+  double tau = 0;
+  int evaluations = 1;
+  rate(0.0, z, k1);
+  while (tau < T * (1 - 1e-12)) {
+    const double step = std::min(h, T - tau);
+    rate(tau + step / 5, z + (step * a21) * k1, k2);
+    rate(tau + 0.3 * step, z + step * (a31 * k1 + a32 * k2), k3);
+    rate(tau + 0.8 * step, z + step * (a41 * k1 + a42 * k2 + a43 * k3), k4);
+    rate(tau + step * 8 / 9, z + step * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), k5);
+    rate(tau + step, z + step * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), k6);
+    zNew = z + step * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+    rate(tau + step, zNew, k7);
+    evaluations += 6;
+    double norm = 0;
+    for (int i = 0; i < z.size(); ++i) {
+      const double e = step * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+      norm = std::max(norm, std::abs(e) / (kZAbsolute + kZRelative * std::max(std::abs(z[i]), std::abs(zNew[i]))));
+    }
+    const double grow = std::clamp(0.9 * std::pow(std::max(norm, 1e-10), -0.2), 0.2, 5.0);
+    if (norm <= 1) {
+      tau += step;
+      z = zNew;
+      k1 = k7;  // first same as last
+      if (step == h) h *= grow;  // a step cut to land on T says nothing about the next one
+    } else {
+      h = step * grow;
+    }
+  }
+  return evaluations;
+}
 
 }  // namespace
 
@@ -528,8 +575,8 @@ std::vector<double> KneeCMCController::forwardForcesAfterWindow(const SimTK::Sta
 std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {
   // The muscle states alone are integrated over the window, the kinematics prescribed by the plan (as OpenSim's
   // CMC integrates its actuator subsystem with the coordinates prescribed): each muscle's force at t+T then
-  // depends on its own excitation only, monotonically, whatever the others do. RK4 with kWindowSteps steps on the
-  // auxiliary (Z) states; the multibody accelerations are not needed but come with realizing the Z derivatives.
+  // depends on its own excitation only, monotonically, whatever the others do. Dormand-Prince 5(4) with error control
+  // on the auxiliary (Z) states; the multibody accelerations are not needed but come with realizing the Z derivatives.
   const std::vector<double> kept = controls_;
   controls_ = controls;
   const SimTK::MultibodySystem& system = model_.system();
@@ -537,21 +584,15 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   SimTK::State& w = windowState_;
   w = s;
   const SimTK::Vector z0 = s.getZ();
-  SimTK::Vector z = z0, k1, k2, k3, k4;
+  SimTK::Vector z = z0;
   auto rate = [&](double dt, const SimTK::Vector& zAt, SimTK::Vector& out) {
     setPlannedKinematics(w, s, dt);
     w.updZ() = zAt;
     system.realize(w, SimTK::Stage::Acceleration);
     out = w.getZDot();
   };
-  for (int k = 0; k < kWindowSteps; ++k) {
-    const double t0 = k * h;
-    rate(t0, z, k1);
-    rate(t0 + 0.5 * h, z + (0.5 * h) * k1, k2);
-    rate(t0 + 0.5 * h, z + (0.5 * h) * k2, k3);
-    rate(t0 + h, z + h * k3, k4);
-    z += (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
+  if (!(windowStep_ > 0)) windowStep_ = h;
+  integrateDormandPrince(rate, z, settings_.window, windowStep_);
   setPlannedKinematics(w, s, settings_.window);
   w.updZ() = z;
   system.realize(w, SimTK::Stage::Dynamics);

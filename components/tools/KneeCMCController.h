@@ -160,6 +160,7 @@ class KneeCMCController : public ControlSource {
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
   std::vector<double> plannedFeedforward_;   // per coordinate: its task's ka, 0 if untracked
   SimTK::State windowState_;                 // forcesAfterWindow's work state
+  double windowStep_ = 0;                    // ... and its last step [s] (the next window's first guess)
   bool excluded(std::size_t i) const { return !settings_.excluded.empty() && settings_.excluded[i]; }
   void setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const;
   std::unique_ptr<simulation::StepIntegrator> windowIntegrator_;
