@@ -121,7 +121,9 @@ class SlowTarget : public SimTK::OptimizerSystem {
 // Solving ODEs I, II.5): z' = rate(tau, z) from tau = 0 to T; `h` is the first step tried and comes back as the last
 // full step accepted. Each component's error is held below kZAbsolute + kZRelative |z|.
 // kZAbsolute: 1e-8 (of a fibre length in m, ~4e-4 N through the ~40 kN/m of an active fibre with its tendon; of an
-// activation, 1e-8 F_max); kZRelative 1e-6. Measured on gait2354 against RK4 at 40 and 80 steps: README.
+// activation, 1e-8 F_max); kZRelative 1e-6. Measured on gait2354 (examples/cmc_gait2354/README.md): the tracking of
+// RK4 at 80 steps; 10x tighter changes no coordinate's RMS by more than 0.01 deg; 10x looser leaves the force solve
+// unconverged by up to 2.3 N (its F(u) is no longer smooth at that tolerance) and takes longer.
 constexpr double kZAbsolute = 1e-8, kZRelative = 1e-6;
 template <class Rate>
 int integrateDormandPrince(const Rate& rate, SimTK::Vector& z, double T, double& h) {
