@@ -17,6 +17,9 @@ struct ControlsTimeline {
   double start = 0;                            // initial_time
   std::vector<double> windowEnds;              // t_k + T per window
   std::vector<std::vector<double>> controls;   // per window, per actuator
+  std::vector<bool> steps;                     // per actuator: held over each window (muscles) or linear between the
+                                               // nodes (KneeCMCController::control); empty: all held
+  std::vector<double> startControls;           // per actuator, at start; empty: the first window's
 };
 
 // Writes the file whole (io::writeWholeFile); throws FileAccessError naming the path.

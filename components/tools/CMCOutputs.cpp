@@ -70,6 +70,7 @@ CMCOutputs::CMCOutputs(const std::string& base, const std::string& title, const 
     timeline_.actuators.push_back(a->name());
     timeline_.minControl.push_back(a->minControl());
     timeline_.maxControl.push_back(a->maxControl());
+    timeline_.steps.push_back(a->isMuscle());
     report_.actuators.push_back(a->name());
     report_.isMuscle.push_back(a->isMuscle());
   }
@@ -96,6 +97,7 @@ void CMCOutputs::record(const SimTK::State& s, const std::vector<double>& contro
   for (std::size_t i = 0; i < actuators_.size(); ++i) forceRow_[i] = actuators_[i]->actuation(s);
   for (std::size_t k = 0; k < tasks_.size(); ++k)
     pErrRow_[k] = desired_.value(tasks_[k].coordinate, t) - model_.coordinateValue(s, *coords_[tasks_[k].coordinate]);
+  if (timeline_.startControls.empty()) timeline_.startControls = controls;
   controls_.appendRow(t, controls);
   states_.appendRow(t, stateRow_);
   actuation_.appendRow(t, forceRow_);

@@ -36,7 +36,7 @@ class CMCOutputs {
 
   const CMCRunResult& files() const { return files_; }
   io::TextStreamWriter& log() { return log_; }
-  // One row of every .sto at s (realized here to Dynamics) with `controls`, flushed.
+  // One row of every .sto at s (realized here to Dynamics) with `controls` (those applied at s), flushed.
   void record(const SimTK::State& s, const std::vector<double>& controls);
   // The controls held from the window's start to windowEnd.
   void window(double windowEnd, const std::vector<double>& controls);

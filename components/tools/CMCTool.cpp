@@ -276,6 +276,12 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     line << "CMC of " << model.name() << " from t = " << t0 << " to " << tf << " s, window " << T << " s";
     say(line.str());
   }
+  // The controls applied at a state (a non-muscle actuator's ramp starts at the previous window's value).
+  auto appliedControls = [&](const SimTK::State& at) {
+    std::vector<double> u(actuators.size());
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = controller->control(static_cast<int>(i), at);
+    return u;
+  };
   SimTK::State s = s0;
   model.system().realize(s, SimTK::Stage::Acceleration);
   const long windows = std::max<long>(1, static_cast<long>(std::ceil((tf - t0) / T - 1e-9)));
@@ -313,7 +319,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       }
       // The controls changed at the same time: the state's cached forces are stale.
       s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-      outputs.record(s, controller->controls());
+      outputs.record(s, appliedControls(s));
       const double tNext = (k == windows - 1) ? tf : t0 + (k + 1) * T;
       outputs.window(tNext, controller->controls());
       const auto integrationStart = std::chrono::steady_clock::now();
@@ -324,7 +330,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       result.reachedTime = tNext;
     }
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-    outputs.record(s, controller->controls());
+    outputs.record(s, appliedControls(s));
   } catch (const simulation::IntegrationFailure& failure) {
     outputs.close(result.windows, result.failedWindows);
     log.write(std::string("FAILED: ") + failure.what() + "\n");
