@@ -41,8 +41,8 @@ class CMCOutputs {
 
   const CMCRunResult& files() const { return files_; }
   io::TextStreamWriter& log() { return log_; }
-  // One row of every .sto at s (realized here to Dynamics) with `controls`, flushed; a pressure map frame of
-  // every contact each pressureMapInterval-th row.
+  // One row of every .sto at s (realized here to Dynamics) with `controls` (those applied at s), flushed; a
+  // pressure map frame of every contact each pressureMapInterval-th row.
   void record(const SimTK::State& s, const std::vector<double>& controls);
   // Rows between two pressure map (VTP) frames; 0: none. Default 1: every window, so the knee report
   // (tools/KneeGaitReport.h) finds a frame within a window of each force peak.

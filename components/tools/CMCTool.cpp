@@ -44,6 +44,8 @@ namespace {
 // Passes of the initial-state computation (OpenSim's CMC::computeInitialStates does one; the second
 // starts from muscle states already near equilibrium, where the first window's optimisation is feasible).
 constexpr int kInitialPasses = 2;
+// The initial-state window (OpenSim's CMC::computeInitialStates: 0.030 s).
+constexpr double kInitialWindow = 0.03;
 
 // The tracked coordinates of a task file, checked against the model.
 std::vector<KneeCMCController::Task> readTasks(const std::string& file, const Registry& registry, const Model& model) {
@@ -200,7 +202,10 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   integratorSettings.maxSteps = maxSteps();
   auto integrator = simulation::makeIntegrator(options.integrator.value_or(this->integrator()), model.system(), integratorSettings);
 
-  // Initial auxiliary states as OpenSim's CMC::computeInitialStates: the first window is computed and
+  // Initial auxiliary states (CMCTool.h, step 2). With the desired kinematics from t0 - 0.03 s: the pre-roll over
+  // [t0 - 0.03, t0], whose muscle states follow the desired kinematics to t0 (starting them in equilibrium at t0
+  // instead, the first window's accelerations missed q''_des by up to 4000 rad/s^2 on gait2354's toes and the run
+  // never recovered: examples/cmc_gait2354/README.md). Otherwise the first window is computed and
   // integrated, and the muscle states it reaches at t0+T start the run at t0, with q and u from the
   // desired kinematics (a default fibre length out of equilibrium would otherwise jerk the first windows).
   // Before each pass the fibre lengths are put in equilibrium at t0 with the activations they have (OpenSim
@@ -212,19 +217,54 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   // first window failed). Without auxiliary states the first window is computed once, as the check below.
   std::string initialLog;
   KneeCMCController::WindowReport firstReport;
-  for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
-    if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
-    SimTK::State trial = s0;
-    model.system().realize(trial, SimTK::Stage::Acceleration);
-    firstReport = controller->computeControls(trial);
-    if (!auxiliary.empty()) {
-      trial.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-      integrator->initialize(trial);
-      integrator->stepTo(std::min(t0 + T, tf));
-      for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(integrator->getState()));
+  const double tInit = t0 - kInitialWindow;
+  if (!auxiliary.empty() && times.front() <= tInit + 1e-12) {
+    // The pre-roll (CMCTool.h, step 2): its own controller with a 0.03 s window; the run's controller starts from
+    // the controls found (the non-muscle ramps of the first window start there).
+    KneeCMCController::Settings initialSettings = settings;
+    initialSettings.window = kInitialWindow;
+    auto initial = std::make_shared<KneeCMCController>(model, desired, tasks, initialSettings);
+    model.setControlSource(initial);
+    SimTK::State si = s0;
+    si.setTime(tInit);
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+      model.setCoordinateValue(si, *coords[i], desired.value(i, tInit));
+      model.setCoordinateSpeed(si, *coords[i], desired.speed(i, tInit));
     }
-    initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
-                  (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
+    for (int pass = 0; pass < kInitialPasses; ++pass) {
+      model.equilibrateAuxiliaryStates(si);
+      SimTK::State trial = si;
+      model.system().realize(trial, SimTK::Stage::Acceleration);
+      firstReport = initial->computeControls(trial);
+      initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
+                    (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
+      if (!firstReport.converged) break;
+      SimTK::State end = si;
+      initial->followDesiredKinematics(end, t0);
+      if (pass + 1 < kInitialPasses) {
+        for (const AuxiliaryState& a : auxiliary) a.setValue(si, a.value(end));
+      } else {
+        for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(end));
+      }
+    }
+    controller->setControls(initial->controls());
+    model.setControlSource(controller);
+  } else {
+    for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
+      if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+      SimTK::State trial = s0;
+      model.system().realize(trial, SimTK::Stage::Acceleration);
+      firstReport = controller->computeControls(trial);
+      if (!auxiliary.empty()) {
+        trial.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+        integrator->initialize(trial);
+        integrator->stepTo(std::min(t0 + T, tf));
+        for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(integrator->getState()));
+      }
+      initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
+                    (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
+    }
+    if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
   }
   // Secondary coordinates that nothing holds at t0 (6-dof mode), or bounds that leave a tracked acceleration out of
   // reach at t0: input errors, before any output.
@@ -233,14 +273,11 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   if (!firstReport.converged && !firstReport.diagnosis.empty()) {
     std::ostringstream msg;
     msg << (hasConstraints ? constraintsFile.location().str() + ": constraints_file " + constraintsPath : location().str() + ": the actuators' min/max_control")
-        << ": at t = " << t0 << " s (initial_time) the control bounds make the tracking infeasible: " << firstReport.diagnosis << boundSources(firstReport.diagnosis)
+        << ": at t = " << firstReport.time << " s (" << (firstReport.time < t0 ? "the initial-state window before initial_time" : "initial_time")
+        << ") the control bounds make the tracking infeasible: " << firstReport.diagnosis << boundSources(firstReport.diagnosis)
         << " Widen those bounds at initial_time, or check the desired kinematics there (" << kinematicsPath << ")";
     throw InputError(msg.str());
   }
-  // The fibre lengths carried from t0+T sit on the path of t0+T; with a stiff tendon (block: 30 kN/m)
-  // the 6e-5 m the path moved in one window is 1.8 N. They are put in equilibrium at t0 with the
-  // activations reached (OpenSim's equilibrateMuscles).
-  if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
 
   // 3. Outputs.
   CMCOutputs outputs(outputBase(options, "cmc"), name().empty() ? model.name() : name(), model, tasks, desired, t0, outputPrecision(), groups);
@@ -279,6 +316,12 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     line << "CMC of " << model.name() << " from t = " << t0 << " to " << tf << " s, window " << T << " s";
     say(line.str());
   }
+  // The controls applied at a state (a non-muscle actuator's ramp starts at the previous window's value).
+  auto appliedControls = [&](const SimTK::State& at) {
+    std::vector<double> u(actuators.size());
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = controller->control(static_cast<int>(i), at);
+    return u;
+  };
   SimTK::State s = s0;
   model.system().realize(s, SimTK::Stage::Acceleration);
   const long windows = std::max<long>(1, static_cast<long>(std::ceil((tf - t0) / T - 1e-9)));
@@ -321,7 +364,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       }
       // The controls changed at the same time: the state's cached forces are stale.
       s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-      outputs.record(s, controller->controls());
+      outputs.record(s, appliedControls(s));
       const double tNext = (k == windows - 1) ? tf : t0 + (k + 1) * T;
       outputs.window(tNext, controller->controls());
       const auto integrationStart = std::chrono::steady_clock::now();
@@ -332,7 +375,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       result.reachedTime = tNext;
     }
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
-    outputs.record(s, controller->controls());
+    outputs.record(s, appliedControls(s));
   } catch (const simulation::IntegrationFailure& failure) {
     outputs.close(result.windows, result.failedWindows);
     log.write(std::string("FAILED: ") + failure.what() + "\n");
