@@ -21,7 +21,24 @@ const SourceLocation& at(const PropertyBase& p, const Component& c) {
   return p.location().known() ? p.location() : c.location();
 }
 
+// The surface named `name`. Models keep their surfaces in the <WrapObjectSet> of ground and of the bodies, so those
+// are searched first, in the order of the tree; only a name not found there costs a walk of the whole tree (frames
+// of joints and other components). A walk per PathWrap made loading DM O(wraps x tree): 380 walks of ~10^4 components.
+const WrapObject* inSetOf(const PhysicalFrame& frame, const std::string& name) {
+  if (!frame.wrapObjects) return nullptr;
+  for (const auto& w : frame.wrapObjects.get()->objects)
+    if (w->name() == name) return w.get();
+  return nullptr;
+}
+
 const WrapObject* findWrapObject(const Component& root, const std::string& name) {
+  if (const auto* model = dynamic_cast<const Model*>(&root)) {
+    if (model->ground)
+      if (const WrapObject* w = inSetOf(*model->ground.get(), name)) return w;
+    if (model->bodySet)
+      for (const auto& body : model->bodySet.get()->objects)
+        if (const WrapObject* w = inSetOf(*body, name)) return w;
+  }
   for (const WrapObject* w : root.descendantsOfType<WrapObject>())
     if (w->name() == name) return w;
   return nullptr;
@@ -388,8 +405,9 @@ void BuiltPath::applyTension(const SimTK::State& s, double tension, SimTK::Vecto
     const double len = d.norm();
     if (len <= 0) continue;
     const Vec3 F_G = (tension / len) * d;  // on a, towards b
-    r.mobod(a.body).applyForceToBodyPoint(s, a.p_B, F_G, bodyForces);
-    r.mobod(b.body).applyForceToBodyPoint(s, b.p_B, -F_G, bodyForces);
+    // As MobilizedBody::applyForceToBodyPoint adds it (whose check of the subsystem costs a dynamic_cast per call).
+    bodyForces[a.body] += SimTK::SpatialVec(SimTK::cross(r.mobod(a.body).getBodyRotation(s) * a.p_B, F_G), F_G);
+    bodyForces[b.body] += SimTK::SpatialVec(SimTK::cross(r.mobod(b.body).getBodyRotation(s) * b.p_B, -F_G), -F_G);
     applyMoving(a, F_G);
     applyMoving(b, -F_G);
   }

@@ -104,7 +104,7 @@ struct CvodeStepIntegrator::Impl {
     if (cvode) CVodeFree(&cvode);
     if (linearSolver) SUNLinSolFree(linearSolver);
     if (matrix) SUNMatDestroy(matrix);
-    for (N_Vector* v : {&y, &abstol, &weights}) {
+    for (N_Vector* v : {&y, &abstol, &weights, &errors}) {
       if (*v) N_VDestroy(*v);
       *v = nullptr;
     }
@@ -128,7 +128,7 @@ struct CvodeStepIntegrator::Impl {
       realtype* yDotOut = N_VGetArrayPointer(ydotv);
       SimTK::State& s = self.scratch;
       if (s.getTime() != t) s.updTime() = t;  // unchanged time keeps every realized stage (see setY)
-      self.setY(s, yIn);
+      if (self.setY(s, yIn)) ++self.rhsNewPositions;
       self.realizeDerivatives(s);
       const SimTK::Vector& yDot = s.getYDot();
       for (int i = 0; i < self.ny; ++i) {
@@ -168,13 +168,15 @@ struct CvodeStepIntegrator::Impl {
   // Writes only the parts of y that differ from the state's: an unchanged q keeps the Position-stage caches
   // (paths, wrapping, contact geometry) valid. CVODE's finite-difference Jacobian perturbs one variable per
   // evaluation, so for every speed and auxiliary-state column the positions are not evaluated again.
-  void setY(SimTK::State& s, const realtype* values) const {
+  // Returns whether q changed.
+  bool setY(SimTK::State& s, const realtype* values) const {
     auto differs = [](const SimTK::Vector& v, const realtype* x, int n) {
       for (int i = 0; i < n; ++i)
         if (v[i] != x[i]) return true;
       return false;
     };
-    if (differs(s.getQ(), values, nq)) {
+    const bool newQ = differs(s.getQ(), values, nq);
+    if (newQ) {
       SimTK::Vector& q = s.updQ();
       for (int i = 0; i < nq; ++i) q[i] = values[i];
     }
@@ -186,6 +188,7 @@ struct CvodeStepIntegrator::Impl {
       SimTK::Vector& z = s.updZ();
       for (int i = 0; i < nz; ++i) z[i] = values[nq + nu + i];
     }
+    return newQ;
   }
 
   // Prescribed motion is part of the model: apply it before each evaluation,
@@ -232,10 +235,43 @@ struct CvodeStepIntegrator::Impl {
     return std::sqrt(sum / ny);
   }
 
+  // CVODE's own counters since the last (re)initialization.
+  CvodeStatistics cvodeCounters() const {
+    CvodeStatistics c;
+    if (!cvode) return c;
+    CVodeGetNumSteps(cvode, &c.steps);
+    CVodeGetNumJacEvals(cvode, &c.jacobianEvaluations);
+    CVodeGetNumLinRhsEvals(cvode, &c.rhsForJacobians);
+    CVodeGetNumLinSolvSetups(cvode, &c.linearSetups);
+    CVodeGetNumNonlinSolvIters(cvode, &c.newtonIterations);
+    CVodeGetNumNonlinSolvConvFails(cvode, &c.newtonFailures);
+    CVodeGetNumErrTestFails(cvode, &c.errorTestFailures);
+    CVodeGetLastOrder(cvode, &c.lastOrder);
+    CVodeGetLastStep(cvode, &c.lastStep);
+    return c;
+  }
+
+  // Counts the variable with the largest weighted local error estimate of the last step (statistics()).
+  void noteLargestError() {
+    if (CVodeGetEstLocalErrors(cvode, errors) < 0 || CVodeGetErrWeights(cvode, weights) < 0) return;
+    const realtype* e = N_VGetArrayPointer(errors);
+    const realtype* w = N_VGetArrayPointer(weights);
+    int largest = 0;
+    for (int i = 1; i < ny; ++i)
+      if (std::abs(e[i] * w[i]) > std::abs(e[largest] * w[largest])) largest = i;
+    if (static_cast<int>(largestErrorCounts.size()) != ny) largestErrorCounts.assign(ny, 0);
+    ++largestErrorCounts[largest];
+  }
+
   void restartFrom(const SimTK::State& s) {
-    long nst = 0;
-    CVodeGetNumSteps(cvode, &nst);
-    stepsBeforeRestart += nst;  // CVodeReInit zeroes CVODE's counters
+    const CvodeStatistics c = cvodeCounters();  // CVodeReInit zeroes CVODE's counters
+    stepsBeforeRestart += c.steps;
+    countersBeforeRestart.jacobianEvaluations += c.jacobianEvaluations;
+    countersBeforeRestart.rhsForJacobians += c.rhsForJacobians;
+    countersBeforeRestart.linearSetups += c.linearSetups;
+    countersBeforeRestart.newtonIterations += c.newtonIterations;
+    countersBeforeRestart.newtonFailures += c.newtonFailures;
+    countersBeforeRestart.errorTestFailures += c.errorTestFailures;
     realtype* yc = N_VGetArrayPointer(y);
     const SimTK::Vector& yr = s.getY();
     for (int i = 0; i < ny; ++i) yc[i] = yr[i];
@@ -281,6 +317,8 @@ struct CvodeStepIntegrator::Impl {
   N_Vector y = nullptr;        // CVODE's solution vector, [q; u; z]
   N_Vector abstol = nullptr;
   N_Vector weights = nullptr;  // scratch for CVodeGetErrWeights
+  N_Vector errors = nullptr;   // scratch for CVodeGetEstLocalErrors
+  std::vector<long> largestErrorCounts;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver linearSolver = nullptr;
 
@@ -292,7 +330,9 @@ struct CvodeStepIntegrator::Impl {
   bool failed = false;
 
   long rhsCalls = 0;
+  long rhsNewPositions = 0;  // right-hand sides whose q differed from the previous one's
   long stepsBeforeRestart = 0;
+  CvodeStatistics countersBeforeRestart;
   long restarts = 0;
 
   bool rhsFailed = false;
@@ -313,7 +353,9 @@ void CvodeStepIntegrator::initialize(const SimTK::State& s0) {
   Impl& m = *impl_;
   m.freeSolver();
   m.initialized = m.failed = m.rhsFailed = false;
-  m.rhsCalls = m.stepsBeforeRestart = m.restarts = 0;
+  m.rhsCalls = m.rhsNewPositions = m.stepsBeforeRestart = m.restarts = 0;
+  m.countersBeforeRestart = {};
+  m.largestErrorCounts.clear();
   m.cvodeMessage[0] = m.rhsMessage[0] = '\0';
 
   m.reported = s0;
@@ -345,7 +387,8 @@ void CvodeStepIntegrator::initialize(const SimTK::State& s0) {
   m.y = N_VNew_Serial(m.ny, m.context);
   m.abstol = N_VNew_Serial(m.ny, m.context);
   m.weights = N_VNew_Serial(m.ny, m.context);
-  if (!m.y || !m.abstol || !m.weights) throw std::runtime_error("CVODE: N_VNew_Serial failed");
+  m.errors = N_VNew_Serial(m.ny, m.context);
+  if (!m.y || !m.abstol || !m.weights || !m.errors) throw std::runtime_error("CVODE: N_VNew_Serial failed");
 
   realtype* y = N_VGetArrayPointer(m.y);
   realtype* atol = N_VGetArrayPointer(m.abstol);
@@ -378,6 +421,8 @@ void CvodeStepIntegrator::initialize(const SimTK::State& s0) {
   m.check(CVodeSetLinearSolver(m.cvode, m.linearSolver, m.matrix), "CVodeSetLinearSolver");
   // No Jacobian function: CVODE's difference-quotient Jacobian (ny extra right-hand sides per setup).
 
+  if (m.settings.jacobianReuseSteps > 0)
+    m.check(CVodeSetJacEvalFrequency(m.cvode, m.settings.jacobianReuseSteps), "CVodeSetJacEvalFrequency");
   m.check(CVodeSetMaxNumSteps(m.cvode, m.settings.maxSteps), "CVodeSetMaxNumSteps");
   if (m.settings.minStep > 0) m.check(CVodeSetMinStep(m.cvode, m.settings.minStep), "CVodeSetMinStep");
   if (m.settings.maxStep > 0) m.check(CVodeSetMaxStep(m.cvode, m.settings.maxStep), "CVodeSetMaxStep");
@@ -430,6 +475,7 @@ void CvodeStepIntegrator::stepTo(double tFinal) {
                                  " s are not finite",
                              "Check the model's forces and controls for NaN near this time");
   }
+  m.noteLargestError();
   if (m.correctionNorm(s) > 1) m.restartFrom(s);
   std::swap(m.reported, m.candidate);
 }
@@ -448,5 +494,22 @@ long CvodeStepIntegrator::stepsTaken() const {
 long CvodeStepIntegrator::rhsEvaluations() const { return impl_->rhsCalls; }
 
 long CvodeStepIntegrator::reinitializations() const { return impl_->restarts; }
+
+CvodeStatistics CvodeStepIntegrator::statistics() const {
+  const Impl& m = *impl_;
+  CvodeStatistics c = m.cvodeCounters();
+  const CvodeStatistics& b = m.countersBeforeRestart;
+  c.steps += m.stepsBeforeRestart;
+  c.rhsEvaluations = m.rhsCalls;
+  c.rhsWithNewPositions = m.rhsNewPositions;
+  c.jacobianEvaluations += b.jacobianEvaluations;
+  c.rhsForJacobians += b.rhsForJacobians;
+  c.linearSetups += b.linearSetups;
+  c.newtonIterations += b.newtonIterations;
+  c.newtonFailures += b.newtonFailures;
+  c.errorTestFailures += b.errorTestFailures;
+  c.largestErrorCounts = m.largestErrorCounts;
+  return c;
+}
 
 }  // namespace kneesim::simulation

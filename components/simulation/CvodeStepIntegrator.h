@@ -41,8 +41,27 @@
 #include "simulation/StepIntegrator.h"
 
 #include <memory>
+#include <vector>
 
 namespace kneesim::simulation {
+
+// CVODE's counters since initialize() (summed over restarts), for benches and logs.
+struct CvodeStatistics {
+  long steps = 0;
+  long rhsEvaluations = 0;          // all, including the Jacobian's
+  long rhsWithNewPositions = 0;     // of those, the ones whose q differed from the previous call's (paths, contact re-evaluated)
+  long jacobianEvaluations = 0;     // full finite-difference Jacobians
+  long rhsForJacobians = 0;         // right-hand sides spent on them
+  long linearSetups = 0;            // Newton matrix factorizations
+  long newtonIterations = 0;
+  long newtonFailures = 0;          // nonlinear convergence failures
+  long errorTestFailures = 0;
+  int lastOrder = 0;
+  double lastStep = 0;              // [s]
+  // What limits the step: per variable of y = [q; u; z], at how many reports it had the largest weighted local error
+  // estimate of CVODE's last step (CVodeGetEstLocalErrors times the error weights).
+  std::vector<long> largestErrorCounts;
+};
 
 class CvodeStepIntegrator final : public StepIntegrator {
  public:
@@ -61,6 +80,7 @@ class CvodeStepIntegrator final : public StepIntegrator {
   long rhsEvaluations() const override;  // all calls, including those of the finite-difference Jacobian
 
   long reinitializations() const;        // CVodeReInit calls after projections since initialize()
+  CvodeStatistics statistics() const;
 
  private:
   struct Impl;  // keeps SUNDIALS types out of this header

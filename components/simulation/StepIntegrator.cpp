@@ -21,6 +21,7 @@ void validate(const IntegratorSettings& s) {
   if (s.maxSteps < 1) bad("maxSteps must be >= 1");
   if (!(s.constraintTolerance > 0) || !std::isfinite(s.constraintTolerance))
     bad("constraintTolerance must be > 0");
+  if (s.jacobianReuseSteps < 0) bad("jacobianReuseSteps must be >= 0 (0 = CVODE's default)");
 }
 
 std::unique_ptr<StepIntegrator> makeIntegrator(IntegratorKind kind,

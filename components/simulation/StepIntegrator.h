@@ -32,6 +32,9 @@ struct IntegratorSettings {
   int maxSteps = 100000;            // internal steps allowed within one stepTo() call
   bool projectConstraints = true;   // keep reported states on the constraint manifold
   double constraintTolerance = 1e-8;  // weighted RMS of position/velocity constraint errors
+  // CVODE only: internal steps between Jacobian evaluations (CVodeSetJacEvalFrequency; CVODE also refreshes it
+  // after a Newton convergence failure, so a stale Jacobian costs iterations, never accuracy); 0: CVODE's 51.
+  long jacobianReuseSteps = 0;
 };
 
 // Throws std::invalid_argument if a value is out of range (accuracy <= 0,

@@ -41,7 +41,7 @@ const SourceLocation& at(const PropertyBase& p, const Component& c) {
 class LigamentForceElement : public SimTK::Force::Custom::Implementation, public ModelElement {
  public:
   LigamentForceElement(const LigamentBundle& ligament, std::unique_ptr<paths::BuiltPath> path)
-      : ligament_(ligament), path_(std::move(path)),
+      : ligament_(ligament), path_(std::move(path)), law_(ligament.law()),
         restingLength_(ligament.referenceStrain.isSet() ? -1 : ligament.slackLength()) {}
 
   const paths::BuiltPath& path() const { return *path_; }
@@ -60,10 +60,9 @@ class LigamentForceElement : public SimTK::Force::Custom::Implementation, public
   double tension(const SimTK::State& s) const {
     const double e = strain(s);
     if (e <= 0) return 0;  // slack: no tension, and no damping (strain rate not needed)
-    const BlankevoortLaw l = ligament_.law();
-    return l.springForce(e) + l.dampingForce(e, strainRate(s));
+    return law_.springForce(e) + law_.dampingForce(e, strainRate(s));
   }
-  double potentialEnergy(const SimTK::State& s) const { return restingLength() * ligament_.law().energyPerSlackLength(strain(s)); }
+  double potentialEnergy(const SimTK::State& s) const { return restingLength() * law_.energyPerSlackLength(strain(s)); }
 
   void realizeTopology(SimTK::State& state) const override { path_->allocateCache(state); }
 
@@ -75,11 +74,14 @@ class LigamentForceElement : public SimTK::Force::Custom::Implementation, public
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return potentialEnergy(s); }
 
-  bool dependsOnlyOnPositions() const override { return ligament_.dampingCoefficient() == 0; }
+  bool dependsOnlyOnPositions() const override { return law_.damping == 0; }
 
  private:
   const LigamentBundle& ligament_;  // its declared parameters
   const std::unique_ptr<paths::BuiltPath> path_;
+  // The declared parameters as built (the model is immutable after build): Simbody asks dependsOnlyOnPositions
+  // at every realization, and a property read per evaluation showed in DM's profiles.
+  const BlankevoortLaw law_;
   double restingLength_;  // l0 [m]; < 0 until atDefaultState() for reference_strain
 };
 
