@@ -122,7 +122,7 @@ struct Run {
   std::string failure;
 };
 
-long gJacobianReuse = 0;  // --jacobian-reuse N: CVODE's steps between Jacobians (0: CVODE's default)
+long gJacobianReuse = simulation::IntegratorSettings{}.jacobianReuseSteps;  // --jacobian-reuse N (0: CVODE's own 51)
 
 Run simulate(const Case& c, const std::string& kind, double accuracy, double duration, double report) {
   simulation::IntegratorSettings settings;

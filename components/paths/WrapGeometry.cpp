@@ -266,9 +266,13 @@ class GeodesicShooter {
         const Geo next = rk4Step(e_, y, h);
         const double gNext = height(next.x);
         if (gNext >= 0) {
-          const double delta = coarse ? h * (-g) / (gNext - g) : locate(y, g, gNext, h);
-          y = rk4Step(e_, y, delta);
-          s += delta;
+          if (coarse) {
+            const double delta = h * (-g) / (gNext - g);
+            y = rk4Step(e_, y, delta);
+            s += delta;
+          } else {
+            s += locate(y, next, g, gNext, h);  // y becomes the exit point
+          }
           found = true;
         } else {
           y = next;
@@ -304,22 +308,43 @@ class GeodesicShooter {
     return SimTK::dot(S_ - y.x, dn);
   }
 
-  // The step length in (0, h] at which the height reaches zero: Newton from the linear guess,
-  // kept inside the bracket (each trial is one RK4 step from y).
-  double locate(const Geo& y, double gLo, double gHi, double h) const {
+  // The step length in (0, h] at which the height reaches zero, from y (height gLo < 0) whose full step of h reached
+  // `next` (height gHi >= 0); y becomes the geodesic's point there. Newton, each trial one RK4 step from y, kept inside
+  // the bracket, from the root of the cubic Hermite interpolant of the height (its values and rates at both ends):
+  // that start is O(h^4) off where the linear one is O(h^2), which saves about two RK4 steps per shot. The last
+  // trial's point is returned (it is within 1e-14 h of the Newton limit), not integrated again.
+  double locate(Geo& y, const Geo& next, double gLo, double gHi, double h) const {
     double lo = 0, hi = h;
-    double delta = h * (-gLo) / (gHi - gLo);
+    double delta = hermiteRoot(gLo, gHi, h * heightRate(y), h * heightRate(next)) * h;
+    if (!(delta > lo && delta < hi)) delta = h * (-gLo) / (gHi - gLo);
+    Geo at = y;
     for (int it = 0; it < 20; ++it) {
-      const Geo at = rk4Step(e_, y, delta);
+      at = rk4Step(e_, y, delta);
       const double gAt = height(at.x);
       if (gAt < 0) lo = delta; else hi = delta;
       const double rate = heightRate(at);
-      double next = rate > 0 ? delta - gAt / rate : 0.5 * (lo + hi);
-      if (next <= lo || next >= hi) next = 0.5 * (lo + hi);
-      if (std::abs(next - delta) < 1e-14 * h) return next;
-      delta = next;
+      double nextDelta = rate > 0 ? delta - gAt / rate : 0.5 * (lo + hi);
+      if (nextDelta <= lo || nextDelta >= hi) nextDelta = 0.5 * (lo + hi);
+      if (std::abs(nextDelta - delta) < 1e-14 * h) break;
+      delta = nextDelta;
     }
+    y = at;
     return delta;
+  }
+
+  // The root in (0, 1) of the cubic Hermite interpolant with values g0 < 0 <= g1 and slopes d0, d1 (per unit of the
+  // interval) at 0 and 1: Newton from the linear root; -1 if it leaves the interval.
+  static double hermiteRoot(double g0, double g1, double d0, double d1) {
+    double t = -g0 / (g1 - g0);
+    for (int it = 0; it < 8; ++it) {
+      const double t2 = t * t, t3 = t2 * t;
+      const double value = (2 * t3 - 3 * t2 + 1) * g0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * g1 + (t3 - t2) * d1;
+      const double slope = (6 * t2 - 6 * t) * g0 + (3 * t2 - 4 * t + 1) * d0 + (-6 * t2 + 6 * t) * g1 + (3 * t2 - 2 * t) * d1;
+      if (!(slope > 0)) return -1;
+      t -= value / slope;
+      if (!(t > 0 && t < 1)) return -1;
+    }
+    return t;
   }
 
   const Ellipsoid& e_;

@@ -29,6 +29,11 @@
 // Events: this adapter does not handle Simbody events; discrete state variables
 // keep the values they had in s0. Use the Simbody integrators for models with events.
 //
+// Jacobian: CVODE's difference quotients, one right-hand side per variable (the positions' columns re-evaluate every
+// path and contact; the speeds' and auxiliary states' columns keep them, see setY), refreshed every
+// settings.jacobianReuseSteps steps (CVodeSetJacEvalFrequency) and after Newton failures.
+// statistics() gives CVODE's counters and which variables had the largest error estimate at the reports.
+//
 // Limits: maxSteps -> CVodeSetMaxNumSteps (per stepTo() call), minStep ->
 // CVodeSetMinStep, maxStep -> CVodeSetMaxStep (0 = unlimited).
 //

@@ -33,8 +33,10 @@ struct IntegratorSettings {
   bool projectConstraints = true;   // keep reported states on the constraint manifold
   double constraintTolerance = 1e-8;  // weighted RMS of position/velocity constraint errors
   // CVODE only: internal steps between Jacobian evaluations (CVodeSetJacEvalFrequency; CVODE also refreshes it
-  // after a Newton convergence failure, so a stale Jacobian costs iterations, never accuracy); 0: CVODE's 51.
-  long jacobianReuseSteps = 0;
+  // after a Newton convergence failure, so a stale Jacobian costs iterations, never accuracy); 0: CVODE's own 51.
+  // 300: on DM (192 states, one right-hand side per Jacobian column) CVODE's 51 spent 68 % of the right-hand sides
+  // on Jacobians and 300 cut the run's CPU time by a quarter with no more Newton failures (bench/README.md, dm_gait).
+  long jacobianReuseSteps = 300;
 };
 
 // Throws std::invalid_argument if a value is out of range (accuracy <= 0,
