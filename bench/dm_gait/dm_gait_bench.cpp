@@ -9,12 +9,13 @@
 // speeds changed (the position caches kept, as CVODE's Jacobian columns of u and z get them); times the counts of
 // each kind in the run (CVODE counts them; every RK-Merson evaluation has new positions).
 //
-// The start: --grf applies og1's measured ground reactions (DM_ngait_og1_external_loads.xml) from t0 = 2.4067 s,
-// the right heel strike (GaitEvents); with --ik FILE (an IK .mot of og1, e.g. from examples/dm_ik) the pose and
+// The start: --grf applies og1's measured ground reactions (DM_ngait_og1_external_loads.xml) from t0 = 2.45 s,
+// early stance (right heel strike + 43 ms); with --ik FILE (an IK .mot of og1, e.g. from examples/dm_ik) the pose and
 // speeds at t0 come from it, else DM's default pose at rest. Without --grf the model falls under gravity.
 // Usage: dm_gait_bench [--time T] [--report DT] [--integrators CVODE,RungeKuttaMerson] [--accuracy A]
 //                      [--reference-accuracy A] [--grf] [--ik FILE] [--t0 T] [--hold-pelvis] [--settle T] [--no-split]
 //                      [--jacobian-reuse N] [--paths FILE]
+// Defaults: 0.01 s, reports every 1 ms, accuracy 1e-5, reference 1e-6 (0: none), CVODE's Jacobian reused 300 steps.
 #include "BenchSupport.h"
 #include "../support/BenchModelRegistry.h"
 #include "io/StorageReader.h"
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <ctime>
 #include <stdexcept>
@@ -51,7 +53,9 @@ double cpuSeconds() {
 struct Setup {
   bool grf = false;
   std::string ik;
-  double t0 = 2.4067;  // og1's right heel strike (notes of issue 17: GaitEvents on og1)
+  // og1's right heel strike is 2.4067 s (GaitEvents); 2.45 s is early stance, past the plate's threshold where the
+  // centre of pressure jumps (a discontinuity the integrators would have to stop at).
+  double t0 = 2.45;
   bool holdPelvis = false;  // lock the pelvis (CMC prescribes it), at the IK pose if given
   double settle = 0;        // [s] integrated before the timed runs (CVODE, untimed)
 };
@@ -124,9 +128,10 @@ struct Run {
 
 long gJacobianReuse = simulation::IntegratorSettings{}.jacobianReuseSteps;  // --jacobian-reuse N (0: CVODE's own 51)
 
-Run simulate(const Case& c, const std::string& kind, double accuracy, double duration, double report) {
+Run simulate(const Case& c, const std::string& kind, double accuracy, double duration, double report, double minStep = 1e-8) {
   simulation::IntegratorSettings settings;
   settings.accuracy = accuracy;
+  settings.minStep = minStep;
   settings.jacobianReuseSteps = gJacobianReuse;
   Run run;
   run.integrator = kind;
@@ -173,14 +178,14 @@ RhsCost rhsCost(const Case& c) {
   for (int pass = 0; pass < 2; ++pass) {
     double best = 1e300;
     for (int repeat = 0; repeat < 3; ++repeat) {
-      const auto t0 = bench::Clock::now();
+      const double t0 = cpuSeconds();  // CPU time: the build machine is shared, its wall clock runs 3-8x the CPU's
       for (int k = 0; k < kEvaluations; ++k) {
         const double delta = (k % 2 ? -1 : 1) * 1e-7;  // CVODE's Jacobian perturbations are about this size
         if (pass == 0) s.updQ()[k % nq] += delta;
         else s.updU()[k % nu] += delta;
         system.realize(s, SimTK::Stage::Acceleration);
       }
-      best = std::min(best, bench::msSince(t0) / 1000 / kEvaluations);
+      best = std::min(best, (cpuSeconds() - t0) / kEvaluations);
     }
     (pass == 0 ? cost.newQ : cost.sameQ) = best;
   }
@@ -244,12 +249,25 @@ std::string variableName(const Case& c, int i) {
   return "z ?";
 }
 
+// What a pressure-map frame costs (ForwardTool's visualization_interval, JointMechanicsTool's write_vtp): every
+// contact's writeFrame (VTP of both meshes, PVD entry) at the initial state, 10 frames into a temporary folder.
+double vtpFrameSeconds(const Case& c) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kneesim_dm_gait_bench_vtp";
+  std::filesystem::create_directories(dir);
+  const auto t0 = bench::Clock::now();
+  for (int k = 0; k < 10; ++k)
+    for (const Force* f : c.model->forces()) f->writeFrame(c.s0, (dir / "run").string());
+  const double seconds = bench::msSince(t0) / 1000 / 10;
+  std::filesystem::remove_all(dir);
+  return seconds;
+}
+
 std::vector<std::string> listOf(const char* const* names, std::size_t n) { return {names, names + n}; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  double duration = 0.05, report = 0.01, accuracy = 1e-5, referenceAccuracy = 1e-8;
+  double duration = 0.01, report = 0.001, accuracy = 1e-5, referenceAccuracy = 1e-6;
   std::vector<std::string> integrators{"CVODE", "RungeKuttaMerson"};
   Setup setup;
   bool split = true;
@@ -289,7 +307,8 @@ int main(int argc, char** argv) {
 
   // The reference for the accuracy check (--reference-accuracy 0: none).
   Run reference;
-  if (referenceAccuracy > 0) reference = simulate(whole, "CVODE", referenceAccuracy, duration, report);
+  // No smallest step: at 1e-6 with the default 1e-8 s CVODE stopped at a kink of the data (og1's ground reactions).
+  if (referenceAccuracy > 0) reference = simulate(whole, "CVODE", referenceAccuracy, duration, report, 0.0);
   std::printf("reference: CVODE at accuracy %g: %ld steps, %.1f s wall%s%s\n", referenceAccuracy, reference.steps, reference.wall,
               reference.failure.empty() ? "" : ", FAILED: ", reference.failure.c_str());
 
@@ -307,6 +326,7 @@ int main(int argc, char** argv) {
                 1e3 * (full.sameQ - without[2].sameQ));
   }
 
+  std::printf("one pressure-map frame (VTP of every contact, written at a report): %.1f ms\n", 1e3 * vtpFrameSeconds(whole));
   std::printf("\n| integrator | accuracy | steps | rhs (new q) | Jacobians (their rhs) | Newton it. / fails | wall [s] | CPU [s] | "
               "contact | ligaments | muscles | integration | max |F - F_ref| [N] (BW) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& kind : integrators) {
@@ -317,13 +337,13 @@ int main(int argc, char** argv) {
     const long other = r.rhs - r.rhsNewQ;
     auto part = [&](const RhsCost& w) { return r.rhsNewQ * (full.newQ - w.newQ) + other * (full.sameQ - w.sameQ); };
     const double contact = part(without[0]), ligaments = part(without[1]), muscles = part(without[2]);
-    const double rest = r.wall - contact - ligaments - muscles;
+    const double rest = r.cpu - contact - ligaments - muscles;
     char jac[64] = "-", newton[64] = "-";
     if (r.isCvode) {
       std::snprintf(jac, sizeof jac, "%ld (%ld)", r.cvode.jacobianEvaluations, r.cvode.rhsForJacobians);
       std::snprintf(newton, sizeof newton, "%ld / %ld", r.cvode.newtonIterations, r.cvode.newtonFailures);
     }
-    auto pct = [&](double x) { return split ? 100 * x / r.wall : 0.0; };
+    auto pct = [&](double x) { return split ? 100 * x / r.cpu : 0.0; };
     std::printf("| %s | %g | %ld | %ld (%ld) | %s | %s | %.2f | %.2f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.3g (%.2g) |%s%s\n", kind.c_str(),
                 accuracy, r.steps, r.rhs, r.rhsNewQ, jac, newton, r.wall, r.cpu, pct(contact), pct(ligaments), pct(muscles), pct(rest),
                 maxDiff, maxDiff / whole.bodyWeight, r.failure.empty() ? "" : " FAILED: ", r.failure.c_str());
