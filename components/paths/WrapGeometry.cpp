@@ -311,24 +311,23 @@ class GeodesicShooter {
   // The step length in (0, h] at which the height reaches zero, from y (height gLo < 0) whose full step of h reached
   // `next` (height gHi >= 0); y becomes the geodesic's point there. Newton, each trial one RK4 step from y, kept inside
   // the bracket, from the root of the cubic Hermite interpolant of the height (its values and rates at both ends):
-  // that start is O(h^4) off where the linear one is O(h^2), which saves about two RK4 steps per shot. The last
-  // trial's point is returned (it is within 1e-14 h of the Newton limit), not integrated again.
+  // that start is O(h^4) off where the linear one is O(h^2), which saves about one RK4 step per shot.
   double locate(Geo& y, const Geo& next, double gLo, double gHi, double h) const {
     double lo = 0, hi = h;
     double delta = hermiteRoot(gLo, gHi, h * heightRate(y), h * heightRate(next)) * h;
     if (!(delta > lo && delta < hi)) delta = h * (-gLo) / (gHi - gLo);
-    Geo at = y;
     for (int it = 0; it < 20; ++it) {
-      at = rk4Step(e_, y, delta);
+      const Geo at = rk4Step(e_, y, delta);
       const double gAt = height(at.x);
       if (gAt < 0) lo = delta; else hi = delta;
       const double rate = heightRate(at);
       double nextDelta = rate > 0 ? delta - gAt / rate : 0.5 * (lo + hi);
       if (nextDelta <= lo || nextDelta >= hi) nextDelta = 0.5 * (lo + hi);
-      if (std::abs(nextDelta - delta) < 1e-14 * h) break;
+      const bool done = std::abs(nextDelta - delta) < 1e-14 * h;
       delta = nextDelta;
+      if (done) break;
     }
-    y = at;
+    y = rk4Step(e_, y, delta);
     return delta;
   }
 
