@@ -254,10 +254,10 @@ std::string variableName(const Case& c, int i) {
 double vtpFrameSeconds(const Case& c) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kneesim_dm_gait_bench_vtp";
   std::filesystem::create_directories(dir);
-  const auto t0 = bench::Clock::now();
+  const double t0 = cpuSeconds();
   for (int k = 0; k < 10; ++k)
     for (const Force* f : c.model->forces()) f->writeFrame(c.s0, (dir / "run").string());
-  const double seconds = bench::msSince(t0) / 1000 / 10;
+  const double seconds = (cpuSeconds() - t0) / 10;
   std::filesystem::remove_all(dir);
   return seconds;
 }
@@ -326,7 +326,7 @@ int main(int argc, char** argv) {
                 1e3 * (full.sameQ - without[2].sameQ));
   }
 
-  std::printf("one pressure-map frame (VTP of every contact, written at a report): %.1f ms\n", 1e3 * vtpFrameSeconds(whole));
+  std::printf("one pressure-map frame (VTP of every contact, written at a report): %.1f ms CPU\n", 1e3 * vtpFrameSeconds(whole));
   std::printf("\n| integrator | accuracy | steps | rhs (new q) | Jacobians (their rhs) | Newton it. / fails | wall [s] | CPU [s] | "
               "contact | ligaments | muscles | integration | max |F - F_ref| [N] (BW) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& kind : integrators) {
