@@ -1,7 +1,7 @@
 #include "tools/TibiofemoralForces.h"
 
 #include "framework/Diagnostics.h"
-#include "io/WholeFile.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -67,13 +67,10 @@ gait::KneeForces tibiofemoralForces(const io::StorageTable& forces, const std::s
 }
 
 void writeTibiofemoralForcesCsv(const std::string& path, const gait::KneeForces& f) {
-  std::string text = "time,medial_N,lateral_N,total_N\n";
-  char line[160];
-  for (std::size_t i = 0; i < f.time.size(); ++i) {
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g\n", f.time[i], f.medial[i], f.lateral[i], f.total[i]);
-    text += line;
-  }
-  io::writeWholeFile(path, text);
+  // The same writer as the replay's (one format, one place), row by row.
+  TibiofemoralForcesCsv csv(path);
+  for (std::size_t i = 0; i < f.time.size(); ++i) csv.write({f.time[i], f.medial[i], f.lateral[i], f.total[i]});
+  csv.close();
 }
 
 }  // namespace kneesim
