@@ -10,6 +10,7 @@
 #include "simulation/StepIntegrator.h"
 #include "tools/CMCActuatorSelection.h"
 #include "tools/CMCControlBounds.h"
+#include "tools/CMCInitialSettle.h"
 #include "tools/CMCOutputs.h"
 #include "tools/CMCTaskSet.h"
 #include "tools/CoordinateTrajectory.h"
@@ -166,6 +167,11 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     model.setCoordinateSpeed(s0, *coords[i], desired.speed(i, t0));
   }
   if (solveForEquilibrium() && !auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+  // The free coordinates into quasi-static equilibrium at t0, the others held (tools/CMCInitialSettle.h).
+  std::string settleLog;
+  if (settleFreeCoordinates() && !freeCoordinates().empty())
+    settleLog = settleInitialFreeCoordinates(model, s0, coordinateIndices(model, freeCoordinates(), freeCoordinates.location(), freeCoordinates.name())).text();
+  if (!settleLog.empty()) say("CMC: " + settleLog.substr(0, settleLog.find('\n')));
   simulation::IntegratorSettings integratorSettings;
   integratorSettings.accuracy = accuracy();
   integratorSettings.minStep = minStepSize();
@@ -231,7 +237,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     log.write("ignored (not implemented): " + ignored + "\n");
     say("CMC: ignored (not implemented): " + ignored);
   }
-  log.write(initialLog);
+  log.write(settleLog + initialLog);
 
   // 4. Window by window: controls at t, a row at t, integrate to t+T.
   {

@@ -4,7 +4,8 @@
 //   1. the model (ModelTool's prelude, with force_set_files and external_loads_file), the desired
 //      kinematics as splines (CoordinateTrajectory, low-pass filtered at lowpass_cutoff_frequency), the
 //      tracked coordinates of task_set_file's CMC_Joint tasks;
-//   2. the initial coordinates and speeds from the desired kinematics at initial_time; the auxiliary
+//   2. the initial coordinates and speeds from the desired kinematics at initial_time, free_coordinates settled
+//      into quasi-static equilibrium there (settle_free_coordinates, tools/CMCInitialSettle.h); the auxiliary
 //      (muscle) states at their defaults (or in equilibrium: solve_for_equilibrium_for_auxiliary_states),
 //      then, as OpenSim's CMC::computeInitialStates, those reached by computing and integrating the first
 //      window (twice), with the fibre lengths put in equilibrium at initial_time;
@@ -73,6 +74,10 @@ class CMCTool : public ModelTool {
   Property<std::vector<std::string>> actuatorsToExclude{this, "actuators_to_exclude", std::vector<std::string>{}, "",
                                                         "Actuators (names, ForceSet group names or Muscles) CMC does not control"};
   Property<std::string> constraintsFile{this, "constraints_file", "", "", "ControlSet of control bounds over time, relative to the setup file"};
+  Property<std::vector<std::string>> freeCoordinates{this, "free_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: coordinates neither tracked nor prescribed, driven by the loads (e.g. knee_add_r knee_rot_r knee_t?_r pf_*_r)"};
+  Property<bool> settleFreeCoordinates{this, "settle_free_coordinates", true, "",
+      "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h)"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),
                                        "KneeSim: a window whose optimisation fails stops the run (stop) or keeps the previous controls (hold)"};
   IgnoredProperty desiredPointsFile{this, "desired_points_file", "point tasks are not implemented"};

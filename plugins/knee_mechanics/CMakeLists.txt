@@ -1,4 +1,4 @@
-# Passive knee mechanics: the quasi-static settler, the passive flexion / laxity tool and its HTML report (plots: io/SvgPlot).
+# Passive knee mechanics (on the quasi-static settler of tools/QuasiStaticSettler.h): the passive flexion / laxity tool and its HTML report (plots: io/SvgPlot).
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(kneesim_knee_mechanics SHARED ${sources})
 target_link_libraries(kneesim_knee_mechanics PUBLIC kneesim_tools)

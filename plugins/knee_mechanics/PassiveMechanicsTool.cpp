@@ -1,6 +1,6 @@
 #include "PassiveMechanicsTool.h"
 
-#include "QuasiStaticSettler.h"
+#include "tools/QuasiStaticSettler.h"
 #include "ReportWriter.h"
 #include "io/StorageStreamWriter.h"
 #include "io/TextStreamWriter.h"

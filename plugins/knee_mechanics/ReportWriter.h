@@ -3,7 +3,7 @@
 // and strains, contact force/area/pressure, laxity curves, per-frame convergence, and the
 // validation against published ranges (sources and numbers in PublishedRanges below and in
 // models/generated_knee/README.md).
-#include "QuasiStaticSettler.h"
+#include "tools/QuasiStaticSettler.h"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
 kneesim_add_test(NAME knee_mechanics_tests
-  SOURCES quasi_static_settler_test.cpp passive_mechanics_test.cpp validation_checks_test.cpp
+  SOURCES passive_mechanics_test.cpp validation_checks_test.cpp
   LIBS kneesim_test_support kneesim_knee_mechanics kneesim_knee_generator kneesim_geometry)
 add_dependencies(knee_mechanics_tests kneesim_contact kneesim_ligaments)

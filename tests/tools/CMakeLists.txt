@@ -1,7 +1,10 @@
-kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support)
+kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp quasi_static_settler_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support)
 kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_test.cpp LIBS kneesim_test_support)
 # The real models load whole: their muscles need the ligaments (GeometryPath) and muscles plugins.
 add_dependencies(tools_tests kneesim_ligaments kneesim_muscles)
 add_dependencies(ik_real_data_tests kneesim_ligaments kneesim_muscles)
 kneesim_add_test(NAME cartilage_tool_tests SOURCES cartilage_from_bone_tool_test.cpp LIBS kneesim_test_support)
 add_dependencies(cartilage_tool_tests kneesim_ligaments kneesim_muscles kneesim_contact)
+# CMC's initial settle on the generated knee (contact and ligaments).
+kneesim_add_test(NAME cmc_settle_tests SOURCES cmc_initial_settle_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
+add_dependencies(cmc_settle_tests kneesim_ligaments kneesim_contact)

@@ -4,7 +4,7 @@
 // Residual: the generalized forces on the free coordinates at zero speed,
 //   r(q) = [ f_mobility + J(q)^T (F_bodies + F_applied) ]_free
 // where F_bodies are the system's body forces realized at Dynamics (contact, ligaments, gravity),
-// f_mobility its mobility forces and F_applied the loads the caller adds (quadriceps tension, drawer
+// f_mobility its mobility forces (every force of the model: external loads too) and F_applied the loads the caller adds (quadriceps tension, drawer
 // force, moments). Equilibrium is r = 0.
 //
 // Solver: Levenberg-Marquardt on the scaled residual with a forward-difference Jacobian. Rotations
@@ -19,11 +19,9 @@
 #include <vector>
 
 namespace kneesim {
+
 class Model;
 class Coordinate;
-}
-
-namespace kneesim::knee {
 
 struct SettlerOptions {
   double forceTolerance = 0.01;    // [N]
@@ -43,6 +41,10 @@ struct SettleResult {
   std::string message;           // why it stopped, when not converged
 };
 
+// Brings a state's other states into line with a trial pose, before its forces are computed (e.g. the muscles'
+// fibre lengths into equilibrium with their paths: tools/CMCInitialSettle.h). Called with q set and u = 0.
+using PoseHook = std::function<void(SimTK::State&)>;
+
 // Adds loads to the body forces (indexed by MobilizedBodyIndex, in ground, about body origins) at a
 // state realized to Position.
 using LoadFunction = std::function<void(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&)>;
@@ -56,12 +58,15 @@ class QuasiStaticSettler {
   // The residual generalized forces on the free coordinates (unscaled: N or N m).
   std::vector<double> residual(SimTK::State& state, const LoadFunction& loads) const;
   const std::vector<const Coordinate*>& freeCoordinates() const { return free_; }
+  // Called at every trial pose before its forces (none by default).
+  void setPoseHook(PoseHook hook) { poseHook_ = std::move(hook); }
 
  private:
   const Model& model_;
   std::vector<const Coordinate*> free_;
   std::vector<bool> rotational_;
   SettlerOptions options_;
+  PoseHook poseHook_;
 };
 
-}  // namespace kneesim::knee
+}  // namespace kneesim

@@ -1,11 +1,11 @@
-#include "QuasiStaticSettler.h"
+#include "tools/QuasiStaticSettler.h"
 
 #include "model/Model.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace kneesim::knee {
+namespace kneesim {
 
 QuasiStaticSettler::QuasiStaticSettler(const Model& model, std::vector<const Coordinate*> free, SettlerOptions options)
     : model_(model), free_(std::move(free)), options_(options) {
@@ -17,6 +17,7 @@ std::vector<double> QuasiStaticSettler::residual(SimTK::State& s, const LoadFunc
   const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
   // Zero speeds: the quasi-static residual has no damping or inertial part.
   s.updU() = 0;
+  if (poseHook_) poseHook_(s);
   system.realize(s, SimTK::Stage::Dynamics);
   SimTK::Vector_<SimTK::SpatialVec> bodyForces = system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
   if (loads) loads(s, bodyForces);
@@ -140,4 +141,4 @@ SettleResult QuasiStaticSettler::settle(SimTK::State& s, const LoadFunction& loa
   return out;
 }
 
-}  // namespace kneesim::knee
+}  // namespace kneesim

@@ -1,5 +1,5 @@
 // The quasi-static settler finds where generalized forces balance, and says when it cannot.
-#include "QuasiStaticSettler.h"
+#include "tools/QuasiStaticSettler.h"
 #include "TestSupport.h"
 
 #include <catch2/catch.hpp>
@@ -26,11 +26,11 @@ TEST_CASE("SettlerFindsTheSpringEquilibriumUnderAnAppliedForce") {
   auto model = test::modelFromXml(sliderSpringModel(k, x0));
   model->build();
   const Coordinate* x = model->findCoordinate("x");
-  knee::QuasiStaticSettler settler(*model, {x});
+  QuasiStaticSettler settler(*model, {x});
   const SimTK::MobilizedBody& block = model->buildContext().mobilizedBody(*model->bodies().front());
   auto push = [&](const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& f) { block.applyForceToBodyPoint(s, SimTK::Vec3(0), SimTK::Vec3(F, 0, 0), f); };
   SimTK::State s = model->initialState();
-  const knee::SettleResult r = settler.settle(s, push);
+  const SettleResult r = settler.settle(s, push);
   CHECK(r.converged);
   CHECK(r.maxForceResidual < 0.01);
   CHECK(model->coordinateValue(s, *x) == Approx(x0 + F / k).margin(1e-7));
@@ -40,13 +40,13 @@ TEST_CASE("SettlerReportsNonConvergenceWhenNoEquilibriumExists") {
   // A constant force with no spring (k = 0): nothing balances it; the settler must say so.
   auto model = test::modelFromXml(sliderSpringModel(0, 0));
   model->build();
-  knee::SettlerOptions options;
+  SettlerOptions options;
   options.maxIterations = 20;
-  knee::QuasiStaticSettler settler(*model, {model->findCoordinate("x")}, options);
+  QuasiStaticSettler settler(*model, {model->findCoordinate("x")}, options);
   const SimTK::MobilizedBody& block = model->buildContext().mobilizedBody(*model->bodies().front());
   auto push = [&](const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& f) { block.applyForceToBodyPoint(s, SimTK::Vec3(0), SimTK::Vec3(5, 0, 0), f); };
   SimTK::State s = model->initialState();
-  const knee::SettleResult r = settler.settle(s, push);
+  const SettleResult r = settler.settle(s, push);
   CHECK_FALSE(r.converged);
   CHECK(!r.message.empty());
   CHECK(r.maxForceResidual == Approx(5).margin(1e-9));
