@@ -167,11 +167,17 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     model.setCoordinateSpeed(s0, *coords[i], desired.speed(i, t0));
   }
   if (solveForEquilibrium() && !auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
-  // The free coordinates into quasi-static equilibrium at t0, the others held (tools/CMCInitialSettle.h).
-  std::string settleLog;
-  if (settleFreeCoordinates() && !freeCoordinates().empty())
-    settleLog = settleInitialFreeCoordinates(model, s0, coordinateIndices(model, freeCoordinates(), freeCoordinates.location(), freeCoordinates.name())).text();
-  if (!settleLog.empty()) say("CMC: " + settleLog.substr(0, settleLog.find('\n')));
+  // The free coordinates into quasi-static equilibrium at t0, the others held (tools/CMCInitialSettle.h): before each
+  // pass below and after the last, with the muscle states each pass reaches (their forces move the knee's equilibrium).
+  const std::vector<std::size_t> free = settleFreeCoordinates() ? coordinateIndices(model, freeCoordinates(), freeCoordinates.location(), freeCoordinates.name())
+                                                                : std::vector<std::size_t>{};
+  std::string initialLog;
+  auto settleFree = [&](const std::string& when) {
+    if (free.empty()) return;
+    const std::string text = "(" + when + ") " + settleInitialFreeCoordinates(model, s0, free).text();
+    say("CMC: " + text.substr(0, text.find('\n')));
+    initialLog += text;
+  };
   simulation::IntegratorSettings integratorSettings;
   integratorSettings.accuracy = accuracy();
   integratorSettings.minStep = minStepSize();
@@ -189,9 +195,9 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   // the predicted force at the lowest excitation was 12995 N; without the equilibrium between the passes the
   // second pass started at twice the force needed, no excitation could bring it down within T, and the
   // first window failed). Without auxiliary states the first window is computed once, as the check below.
-  std::string initialLog;
   KneeCMCController::WindowReport firstReport;
   for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
+    settleFree("initial states, pass " + std::to_string(pass + 1));
     if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
     SimTK::State trial = s0;
     model.system().realize(trial, SimTK::Stage::Acceleration);
@@ -216,6 +222,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   // The fibre lengths carried from t0+T sit on the path of t0+T; with a stiff tendon (block: 30 kN/m)
   // the 6e-5 m the path moved in one window is 1.8 N. They are put in equilibrium at t0 with the
   // activations reached (OpenSim's equilibrateMuscles).
+  if (!auxiliary.empty()) settleFree("initial states reached");
   if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
 
   // 3. Outputs.
@@ -237,7 +244,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     log.write("ignored (not implemented): " + ignored + "\n");
     say("CMC: ignored (not implemented): " + ignored);
   }
-  log.write(settleLog + initialLog);
+  log.write(initialLog);
 
   // 4. Window by window: controls at t, a row at t, integrate to t+T.
   {

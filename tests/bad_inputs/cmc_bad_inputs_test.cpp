@@ -109,6 +109,9 @@ TEST_CASE("BadCMCSetupsAreErrorsNamingTheFileAndElementWithNoOutputs") {
       {"an on_failure that is neither stop nor hold", {{"model.osim", oneBodyModel()}, {"setup.xml", cmcSetup("0.01", "<on_failure>continue</on_failure>")},
                                                        {"q.sto", kinematics(0)}, {"tasks.xml", tasks("q")}},
        run, 1, {"setup.xml:11", "'continue'", "stop, hold"}, {"done:"}},
+      {"free_coordinates naming a coordinate the model lacks", {{"model.osim", oneBodyModel()}, {"setup.xml", cmcSetup("0.01", "<free_coordinates>knee_add_r</free_coordinates>")},
+                                                                {"q.sto", kinematics(0)}, {"tasks.xml", tasks("q")}},
+       run, 1, {"setup.xml:11", "knee_add_r"}, {"done:"}},
   };
   // Every case stops before the first output: no results folder.
   for (auto c : cases) {
