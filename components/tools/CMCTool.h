@@ -5,7 +5,8 @@
 //      kinematics as splines (CoordinateTrajectory, low-pass filtered at lowpass_cutoff_frequency), the
 //      tracked coordinates of task_set_file's CMC_Joint tasks;
 //   2. the initial coordinates and speeds from the desired kinematics at initial_time, free_coordinates settled
-//      into quasi-static equilibrium there (settle_free_coordinates, tools/CMCInitialSettle.h); the auxiliary
+//      into quasi-static equilibrium there before each pass below and after the last (settle_free_coordinates,
+//      tools/CMCInitialSettle.h; DM og1's first window fails without it, the knee out of contact); the auxiliary
 //      (muscle) states at their defaults (or in equilibrium: solve_for_equilibrium_for_auxiliary_states),
 //      then, as OpenSim's CMC::computeInitialStates, those reached by computing and integrating the first
 //      window (twice), with the fibre lengths put in equilibrium at initial_time;
