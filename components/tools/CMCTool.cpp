@@ -11,6 +11,7 @@
 #include "tools/CMCActuatorSelection.h"
 #include "tools/CMCCoordinateRoles.h"
 #include "tools/CMCControlBounds.h"
+#include "tools/CMCInitialSettle.h"
 #include "tools/CMCOutputs.h"
 #include "tools/CMCPrescribedCoordinates.h"
 #include "tools/CMCTaskSet.h"
@@ -195,6 +196,16 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     model.setCoordinateSpeed(s0, *coords[i], desired.speed(i, t0));
   }
   if (solveForEquilibrium() && !auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
+  // The free coordinates into quasi-static equilibrium at t0, the others held (tools/CMCInitialSettle.h): before each
+  // pass below and after the last, with the muscle states each pass reaches (their forces move the knee's equilibrium).
+  const std::vector<std::size_t> free = settleFreeCoordinates() ? roles.free : std::vector<std::size_t>{};
+  std::string initialLog;
+  auto settleFree = [&](SimTK::State& s, const std::string& when) {
+    if (free.empty()) return;
+    const std::string text = "(" + when + ") " + settleInitialFreeCoordinates(model, s, free).text();
+    say("CMC: " + text.substr(0, text.find('\n')));
+    initialLog += text;
+  };
   simulation::IntegratorSettings integratorSettings;
   integratorSettings.accuracy = accuracy();
   integratorSettings.minStep = minStepSize();
@@ -215,7 +226,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   // the predicted force at the lowest excitation was 12995 N; without the equilibrium between the passes the
   // second pass started at twice the force needed, no excitation could bring it down within T, and the
   // first window failed). Without auxiliary states the first window is computed once, as the check below.
-  std::string initialLog;
+  // With free coordinates, the settle (above) puts them in equilibrium before every pass and at t0 after the last;
+  // its fibre lengths are in equilibrium with the settled pose (the pre-roll's would sit on the unsettled one).
   KneeCMCController::WindowReport firstReport;
   const double tInit = t0 - kInitialWindow;
   if (!auxiliary.empty() && times.front() <= tInit + 1e-12) {
@@ -232,6 +244,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       model.setCoordinateSpeed(si, *coords[i], desired.speed(i, tInit));
     }
     for (int pass = 0; pass < kInitialPasses; ++pass) {
+      settleFree(si, "initial states at t0 - " + std::to_string(kInitialWindow) + " s, pass " + std::to_string(pass + 1));
       model.equilibrateAuxiliaryStates(si);
       SimTK::State trial = si;
       model.system().realize(trial, SimTK::Stage::Acceleration);
@@ -247,10 +260,12 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
         for (const AuxiliaryState& a : auxiliary) a.setValue(s0, a.value(end));
       }
     }
+    settleFree(s0, "initial states reached");
     controller->setControls(initial->controls());
     model.setControlSource(controller);
   } else {
     for (int pass = 0; pass < (auxiliary.empty() ? 1 : kInitialPasses); ++pass) {
+      settleFree(s0, "initial states, pass " + std::to_string(pass + 1));
       if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
       SimTK::State trial = s0;
       model.system().realize(trial, SimTK::Stage::Acceleration);
@@ -264,6 +279,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       initialLog += "initial states, pass " + std::to_string(pass + 1) + ": " +
                     (firstReport.converged ? "optimizer ok" : "optimizer failed (" + firstReport.status + ")") + "\n";
     }
+    if (!auxiliary.empty()) settleFree(s0, "initial states reached");
     if (!auxiliary.empty()) model.equilibrateAuxiliaryStates(s0);
   }
   // Secondary coordinates that nothing holds at t0 (6-dof mode), or bounds that leave a tracked acceleration out of
