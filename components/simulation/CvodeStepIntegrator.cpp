@@ -266,12 +266,7 @@ struct CvodeStepIntegrator::Impl {
   void restartFrom(const SimTK::State& s) {
     const CvodeStatistics c = cvodeCounters();  // CVodeReInit zeroes CVODE's counters
     stepsBeforeRestart += c.steps;
-    countersBeforeRestart.jacobianEvaluations += c.jacobianEvaluations;
-    countersBeforeRestart.rhsForJacobians += c.rhsForJacobians;
-    countersBeforeRestart.linearSetups += c.linearSetups;
-    countersBeforeRestart.newtonIterations += c.newtonIterations;
-    countersBeforeRestart.newtonFailures += c.newtonFailures;
-    countersBeforeRestart.errorTestFailures += c.errorTestFailures;
+    countersBeforeRestart.addSolverCounters(c);
     realtype* yc = N_VGetArrayPointer(y);
     const SimTK::Vector& yr = s.getY();
     for (int i = 0; i < ny; ++i) yc[i] = yr[i];
@@ -502,12 +497,7 @@ CvodeStatistics CvodeStepIntegrator::statistics() const {
   c.steps += m.stepsBeforeRestart;
   c.rhsEvaluations = m.rhsCalls;
   c.rhsWithNewPositions = m.rhsNewPositions;
-  c.jacobianEvaluations += b.jacobianEvaluations;
-  c.rhsForJacobians += b.rhsForJacobians;
-  c.linearSetups += b.linearSetups;
-  c.newtonIterations += b.newtonIterations;
-  c.newtonFailures += b.newtonFailures;
-  c.errorTestFailures += b.errorTestFailures;
+  c.addSolverCounters(b);
   c.largestErrorCounts = m.largestErrorCounts;
   return c;
 }

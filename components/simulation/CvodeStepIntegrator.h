@@ -66,6 +66,15 @@ struct CvodeStatistics {
   // What limits the step: per variable of y = [q; u; z], at how many reports it had the largest weighted local error
   // estimate of CVODE's last step (CVodeGetEstLocalErrors times the error weights).
   std::vector<long> largestErrorCounts;
+  // Adds the solver's counters (Jacobians, setups, Newton, failures) of `other`: CVodeReInit zeroes CVODE's own.
+  void addSolverCounters(const CvodeStatistics& other) {
+    jacobianEvaluations += other.jacobianEvaluations;
+    rhsForJacobians += other.rhsForJacobians;
+    linearSetups += other.linearSetups;
+    newtonIterations += other.newtonIterations;
+    newtonFailures += other.newtonFailures;
+    errorTestFailures += other.errorTestFailures;
+  }
 };
 
 class CvodeStepIntegrator final : public StepIntegrator {

@@ -20,14 +20,8 @@ struct Output {
 };
 
 Output runKneesim(const std::string& args) {
-  const std::string cmd = std::string(KNEESIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::string text;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), text};
+  const kneesim::test::CommandOutput r = kneesim::test::runCapturingOutput(std::string(KNEESIM_BINARY) + " " + args);
+  return {r.exitCode, r.text};
 }
 
 }  // namespace

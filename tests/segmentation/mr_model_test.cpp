@@ -113,13 +113,8 @@ struct Output {
 };
 
 Output runKneesim(const std::string& args) {
-  FILE* pipe = popen((std::string(KNEESIM_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  REQUIRE(pipe);
-  std::string text;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), text};
+  const test::CommandOutput r = test::runCapturingOutput(std::string(KNEESIM_BINARY) + " " + args);
+  return {r.exitCode, r.text};
 }
 
 }  // namespace

@@ -6,6 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -90,6 +94,17 @@ std::string tempDirectory(const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("kneesim-" + tag + "-" + std::to_string(rng() % 1000000000));
   fs::create_directories(dir);
   return dir.string();
+}
+
+CommandOutput runCapturingOutput(const std::string& commandLine) {
+  CommandOutput out;
+  FILE* pipe = popen((commandLine + " 2>&1").c_str(), "r");
+  if (!pipe) return out;
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.text.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) out.exitCode = WEXITSTATUS(status);
+  return out;
 }
 
 void writeFile(const std::string& path, const std::string& text) {

@@ -37,6 +37,14 @@ std::vector<std::string> treeListing(const Component& root);
 std::string tempDirectory(const std::string& tag);
 
 void writeFile(const std::string& path, const std::string& text);
+
+// A shell command line run with stdout and stderr captured together; exitCode -1 if it could not run or
+// did not exit normally.
+struct CommandOutput {
+  int exitCode = -1;
+  std::string text;
+};
+CommandOutput runCapturingOutput(const std::string& commandLine);
 std::string readFileText(const std::string& path);
 
 // A pendulum: a point mass (mass m) on a massless rod of length L about ground's Z axis,
