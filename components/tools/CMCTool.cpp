@@ -179,6 +179,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   settings.bounds = [bounds](double t, std::vector<double>& lo, std::vector<double>& hi) { bounds->at(t, lo, hi); };
   settings.excluded = excluded;
   for (std::size_t i : roles.zeroAcceleration) settings.zeroAcceleration.push_back(coords[i]->name());
+  for (std::size_t i : roles.free) settings.free.push_back(coords[i]->name());
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 

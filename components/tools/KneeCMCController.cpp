@@ -2,12 +2,16 @@
 
 #include "framework/Diagnostics.h"
 #include "tools/CMCControlBounds.h"
+#include "tools/TibiofemoralForceReplay.h"
 
 #include <Simbody.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
 
 namespace kneesim {
 
@@ -192,6 +196,25 @@ int integrateDormandPrince(const Rate& rate, SimTK::Vector& z, double T, double&
     }
   }
   return evaluations;
+}
+
+// Diagnostics (KNEESIM_CMC_TRACE=REGEX, e.g. "knee_.*_r|pf_.*_r"): per window, to stderr, the coordinates matching it
+// at s and on the plan at t+T (raw and projected accelerations), the previous window's plan against the state reached,
+// the knee_contact force at both, and the non-muscle levels above 20. Off unless set.
+const char* traceFilter() {
+  static const char* f = std::getenv("KNEESIM_CMC_TRACE");
+  return f;
+}
+double contactTotal(const Model& model, const SimTK::State& s) {
+  try {
+    static thread_local const Model* cached = nullptr;
+    static thread_local std::unique_ptr<TibiofemoralForceProbe> probe;
+    if (cached != &model) probe = std::make_unique<TibiofemoralForceProbe>(model, "knee_contact"), cached = &model;
+    model.system().realize(s, SimTK::Stage::Dynamics);
+    return probe->at(s).total;
+  } catch (...) {
+    return SimTK::NaN;
+  }
 }
 
 }  // namespace
@@ -456,6 +479,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       const CoordinateAddress a = model_.buildContext().address(*coords[j]);
       plannedAcceleration_[j] = udotPlan[model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u];
     }
+    for (const std::string& name : settings_.free) {  // unaccelerated (the header says why)
+      const Coordinate* c = model_.findCoordinate(name);
+      if (!c) throw InputError(model_.describe() + " has no free coordinate '" + name + "'; name one of its coordinates");
+      plannedAcceleration_[static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin())] = 0;
+    }
     plannedFeedforward_.assign(coords.size(), 0.0);
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
       plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
@@ -474,9 +502,50 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     return report;
   }
   report.sensitivityRealizations = 4 * static_cast<int>(secondary_.size());  // S_x at s (the plan) and at t+T
+  if (traceFilter()) {
+    static std::vector<double> previousPlanQ;
+    static double previousPlanTime = SimTK::NaN;
+    const std::regex filter(traceFilter());
+    const auto coords = model_.coordinates();
+    SimTK::State e = s;
+    setPlannedKinematics(e, s, settings_.window);
+    model_.system().realize(e, SimTK::Stage::Acceleration);
+    const bool reached = std::abs(previousPlanTime - s.getTime()) < 1e-9 && previousPlanQ.size() == coords.size();
+    std::fprintf(stderr, "TRACE t=%.6f contact(s)=%.1f N contact(plan t+T)=%.1f N\n", s.getTime(), contactTotal(model_, s), contactTotal(model_, e));
+    for (std::size_t j = 0; j < coords.size(); ++j) {
+      const Coordinate& c = *coords[j];
+      if (!std::regex_match(c.name(), filter)) continue;
+      const CoordinateAddress a = model_.buildContext().address(c);
+      const int u = model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u;
+      std::fprintf(stderr, "TRACE   %-12s q=%+.6f u=%+.5f udot(s)=%+.4e plan=%+.4e | plan t+T: q=%+.6f udot=%+.4e%s",
+                   c.name().c_str(), model_.coordinateValue(s, c), model_.coordinateSpeed(s, c), s.getUDot()[u], plannedAcceleration_[j],
+                   model_.coordinateValue(e, c), e.getUDot()[u], reached ? "" : "\n");
+      if (reached) std::fprintf(stderr, " | last plan q=%+.6f (miss %+.3e)\n", previousPlanQ[j], model_.coordinateValue(s, c) - previousPlanQ[j]);
+    }
+    for (std::size_t k = 0; k < tasks_.size(); ++k) {
+      std::fprintf(stderr, "TRACE   task %-12s qdd_des=%+.4e udot(s)=%+.4e rhs=%+.4e", tasks_[k].name.c_str(), desired_qdd_[k], s.getUDot()[uIndex_[k]],
+                   problem.rhs[k]);
+      for (std::size_t i = 0; i < actuators_.size(); ++i) {
+        if (actuators_[i]->name() != tasks_[k].name + "_reserve") continue;
+        SimTK::Vector tau(s.getNU()), udot;
+        tau = 0;
+        actuators_[i]->addUnitGeneralizedForces(e, tau);
+        model_.matter().multiplyByMInv(e, tau, udot);
+        if (model_.matter().getNumConstraints() > 0) ConstrainedResponse(model_.matter(), e).apply(udot);
+        std::fprintf(stderr, " own reserve potential: constrained %+.4e, projected %+.4e", udot[uIndex_[k]], problem.A[k][i]);
+      }
+      std::fprintf(stderr, "\n");
+    }
+    previousPlanQ.resize(coords.size());
+    for (std::size_t j = 0; j < coords.size(); ++j) previousPlanQ[j] = model_.coordinateValue(e, *coords[j]);
+    previousPlanTime = e.getTime();
+  }
   // 3. Static optimisation (Eq. 13), fast or slow target.
   const bool ok = optimise(problem, levels_, report);
   report.optimiseSeconds = since(start);
+  if (traceFilter())
+    for (std::size_t i = 0; i < actuators_.size(); ++i)
+      if (!actuators_[i]->isMuscle() && std::abs(levels_[i]) > 20) std::fprintf(stderr, "TRACE   level %s = %.1f\n", actuators_[i]->name().c_str(), levels_[i]);
   if (!ok) {
     report.seconds = since(start);
     return report;  // previous controls kept

@@ -56,6 +56,14 @@
 // untracked coordinates with their accelerations at s projected the same way (so S_x is also taken at s): a
 // patella pressed into its groove at a state out of equilibrium accelerates at ~600 m/s^2, which extrapolated over
 // 0.01 s put it 30 mm off the groove at t+T (the generated knee's first window asked 1600 rad/s^2 of the muscles).
+// The free coordinates (Settings::free) are planned unaccelerated, at their speed at t: a free coordinate held by
+// contact or ligaments swings about its equilibrium at the knee's natural frequency (~100 Hz and more: the implant's
+// contact stiffness on a shank or a patella), so its acceleration at t says nothing of where it is at t+T, and
+// extrapolated it leaves the joint: on DM og1 (examples/dm_gait_cmc/README.md) the projected accelerations at a
+// settled start, with q_x the translations and pf_ty_r alone, were 129 rad/s^2 of knee_add_r and 1700 of pf_flex_r
+// (the projection moves what q_x may not onto the free rotations), which over the initial-state window put the plan's
+// state at t+T 0.8 rad off the patellar groove, 3857 N of tibiofemoral contact against 314 N at t, accelerations of
+// 1e4-1e7 there, and the hip reserves at -3000 N m (then -3e5 N m); the run dislocated the knee in its first window.
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
 // 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
@@ -112,6 +120,9 @@ class KneeCMCController : public ControlSource {
     std::vector<bool> excluded;
     // The 6-dof mode's q_x (coordinate names; empty: off): held at zero acceleration in the potentials (the header).
     std::vector<std::string> zeroAcceleration;
+    // The free coordinates (neither tracked nor prescribed; names): the window's plan moves them at their speed at t,
+    // unaccelerated (the header says why). Empty: every untracked coordinate keeps its acceleration at s, as before.
+    std::vector<std::string> free;
   };
   // One window's static optimisation problem at s (steps 2 and 3): the tracked accelerations are
   //   q''_k = rhs_k + sum_i A_ki f_i  ... written as  q''_k(a) - q''_des,k = sum_i A_ki (gain_i a_i + bias_i) - rhs_k,
