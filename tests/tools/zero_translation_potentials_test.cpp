@@ -233,7 +233,8 @@ io::StorageTable legKinematics(bool sixDofKnee) {
 }
 
 // The controls of CMC's first window at t = 0 (the leg at rest on its desired kinematics), tracking hip_flex and flex.
-std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::vector<std::string> zeroAcceleration) {
+std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::vector<std::string> zeroAcceleration,
+                                        std::vector<std::string> free = {}, double ty0 = 0) {
   const Model& model = *leg.model;
   const CoordinateTrajectory desired(legKinematics(sixDofKnee), model, -1, [](const std::string&) {});
   std::vector<KneeCMCController::Task> tasks;
@@ -243,10 +244,11 @@ std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::ve
   KneeCMCController::Settings settings;
   settings.window = 0.01;
   settings.zeroAcceleration = std::move(zeroAcceleration);
+  settings.free = std::move(free);
   KneeCMCController controller(model, desired, tasks, settings);
   SimTK::State s = leg.state;
   for (std::size_t i = 0; i < coords.size(); ++i) {
-    model.setCoordinateValue(s, *coords[i], desired.value(i, 0));
+    model.setCoordinateValue(s, *coords[i], desired.value(i, 0) + (coords[i]->name() == "ty" ? ty0 : 0.0));
     model.setCoordinateSpeed(s, *coords[i], desired.speed(i, 0));
   }
   model.system().realize(s, SimTK::Stage::Acceleration);
@@ -284,6 +286,30 @@ TEST_CASE("SixDofCMCOnAStiffKneeGivesTheControlsOfThePinKneeAndPlainCMCDoesNot")
   CHECK(worst < 1e-3);
   // Plain CMC of the free knee: a unit force accelerates the translations instead of the tracked rotations.
   CHECK(plainWorst > 0.05);
+}
+
+TEST_CASE("AFreeCoordinateOutsideQxIsPlannedWhereItIsNotWhereItsAccelerationAtTheWindowStartWouldCarryIt") {
+  // DM og1's dislocation in miniature (examples/dm_gait_cmc/README.md): ty free but not held (q_x = tx alone), on a
+  // 1e6 N/m spring and released 0.5 mm off its rest, so it accelerates at k ty0 / m ~ 125 m/s^2; extrapolated over the
+  // 0.01 s window the plan puts it 6 mm past its rest, and the window's present accelerations at t+T carry a 6000 N
+  // spring instead of the 500 N at t (the true shank swings within +-0.5 mm at ~80 Hz). Planned unaccelerated
+  // (Settings::free), the window is posed where the shank is. Measured against the pin knee's controls (no ty):
+  // the torques' departure from them is the displaced spring's, 46 N m against 686 N m for the extrapolated plan.
+  const double k = 1.0e6, ty0 = 5e-4;  // N/m, m
+  Leg sixDof = buildLeg(true, k, 9.80665, kLegActuators), pin = buildLeg(false, 0.0, 9.80665, kLegActuators);
+  const std::vector<double> planned = firstWindowControls(sixDof, true, {"tx"}, {"ty"}, ty0);
+  const std::vector<double> extrapolated = firstWindowControls(sixDof, true, {"tx"}, {}, ty0);
+  const std::vector<double> constrained = firstWindowControls(pin, false, {});
+  double plannedOff = 0, extrapolatedOff = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    plannedOff = std::max(plannedOff, std::abs(planned[i] - constrained[i]));
+    extrapolatedOff = std::max(extrapolatedOff, std::abs(extrapolated[i] - constrained[i]));
+  }
+  INFO("controls: planned unaccelerated " << planned[0] << " " << planned[1] << " " << planned[2] << ", extrapolated " << extrapolated[0] << " "
+                                          << extrapolated[1] << " " << extrapolated[2] << ", pin knee " << constrained[0] << " " << constrained[1] << " "
+                                          << constrained[2]);
+  INFO("largest departure from the pin knee's: planned " << plannedOff << ", extrapolated " << extrapolatedOff);
+  CHECK(extrapolatedOff > 5 * plannedOff);
 }
 
 TEST_CASE("AFreeKneeWhoseTranslationsMeetNoStiffnessFailsTheWindowNamingTheTimeAndTheCoordinates") {
