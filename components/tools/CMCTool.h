@@ -22,6 +22,8 @@
 // locked at the model's defaults is not (DM og1 from such an IK: the tibia moved 44 mm and 20 deg in the first window).
 // So settle_free_coordinates (default true) first puts the listed free coordinates into quasi-static equilibrium
 // at initial_time, before each initial-state pass and after the last (tools/CMCInitialSettle.h; og1: 6 N -> 368 N).
+// Each window's plan moves the free coordinates unaccelerated, at their speed at the window's start
+// (KneeCMCController::Settings::free; extrapolated with their accelerations they left the joint: DM og1 dislocated).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation

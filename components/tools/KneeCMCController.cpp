@@ -649,6 +649,10 @@ void KneeCMCController::excitations(const SimTK::State& s, const WindowProblem& 
       const bool atBound = controls_[i] <= problem.controlMin[i] || controls_[i] >= problem.controlMax[i];
       if (stepFourAtBound[i]) --report.excitationsAtBound;
       if (atBound && std::abs(f[i] - forceTarget[i]) > forceTolerance(gain[i])) ++report.excitationsAtBound;
+      if (traceFilter() && std::abs(f[i] - forceTarget[i]) > 1)
+        std::fprintf(stderr, "TRACE   force solve %s: target %.2f N, reached %.2f N at u = %.6f in [%g, %g]; plan's forces at the bounds %.2f, %.2f N; level %.5f in [%.5f, %.5f]\n",
+                     actuators_[i]->name().c_str(), forceTarget[i], f[i], controls_[i], problem.controlMin[i], problem.controlMax[i], problem.forceAtMin[i],
+                     problem.forceAtMax[i], levels_[i], problem.lower[i], problem.upper[i]);
     }
   }
 }
