@@ -2,6 +2,7 @@
 
 #include "framework/Diagnostics.h"
 #include "tools/CMCControlBounds.h"
+#include "tools/CMCInitialSettle.h"
 #include "tools/TibiofemoralForceReplay.h"
 
 #include <Simbody.h>
@@ -488,6 +489,23 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
       plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
       plannedFeedforward_[tasks_[k].coordinate] = tasks_[k].ka;
+    }
+    if (std::getenv("KNEESIM_CMC_PLAN_SETTLE") && !settings_.free.empty()) {
+      // Experiment: the free coordinates planned to reach their quasi-static equilibrium at t+T.
+      std::vector<std::size_t> freeIndex;
+      for (const std::string& name : settings_.free)
+        freeIndex.push_back(static_cast<std::size_t>(std::find(coords.begin(), coords.end(), model_.findCoordinate(name)) - coords.begin()));
+      SimTK::State e = s;
+      setPlannedKinematics(e, s, settings_.window);
+      const InitialSettleReport settled = settleInitialFreeCoordinates(model_, e, freeIndex);
+      const double T = settings_.window;
+      for (std::size_t j : freeIndex) {
+        const double q = model_.coordinateValue(s, *coords[j]), u = model_.coordinateSpeed(s, *coords[j]);
+        plannedAcceleration_[j] = 2 * (model_.coordinateValue(e, *coords[j]) - q - u * T) / (T * T);
+      }
+      if (traceFilter())
+        std::fprintf(stderr, "TRACE plan settle: %s, %d evaluations, %.2f s\n", settled.result.converged ? "converged" : "NOT converged",
+                     settled.result.residualEvaluations, settled.seconds);
     }
     // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
     problem = potentials(s, desired_qdd_);
