@@ -180,6 +180,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   settings.excluded = excluded;
   for (std::size_t i : roles.zeroAcceleration) settings.zeroAcceleration.push_back(coords[i]->name());
   for (std::size_t i : roles.free) settings.free.push_back(coords[i]->name());
+  settings.settleFreeInPlan = settleFreeInPlan();
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 
@@ -355,6 +356,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       line << ", " << report.optimiserIterations << " optimiser it. (" << report.optimiseSeconds * 1e3 << " ms), excitations " << report.excitationSeconds * 1e3 << " ms";
       line << ", acceleration residual " << report.accelerationResidual << ", force solve " << report.forceIterations << " it., residual " << report.forceResidual << " N";
       if (report.excitationsAtBound) line << ", " << report.excitationsAtBound << " excitation(s) at a bound";
+      if (report.planSettleEvaluations > 0)
+        line << ", plan's settle " << (report.planSettleConverged ? "" : "NOT converged, ") << report.planSettleEvaluations << " evaluations";
       if (!report.diagnosis.empty()) line << "; " << report.diagnosis << boundSources(report.diagnosis);
       log.write(line.str() + "\n");
       if (!report.converged) {

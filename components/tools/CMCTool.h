@@ -94,6 +94,8 @@ class CMCTool : public ModelTool {
       "KneeSim: coordinates neither tracked nor prescribed, driven by the loads (e.g. knee_add_r knee_rot_r knee_t?_r pf_*_r)"};
   Property<std::vector<std::string>> zeroAccelerationCoordinates{this, "zero_acceleration_coordinates", std::vector<std::string>{}, "",
       "KneeSim: the free coordinates held at zero acceleration in the potentials (q_x, thesis Eq. 8-11); non-empty: 6-dof mode"};
+  Property<bool> settleFreeInPlan{this, "settle_free_coordinates_in_window_plan", false, "",
+      "KneeSim: each window's plan takes free_coordinates to their quasi-static equilibrium at its end (tools/KneeCMCController.h)"};
   Property<bool> settleFreeCoordinates{this, "settle_free_coordinates", true, "",
       "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h)"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),

@@ -490,8 +490,9 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
       plannedFeedforward_[tasks_[k].coordinate] = tasks_[k].ka;
     }
-    if (std::getenv("KNEESIM_CMC_PLAN_SETTLE") && !settings_.free.empty()) {
-      // Experiment: the free coordinates planned to reach their quasi-static equilibrium at t+T.
+    if (settings_.settleFreeInPlan && !settings_.free.empty()) {
+      // The free coordinates planned to reach, at t+T, their quasi-static equilibrium on the plan's pose there (the
+      // header says why): a constant acceleration from q, u at t to q_eq at t+T.
       std::vector<std::size_t> freeIndex;
       for (const std::string& name : settings_.free)
         freeIndex.push_back(static_cast<std::size_t>(std::find(coords.begin(), coords.end(), model_.findCoordinate(name)) - coords.begin()));
@@ -503,9 +504,8 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
         const double q = model_.coordinateValue(s, *coords[j]), u = model_.coordinateSpeed(s, *coords[j]);
         plannedAcceleration_[j] = 2 * (model_.coordinateValue(e, *coords[j]) - q - u * T) / (T * T);
       }
-      if (traceFilter())
-        std::fprintf(stderr, "TRACE plan settle: %s, %d evaluations, %.2f s\n", settled.result.converged ? "converged" : "NOT converged",
-                     settled.result.residualEvaluations, settled.seconds);
+      report.planSettleConverged = settled.result.converged;
+      report.planSettleEvaluations = settled.result.residualEvaluations;
     }
     // 2. Unit-force accelerations, the accelerations of the other forces, the reachable levels (Eq. 6 and 12).
     problem = potentials(s, desired_qdd_);

@@ -64,6 +64,12 @@
 // (the projection moves what q_x may not onto the free rotations), which over the initial-state window put the plan's
 // state at t+T 0.8 rad off the patellar groove, 3857 N of tibiofemoral contact against 314 N at t, accelerations of
 // 1e4-1e7 there, and the hip reserves at -3000 N m (then -3e5 N m); the run dislocated the knee in its first window.
+// Unaccelerated, the plan still holds them at their pose of t while the tracked flexion moves: the implant's contact at
+// the plan's t+T then missed the true one by 1-3 kN (og1). Settings::settleFreeInPlan instead plans each free coordinate
+// with the constant acceleration that takes it from q, u at t to its quasi-static equilibrium on the plan's pose at t+T
+// (tools/CMCInitialSettle.h: every force, the muscles at their present activations, fibre lengths in equilibrium; a
+// mode far faster than the window is at its equilibrium): og1's first three windows tracked the knee 3x closer
+// (examples/dm_gait_cmc/README.md). Cost: one settle per window, 85-430 residual evaluations (0.2-1 s on og1).
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
 // 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
@@ -123,6 +129,9 @@ class KneeCMCController : public ControlSource {
     // The free coordinates (neither tracked nor prescribed; names): the window's plan moves them at their speed at t,
     // unaccelerated (the header says why). Empty: every untracked coordinate keeps its acceleration at s, as before.
     std::vector<std::string> free;
+    // Plan the free coordinates to reach their quasi-static equilibrium at t+T instead (the header says why and what
+    // it costs).
+    bool settleFreeInPlan = false;
   };
   // One window's static optimisation problem at s (steps 2 and 3): the tracked accelerations are
   //   q''_k = rhs_k + sum_i A_ki f_i  ... written as  q''_k(a) - q''_des,k = sum_i A_ki (gain_i a_i + bias_i) - rhs_k,
@@ -152,6 +161,8 @@ class KneeCMCController : public ControlSource {
     double excitationSeconds = 0;  // steps 4-5
     int sensitivityRealizations = 0;  // 6-dof mode: realizations to Acceleration for S_x (4 per q_x: at s and at t+T)
     bool unheldSecondary = false;     // 6-dof mode: failed because q_x met no stiffness (diagnosis: when and which)
+    bool planSettleConverged = true;  // Settings::settleFreeInPlan: the settle at t+T converged (else its least residual pose)
+    int planSettleEvaluations = 0;    // ... its residual evaluations
   };
 
   // Throws InputError for a model CMC cannot drive yet (actuator types without forceLine), or q_x that the model lacks

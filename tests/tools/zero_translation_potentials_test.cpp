@@ -234,7 +234,7 @@ io::StorageTable legKinematics(bool sixDofKnee) {
 
 // The controls of CMC's first window at t = 0 (the leg at rest on its desired kinematics), tracking hip_flex and flex.
 std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::vector<std::string> zeroAcceleration,
-                                        std::vector<std::string> free = {}, double ty0 = 0) {
+                                        std::vector<std::string> free = {}, double ty0 = 0, bool settleFreeInPlan = false) {
   const Model& model = *leg.model;
   const CoordinateTrajectory desired(legKinematics(sixDofKnee), model, -1, [](const std::string&) {});
   std::vector<KneeCMCController::Task> tasks;
@@ -245,6 +245,7 @@ std::vector<double> firstWindowControls(const Leg& leg, bool sixDofKnee, std::ve
   settings.window = 0.01;
   settings.zeroAcceleration = std::move(zeroAcceleration);
   settings.free = std::move(free);
+  settings.settleFreeInPlan = settleFreeInPlan;
   KneeCMCController controller(model, desired, tasks, settings);
   SimTK::State s = leg.state;
   for (std::size_t i = 0; i < coords.size(); ++i) {
@@ -310,6 +311,13 @@ TEST_CASE("AFreeCoordinateOutsideQxIsPlannedWhereItIsNotWhereItsAccelerationAtTh
                                           << constrained[2]);
   INFO("largest departure from the pin knee's: planned " << plannedOff << ", extrapolated " << extrapolatedOff);
   CHECK(extrapolatedOff > 5 * plannedOff);
+  // Planned to its quasi-static equilibrium at t+T (Settings::settleFreeInPlan), the window is posed where the shank's
+  // swing is centred, the spring carrying the shank's weight as the pin's reaction does: 0.18 N m off the pin knee's torques.
+  const std::vector<double> settled = firstWindowControls(sixDof, true, {"tx"}, {"ty"}, ty0, true);
+  double settledOff = 0;
+  for (std::size_t i = 0; i < 3; ++i) settledOff = std::max(settledOff, std::abs(settled[i] - constrained[i]));
+  INFO("settled in the plan: " << settled[0] << " " << settled[1] << " " << settled[2] << ", largest departure " << settledOff);
+  CHECK(settledOff < 0.02 * plannedOff);  // measured 0.18 N m
 }
 
 TEST_CASE("AFreeKneeWhoseTranslationsMeetNoStiffnessFailsTheWindowNamingTheTimeAndTheCoordinates") {
