@@ -78,6 +78,9 @@
 // forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
 // whose patellar ligament is at zero strain at the reference pose, the quadriceps have no potential to extend the
 // knee until the ligament is stretched.
+// Diagnostics: KNEESIM_CMC_TRACE=REGEX prints, per window to stderr, the coordinates matching it at s and on the plan at
+// t+T, the previous plan against the state reached, the knee_contact force at both, the desired accelerations, the
+// non-muscle levels above 20 and the muscles the force solve misses by over 1 N (examples/dm_gait_cmc/README.md).
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
