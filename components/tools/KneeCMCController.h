@@ -69,7 +69,7 @@
 // with the constant acceleration that takes it from q, u at t to its quasi-static equilibrium on the plan's pose at t+T
 // (tools/CMCInitialSettle.h: every force, the muscles at their present activations, fibre lengths in equilibrium; a
 // mode far faster than the window is at its equilibrium): og1's first three windows tracked the knee 3x closer
-// (examples/dm_gait_cmc/README.md). Cost: one settle per window, 85-430 residual evaluations (0.2-1 s on og1).
+// (examples/dm_gait_cmc/README.md). Cost: one settle per window, 85-1062 residual evaluations (0.4-7 s on og1, loaded).
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
 // 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
