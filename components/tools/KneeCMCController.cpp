@@ -394,6 +394,13 @@ KneeCMCController::WindowProblem KneeCMCController::potentials(const SimTK::Stat
         p.gain[i] = 0, p.bias[i] = p.forceAtMin[i];
         continue;
       }
+      if (std::abs(p.forceAtMax[i] - p.forceAtMin[i]) <= forceTolerance(p.gain[i])) {
+        // The same force at both bounds: the muscle cannot change its force over the window on the plan (slack: DM
+        // og1's soleus_r at 2.4167 s gave 0 N at both, and the line at s asked 222 N of it, which the force solve
+        // could not reach, 20 iterations). Its level is held at that force.
+        p.gain[i] = 0, p.bias[i] = p.forceAtMin[i];
+        continue;
+      }
       if (!(p.forceAtMax[i] > p.forceAtMin[i])) continue;  // a prediction that is not increasing in the excitation
       // (fibre lengths far from equilibrium, e.g. the defaults of the first initial-state pass: the hanging twins'
       // forces at t+T came out 12995 N at the lowest excitation, 54 N at the highest) keeps the force line at s.
