@@ -22,6 +22,8 @@
 // locked at the model's defaults is not (DM og1 from such an IK: the tibia moved 44 mm and 20 deg in the first window).
 // So settle_free_coordinates (default true) first puts the listed free coordinates into quasi-static equilibrium
 // at initial_time, before each initial-state pass and after the last (tools/CMCInitialSettle.h; og1: 6 N -> 368 N).
+// Each window's plan moves the free coordinates unaccelerated, at their speed at the window's start
+// (KneeCMCController::Settings::free; extrapolated with their accelerations they left the joint: DM og1 dislocated).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation
@@ -92,6 +94,8 @@ class CMCTool : public ModelTool {
       "KneeSim: coordinates neither tracked nor prescribed, driven by the loads (e.g. knee_add_r knee_rot_r knee_t?_r pf_*_r)"};
   Property<std::vector<std::string>> zeroAccelerationCoordinates{this, "zero_acceleration_coordinates", std::vector<std::string>{}, "",
       "KneeSim: the free coordinates held at zero acceleration in the potentials (q_x, thesis Eq. 8-11); non-empty: 6-dof mode"};
+  Property<bool> settleFreeInPlan{this, "settle_free_coordinates_in_window_plan", false, "",
+      "KneeSim: each window's plan takes free_coordinates to their quasi-static equilibrium at its end (tools/KneeCMCController.h)"};
   Property<bool> settleFreeCoordinates{this, "settle_free_coordinates", true, "",
       "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h)"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),
