@@ -22,4 +22,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNEESIM_BUILD_BENCH
 cmake --build build-asan -j"$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Open MPI's own allocations live to exit (scripts/lsan-openmpi.supp); its plugins stay loaded so they can be named.
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-openmpi.supp"
+export OMPI_MCA_mca_base_component_disable_dlclose=1
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -R "$regex"

@@ -137,7 +137,7 @@ class ConstrainedResponse {
       MInvGt_(c) = out;
     }
     const SimTK::Matrix W = G_ * MInvGt_;
-    factor_ = SimTK::FactorQTZ(W);
+    factor_.factor(W);  // in place: Simbody 3.7's FactorQTZ assignment leaks (as FactorLU's, ZeroTranslationPotentials.cpp)
   }
   void apply(SimTK::Vector& udot) const {
     if (G_.nrow() == 0) return;

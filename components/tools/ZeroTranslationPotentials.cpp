@@ -51,7 +51,8 @@ ZeroTranslationProjection::ZeroTranslationProjection(const SimTK::Matrix& sensit
   double largest = 0;
   for (int r = 0; r < k; ++r)
     for (int c = 0; c < k; ++c) block(r, c) = sensitivity(u_[r], c), largest = std::max(largest, std::abs(block(r, c)));
-  block_ = SimTK::FactorLU(block);
+  // factor() in place: Simbody 3.7's FactorLU assignment leaks the default-constructed factorization (LeakSanitizer).
+  block_.factor(block);
   // Singular when the translations meet no stiffness; 1e-12 of the largest entry is rounding.
   bool singular = largest == 0 || block_.isSingular();
   if (!singular) {
