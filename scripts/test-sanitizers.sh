@@ -25,4 +25,9 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Open MPI's own allocations live to exit (scripts/lsan-openmpi.supp); its plugins stay loaded so they can be named.
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-openmpi.supp"
 export OMPI_MCA_mca_base_component_disable_dlclose=1
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -R "$regex"
+mpi='^batch_(mpi|engines)_tests:'
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -R "$regex" -E "$mpi"
+# The MPI tests (in --all): Open MPI's leaks are suppressed by library name, which needs whole allocation stacks.
+if [[ "${1:-}" == "--all" ]]; then
+  ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -R "$mpi"
+fi
