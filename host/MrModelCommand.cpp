@@ -12,6 +12,7 @@
 #include "geometry/VtpWriter.h"
 #include "io/WholeFile.h"
 #include "model/ModelBuildContext.h"
+#include "segmentation/FacingSurface.h"
 #include "segmentation/KneeFrameFit.h"
 #include "segmentation/PointsFile.h"
 #include "segmentation/SegmentationTool.h"
@@ -112,6 +113,15 @@ std::string writeMeshInFrame(const std::string& geometryFolder, const CartilageR
   return file;
 }
 
+// True when d is about the contact mesh m (its element or one of its properties): a mesh mr-model replaces.
+bool ofReplacedMesh(const Diagnostic& d, const contact::CartilageMeshLoader& m) {
+  auto same = [&](const SourceLocation& w) { return w.known() && w.file == d.where.file && w.line == d.where.line; };
+  if (same(m.location())) return true;
+  for (const PropertyBase* p : m.properties())
+    if (same(p->location())) return true;
+  return false;
+}
+
 void setText(Component& c, const std::string& property, const std::string& text) {
   auto* p = dynamic_cast<ValuePropertyBase*>(c.findProperty(property));
   if (!p) throw InputError(c.describe() + " has no property " + property);
@@ -143,11 +153,24 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
   segmentOptions.resultsDirectoryOverride = (out / "segmentation").string();
   const segmentation::SegmentationRunResult seg = tool->segment(segmentOptions);
   const CartilageResult& femoral = cartilage(seg, segmentation::CartilageKind::Femoral, args.setup);
-  const CartilageResult& tibial = cartilage(seg, segmentation::CartilageKind::Tibial, args.setup);
+  CartilageResult tibial = cartilage(seg, segmentation::CartilageKind::Tibial, args.setup);
 
   // 2. The knee frame K in the image I.
   const segmentation::KneeFrameFit fit = segmentation::fitKneeFrame(femoral.thickness.articular);
   options.say(fit.description);
+  // The tibial contact surface: the articular triangles that face the femur, within 60 deg of the knee frame's superior
+  // axis (the face/side cone of ThicknessMap's radialSides); the steeper ones are the layer's sides and ends, whose
+  // sideways rays graze the femoral rim and stalled the passive solve (segmentation/FacingSurface.h). The
+  // segmentation's own outputs (OUT/segmentation) keep the whole articular surface.
+  constexpr double kFacingCosine = 0.5;  // cos 60 deg
+  {
+    const Eigen::Vector3d superior_I = fit.X_IK.linear().col(1);
+    segmentation::FacingSurface facing = segmentation::facingSurface(tibial.thickness.articular, tibial.thickness.nearest, superior_I, kFacingCosine);
+    options.say("tibial contact surface: " + std::to_string(facing.mesh.triangles.size()) + " articular triangles facing the femur (" +
+                std::to_string(facing.dropped) + " steeper than 60 deg from superior left out: the layer's sides)");
+    tibial.thickness.articular = std::move(facing.mesh);
+    tibial.thickness.nearest = std::move(facing.values);
+  }
   const std::string assumption =
       "Registration: the image's LPS axes are taken as the subject's anatomical axes (leg along the bore, knee as scanned); the femur "
       "frame is the knee frame of the femoral condyles (segmentation/KneeFrameFit.h: origin midway between the condyle sphere centres, "
@@ -163,28 +186,35 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
     generator.modelName = "mr_knee";
     modelFile = knee::generateKnee(out.string(), generator).modelFile;
   }
-  LoadedModel loaded = loadModel(modelFile, session.registry());
+  // Read leniently: the two meshes to replace may name files that are not there (lenhart2015.osim's femoral
+  // cartilage is not public); every other error stops here.
+  ModelLoadOptions lenient;
+  lenient.lenient = true;
+  LoadedModel loaded = loadModel(modelFile, session.registry(), lenient);
+  if (!loaded.model) throw InputError("model " + modelFile + " could not be read:", loaded.diagnostics);
   Model& model = *loaded.model;
   contact::CartilageMeshLoader& femoralMesh = contactMesh(model, args.femoralMesh, modelFile, "--femoral-mesh");
   contact::CartilageMeshLoader& tibialMesh = contactMesh(model, args.tibialMesh, modelFile, "--tibial-mesh");
-  // The tibia's pose in the femur at the default pose (identity in the generated knee).
-  model.build(options.build);
-  SimTK::State s = model.initialState();
-  model.system().realize(s, SimTK::Stage::Position);
-  const auto& context = model.buildContext();
-  const SimTK::Transform X_GF = context.mobilizedBody(femoralMesh.baseBody()).getBodyTransform(s);
-  const SimTK::Transform X_GT = context.mobilizedBody(tibialMesh.baseBody()).getBodyTransform(s);
+  {
+    DiagnosticList remaining;
+    for (const Diagnostic& d : loaded.diagnostics.all())
+      if (d.severity == Severity::Error && !ofReplacedMesh(d, femoralMesh) && !ofReplacedMesh(d, tibialMesh))
+        remaining.error(d.where, d.message, d.fix);
+    if (remaining.hasErrors())
+      throw InputError("model " + modelFile + " has " + std::to_string(remaining.count(Severity::Error)) + " error(s):", remaining);
+  }
+  const std::string geometryFolder = (out / "Geometry").string();
+  io::createFolder(geometryFolder, "the MR knee's meshes");
   // p_M = X_MB p_B; femur body F = K; tibia body T: p_T = X_TF p_F; p_K [m] = 1e-3 X_KI p_I [mm].
   Eigen::Isometry3d X_KI_mm = fit.X_IK.inverse();
   X_KI_mm.linear() *= 1e-3;
   X_KI_mm.translation() *= 1e-3;
   const Eigen::Isometry3d X_MF = toEigen(~femoralMesh.X_BM()), X_MT = toEigen(~tibialMesh.X_BM());
-  const Eigen::Isometry3d X_TF = toEigen(~X_GT * X_GF);
-  const std::string geometryFolder = (out / "Geometry").string();
-  io::createFolder(geometryFolder, "the MR knee's meshes");
-  const std::string femoralFile = writeMeshInFrame(geometryFolder, femoral, X_MF * X_KI_mm, "the frame of contact mesh " + femoralMesh.name());
-  const std::string tibialFile = writeMeshInFrame(geometryFolder, tibial, X_MT * X_TF * X_KI_mm, "the frame of contact mesh " + tibialMesh.name());
-
+  const std::string femoralText = "the frame of contact mesh " + femoralMesh.name(), tibialText = "the frame of contact mesh " + tibialMesh.name();
+  const std::string femoralFile = writeMeshInFrame(geometryFolder, femoral, X_MF * X_KI_mm, femoralText);
+  // The tibial surface first at the femur's pose (X_TF = identity) so that the model builds; rewritten below at
+  // the tibia's default pose.
+  std::string tibialFile = writeMeshInFrame(geometryFolder, tibial, X_MT * X_KI_mm, tibialText);
   // Other contact meshes of a user's model keep their files, named absolutely (the model is written elsewhere).
   for (auto* m : model.descendantsOfType<contact::CartilageMeshLoader>()) {
     if (m == &femoralMesh || m == &tibialMesh || args.into.empty()) continue;
@@ -192,11 +222,25 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
       if (!(*p)().empty() && !model.findModelFile((*p)()).empty()) p->set(fs::absolute(model.findModelFile((*p)())).string());
   }
   for (auto [mesh, file] : {std::pair{&femoralMesh, femoralFile}, std::pair{&tibialMesh, tibialFile}}) {
-    mesh->meshFile.set(file);
-    mesh->thicknessFile.set(file);  // the VTP's PointData "thickness" [m]
+    mesh->meshFile.set((fs::path(geometryFolder) / file).string());
+    mesh->thicknessFile.set((fs::path(geometryFolder) / file).string());  // the VTP's PointData "thickness" [m]
     mesh->useVariableThickness.set(false);
     mesh->meshBackFile.set("");
+    DiagnosticList problems;
+    loadTreeData(*mesh, problems);
+    if (problems.hasErrors()) throw InputError("the segmented " + mesh->name() + " surface does not load:", problems);
+    mesh->meshFile.set(file);  // as written in the model: relative to its Geometry folder
+    mesh->thicknessFile.set(file);
   }
+  // The tibia's pose in the femur at the default pose (identity in the generated knee).
+  model.build(options.build);
+  SimTK::State s = model.initialState();
+  model.system().realize(s, SimTK::Stage::Position);
+  const auto& context = model.buildContext();
+  const SimTK::Transform X_GF = context.mobilizedBody(femoralMesh.baseBody()).getBodyTransform(s);
+  const SimTK::Transform X_GT = context.mobilizedBody(tibialMesh.baseBody()).getBodyTransform(s);
+  const Eigen::Isometry3d X_TF = toEigen(~X_GT * X_GF);
+  tibialFile = writeMeshInFrame(geometryFolder, tibial, X_MT * X_TF * X_KI_mm, tibialText);
   const std::string mrModel = (out / "mr_knee.osim").string();
   char frameLine[400];
   const Eigen::Matrix3d& R = fit.X_IK.linear();

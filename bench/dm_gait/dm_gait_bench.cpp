@@ -14,8 +14,12 @@
 // speeds at t0 come from it, else DM's default pose at rest. Without --grf the model falls under gravity.
 // Usage: dm_gait_bench [--time T] [--report DT] [--integrators CVODE,RungeKuttaMerson] [--accuracy A]
 //                      [--reference-accuracy A] [--grf] [--ik FILE] [--t0 T] [--hold-pelvis] [--settle T] [--no-split]
-//                      [--jacobian-reuse N] [--paths FILE]
+//                      [--jacobian-reuse N] [--paths FILE] [--hold COORD,COORD,..] [--max-order N] [--stab-lim-det]
 // Defaults: 0.01 s, reports every 1 ms, accuracy 1e-5, reference 1e-6 (0: none), CVODE's Jacobian reused 300 steps.
+// --hold: those coordinates locked at their start values (the IK pose's, or DM's defaults where IK holds them, as
+// CMC's prescribed_coordinates hold them): which of the patella's coordinates set the step (issue 17, Measure).
+// --max-order, --stab-lim-det: CVODE's largest BDF order and its stability-limit detection (IntegratorSettings);
+// they apply to the timed runs, not to the reference.
 #include "BenchSupport.h"
 #include "../support/BenchModelRegistry.h"
 #include "io/StorageReader.h"
@@ -58,6 +62,7 @@ struct Setup {
   double t0 = 2.45;
   bool holdPelvis = false;  // lock the pelvis (CMC prescribes it), at the IK pose if given
   double settle = 0;        // [s] integrated before the timed runs (CVODE, untimed)
+  std::vector<std::string> hold;  // coordinates locked at their start values
 };
 
 struct Case {
@@ -87,6 +92,12 @@ Case makeCase(const bench::ModelRegistry& loaded, const Setup& setup, const std:
   if (setup.holdPelvis)
     for (Coordinate* q : coords)
       if (q->name().rfind("pelvis_", 0) == 0) q->locked.set(true);
+  for (const std::string& name : setup.hold) {
+    Coordinate* q = model.findCoordinate(name);
+    if (!q) throw std::runtime_error("--hold: DM.osim has no coordinate " + name);
+    q->locked.set(true);
+    q->defaultSpeedValue.set(0.0);
+  }
   model.build();
   c.s0 = model.initialState();
   c.s0.setTime(t0);
@@ -127,12 +138,19 @@ struct Run {
 };
 
 long gJacobianReuse = simulation::IntegratorSettings{}.jacobianReuseSteps;  // --jacobian-reuse N (0: CVODE's own 51)
+int gMaxOrder = simulation::IntegratorSettings{}.maxOrder;                          // --max-order N
+bool gStabLimDet = simulation::IntegratorSettings{}.stabilityLimitDetection;        // --stab-lim-det
 
-Run simulate(const Case& c, const std::string& kind, double accuracy, double duration, double report, double minStep = 1e-8) {
+Run simulate(const Case& c, const std::string& kind, double accuracy, double duration, double report, double minStep = 1e-8,
+             bool timed = true) {
   simulation::IntegratorSettings settings;
   settings.accuracy = accuracy;
   settings.minStep = minStep;
   settings.jacobianReuseSteps = gJacobianReuse;
+  if (timed) {
+    settings.maxOrder = gMaxOrder;
+    settings.stabilityLimitDetection = gStabLimDet;
+  }
   Run run;
   run.integrator = kind;
   run.accuracy = accuracy;
@@ -288,6 +306,9 @@ int main(int argc, char** argv) {
     else if (o == "--paths") pathsFile = args.value();
     else if (o == "--jacobian-reuse") gJacobianReuse = std::stol(args.value());
     else if (o == "--settle") setup.settle = std::stod(args.value());
+    else if (o == "--hold") setup.hold = bench::splitList(args.value());
+    else if (o == "--max-order") gMaxOrder = std::stoi(args.value());
+    else if (o == "--stab-lim-det") gStabLimDet = true;
     else {
       std::fprintf(stderr, "dm_gait_bench: unknown option %s (see the top of bench/dm_gait/dm_gait_bench.cpp)\n", o.c_str());
       return 2;
@@ -304,11 +325,15 @@ int main(int argc, char** argv) {
               setup.ik.empty() ? "default pose at rest" : "IK pose and speeds", setup.holdPelvis ? ", pelvis held" : "", setup.settle, report,
               bench::cpuModel().c_str());
   std::printf("states: %d q, %d u, %d z\n", whole.s0.getNQ(), whole.s0.getNU(), whole.s0.getNZ());
+  std::printf("held (locked at the start):");
+  for (const std::string& name : setup.hold) std::printf(" %s", name.c_str());
+  std::printf("%s; CVODE max order %d (0: 5), stability-limit detection %s\n", setup.hold.empty() ? " none" : "", gMaxOrder,
+              gStabLimDet ? "on" : "off");
 
   // The reference for the accuracy check (--reference-accuracy 0: none).
   Run reference;
   // No smallest step: at 1e-6 with the default 1e-8 s CVODE stopped at a kink of the data (og1's ground reactions).
-  if (referenceAccuracy > 0) reference = simulate(whole, "CVODE", referenceAccuracy, duration, report, 0.0);
+  if (referenceAccuracy > 0) reference = simulate(whole, "CVODE", referenceAccuracy, duration, report, 0.0, false);
   std::printf("reference: CVODE at accuracy %g: %ld steps, %.1f s wall%s%s\n", referenceAccuracy, reference.steps, reference.wall,
               reference.failure.empty() ? "" : ", FAILED: ", reference.failure.c_str());
 
@@ -355,7 +380,12 @@ int main(int argc, char** argv) {
       std::printf("|  | step limited by (reports):");
       for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()) && counts[order[k]] > 0; ++k)
         std::printf(" %s (%ld)", variableName(whole, order[k]).c_str(), counts[order[k]]);
-      std::printf("; error test failures %ld, last order %d, last step %.2g s |\n", r.cvode.errorTestFailures, r.cvode.lastOrder, r.cvode.lastStep);
+      std::printf("; error test failures %ld, stability order reductions %ld, last order %d, last step %.2g s |\n", r.cvode.errorTestFailures,
+                  r.cvode.stabilityOrderReductions, r.cvode.lastOrder, r.cvode.lastStep);
+      // The figures of bench/README.md's table: CPU per 10 ms of simulated time and its extrapolation to a gait cycle
+      // (og1's right cycle, 2.4067 -> 3.5817 s: 1.175 s).
+      std::printf("|  | CPU per 10 ms simulated: %.2f s; per 1.175 s cycle at this rate: %.0f s (%.1f min) |\n", r.cpu * 0.01 / duration,
+                  r.cpu * 1.175 / duration, r.cpu * 1.175 / duration / 60);
     }
   }
   std::printf("\nreference F [N] at the reports:");

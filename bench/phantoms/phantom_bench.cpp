@@ -7,6 +7,8 @@
 // and symmetric surface distance, one table per SNR.
 //
 //   build/bin/phantom_bench [--labels FILE.nrrd] [--out DIR] [--snr SNR (one of them; default 10, 20 and 40)]
+//                           [--errors FILE.csv (per reference articular vertex: slice, in-slice u and v, reference
+//                            thickness, segmented minus reference, distance to the articular surface's edge)]
 #include "imaging/DessPhantom.h"
 #include "imaging/ImageVolume.h"
 #include "imaging/SegmentationMetrics.h"
@@ -17,6 +19,7 @@
 #include "segmentation/KeySliceInterpolation.h"
 #include "segmentation/MeshDecimation.h"
 #include "segmentation/MeshSmoothing.h"
+#include "segmentation/RadialBoundaries.h"
 #include "segmentation/SlicedVolume.h"
 #endif
 
@@ -112,11 +115,20 @@ std::vector<geometry::Vec3> boundaryVertices(const geometry::TriangleMesh& m) {
   return out;
 }
 
-// Per query point, the distance to the nearest of `targets` (brute force: a bench, tens of thousands of points).
-std::vector<double> nearestDistances(const std::vector<geometry::Vec3>& queries, const std::vector<geometry::Vec3>& targets) {
+// Per query point, the distance to the nearest of `targets` (brute force: a bench, tens of thousands of points);
+// nearest (if given) receives the index of that target.
+std::vector<double> nearestDistances(const std::vector<geometry::Vec3>& queries, const std::vector<geometry::Vec3>& targets,
+                                     std::vector<std::size_t>* nearest = nullptr) {
   std::vector<double> d(queries.size(), std::numeric_limits<double>::infinity());
+  if (nearest) nearest->assign(queries.size(), 0);
   for (std::size_t i = 0; i < queries.size(); ++i)
-    for (const auto& t : targets) d[i] = std::min(d[i], (t - queries[i]).squaredNorm());
+    for (std::size_t j = 0; j < targets.size(); ++j) {
+      const double e = (targets[j] - queries[i]).squaredNorm();
+      if (e < d[i]) {
+        d[i] = e;
+        if (nearest) (*nearest)[i] = j;
+      }
+    }
   for (double& x : d) x = std::sqrt(x);
   return d;
 }
@@ -128,11 +140,20 @@ int main(int argc, char** argv) {
   std::string labelsPath = std::string(KNEESIM_SHARED_DATA) + "/mri/pymskt/SAG_3D_DESS_RIGHT_bones_cart_men_fib-label.nrrd";
   std::string outDir = "phantoms";
   std::vector<double> snrs = {10.0, 20.0, 40.0};
+  std::FILE* dumpErrors = nullptr;  // --errors FILE.csv: every reference articular vertex's error, for where it is
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--labels") labelsPath = argv[i + 1];
     else if (a == "--out") outDir = argv[i + 1];
     else if (a == "--snr") snrs = {std::atof(argv[i + 1])};
+    else if (a == "--errors") {
+      dumpErrors = std::fopen(argv[i + 1], "w");
+      if (!dumpErrors) {
+        std::cerr << "phantom_bench: cannot write " << argv[i + 1] << "\n";
+        return 1;
+      }
+      std::fprintf(dumpErrors, "snr,cartilage,where,slice,u_mm,v_mm,reference_mm,error_mm,to_edge_mm\n");
+    }
   }
   try {
     fs::create_directories(outDir);
@@ -181,9 +202,16 @@ int main(int argc, char** argv) {
         const auto r = segmentation::segmentCartilage(volume, kindOf(c.name), toKeys(points[c.name]), prm);
         segmentation::CartilageResult ref;
         ref.kind = r.kind;
-        ref.points = r.points;  // the same bone centres split the reference into articular and bone sides
+        ref.points = r.points;
         ref.surfaceMm = referenceSurface(*fractions[c.name], prm);
-        ref.thickness = segmentation::computeThickness(ref.surfaceMm, [&](const geometry::Vec3& p) { return ref.centreAt(volume, p); });
+        // Its sides the same way as the segmentation's: the same rays from the same points, cast on the labels'
+        // footprint fraction (inner where it rises through 1/2, outer where it falls), label the contours.
+        const imaging::ImageVolume fractionImage{fractions[c.name], "fraction", imaging::orientationLetters(*fractions[c.name]), {}, ""};
+        const segmentation::SlicedVolume fractionVolume = segmentation::SlicedVolume::fromImage(fractionImage);
+        segmentation::LayerSides sides(fractionVolume);
+        for (const auto& q : ref.points)
+          sides.addSlice(q.slice, segmentation::castRadialRays(fractionVolume.slice(q.slice), segmentation::SliceMask{}, q.q[0], q.q[1], q.q[2], prm.slice.rays).rays);
+        ref.thickness = segmentation::computeThickness(ref.surfaceMm, segmentation::raySides(sides));
         const double dice = imaging::diceCoefficient(*imaging::voxelizeClosedSurface(r.surfaceMm, *image), *references[c.name]);
         const auto distance = imaging::symmetricSurfaceDistance(r.surfaceMm, ref.surfaceMm);
         const auto thickness = imaging::compareThickness(r.thickness.articular.vertices_B, r.thickness.nearest,
@@ -196,24 +224,37 @@ int main(int argc, char** argv) {
       }
       // Where the thickness error is: reference articular vertices within 1 mm of the other cartilage's articular
       // surface (the layers touch: no tissue between them on the image), within 2 mm of the articular surface's
-      // edge (the rim, where thickness falls to 0), and the rest.
+      // edge (the rim, where thickness falls to 0), and the rest. The rim is split by the direction to its nearest
+      // edge vertex: mostly across the slices (the cartilage's medial or lateral end, seen by the 1.5 mm slices'
+      // partial volume) or mostly in the slice (its anterior or posterior end, where a slice's contour closes).
       std::printf("\n| cartilage | where | vertices | thickness MAE [mm] | bias [mm] |\n|---|---|---|---|---|\n");
       for (const auto& c : cartilages) {
         const auto& ref = reference[c.name].thickness;
         const auto& other = reference[c.name == std::string("femoral") ? "tibial" : "femoral"].thickness.articular.vertices_B;
         const std::vector<geometry::Vec3> edge = boundaryVertices(ref.articular);
         const std::vector<double> toOther = nearestDistances(ref.articular.vertices_B, other);
-        const std::vector<double> toEdge = nearestDistances(ref.articular.vertices_B, edge);
-        const char* names[3] = {"touching", "rim", "interior"};
-        double n[3] = {0, 0, 0}, abs[3] = {0, 0, 0}, sum[3] = {0, 0, 0};
+        std::vector<std::size_t> nearestEdge;
+        const std::vector<double> toEdge = nearestDistances(ref.articular.vertices_B, edge, &nearestEdge);
+        const char* names[4] = {"touching", "rim across slices", "rim in slice", "interior"};
+        double n[4] = {0, 0, 0, 0}, abs[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
         const std::vector<double>& e = errors[c.name];
         for (std::size_t i = 0; i < e.size(); ++i) {
           if (!std::isfinite(e[i])) continue;
-          const int k = toOther[i] <= 1.0 ? 0 : toEdge[i] <= 2.0 ? 1 : 2;
+          int k = 3;
+          if (toOther[i] <= 1.0) k = 0;
+          else if (toEdge[i] <= 2.0) {
+            const Eigen::Vector3d a = volume.toSlice(ref.articular.vertices_B[i]), b = volume.toSlice(edge[nearestEdge[i]]);
+            const double across = std::abs(b[0] - a[0]) * volume.sliceSpacing(), within = std::hypot(b[1] - a[1], b[2] - a[2]);
+            k = across >= within ? 1 : 2;
+          }
           n[k] += 1, abs[k] += std::abs(e[i]), sum[k] += e[i];
+          if (dumpErrors) {
+            const Eigen::Vector3d a = volume.toSlice(ref.articular.vertices_B[i]);
+            std::fprintf(dumpErrors, "%.0f,%s,%s,%.2f,%.2f,%.2f,%.3f,%.3f,%.2f\n", snr, c.name, names[k], a[0], a[1], a[2], ref.nearest[i], e[i], toEdge[i]);
+          }
         }
-        const double total = n[0] + n[1] + n[2];
-        for (int k = 0; k < 3; ++k)
+        const double total = n[0] + n[1] + n[2] + n[3];
+        for (int k = 0; k < 4; ++k)
           std::printf("| %s | %s | %.0f %% | %.3f | %+.3f |\n", c.name, names[k], 100 * n[k] / std::max(1.0, total),
                       n[k] > 0 ? abs[k] / n[k] : 0.0, n[k] > 0 ? sum[k] / n[k] : 0.0);
       }
@@ -229,5 +270,6 @@ int main(int argc, char** argv) {
     std::cerr << "phantom_bench: " << e.what() << "\n";
     return 1;
   }
+  if (dumpErrors) std::fclose(dumpErrors);
   return 0;
 }

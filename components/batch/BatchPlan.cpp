@@ -73,7 +73,7 @@ void applyCase(const PlanData& data, const std::vector<double>& values, int case
       if (!problem.empty())
         throw InputError(param.variation->location().str() + ": case " + std::to_string(caseIndex) + ": " + t.where + ": " + problem + " (it must be " +
                          t.property->typeDescription() + ")");
-      t.property->markSet(t.property->location().known() ? t.property->location() : param.variation->location());
+      t.property->markSet(param.variation->locationOf(*t.property));
     }
   }
 }
@@ -157,7 +157,7 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
           const std::string problem = property->parseText(v.fixed());
           if (!problem.empty())
             throw InputError(v.fixed.location().str() + ": " + v.describe() + ": <fixed> " + v.fixed() + " for " + at + ": " + problem + " (it must be " + type + ")");
-          property->markSet(property->location().known() ? property->location() : v.location());
+          property->markSet(v.locationOf(*property));
           continue;
         }
         if (type != "number" && type != "integer")

@@ -16,10 +16,9 @@ const Choices<Combination>& combinationChoices() {
 }
 
 void BatchTool::validate(DiagnosticList& out) const {
-  auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
-  if (sampleCount() < 0) out.error(at(sampleCount), describe() + ": sample_count " + sampleCount.text() + " is negative", "give 0 (no distributions) or more");
-  if (seed() < 0) out.error(at(seed), describe() + ": seed " + seed.text() + " is negative", "give a seed >= 0");
-  if (workers() < 0) out.error(at(workers), describe() + ": workers " + workers.text() + " is negative", "give 0 (the machine's cores) or more");
+  if (sampleCount() < 0) out.error(locationOf(sampleCount), describe() + ": sample_count " + sampleCount.text() + " is negative", "give 0 (no distributions) or more");
+  if (seed() < 0) out.error(locationOf(seed), describe() + ": seed " + seed.text() + " is negative", "give a seed >= 0");
+  if (workers() < 0) out.error(locationOf(workers), describe() + ": workers " + workers.text() + " is negative", "give 0 (the machine's cores) or more");
   // The Slurm resources, checked as sbatch would check them (before any case starts, also without --slurm).
   cluster::checkSlurmResources(slurmResources(), out);
   // Column names: unique, and not the fixed columns.
@@ -35,18 +34,17 @@ void BatchTool::validate(DiagnosticList& out) const {
 }
 
 cluster::SlurmResources BatchTool::slurmResources() const {
-  auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
   cluster::SlurmResources r;
   r.partition = slurmPartition();
   r.time = slurmTime();
   r.cpusPerTask = slurmCpusPerTask();
   r.memory = slurmMemory();
   r.extraOptions = slurmOptions();
-  r.partitionFrom = at(slurmPartition);
-  r.timeFrom = at(slurmTime);
-  r.cpusPerTaskFrom = at(slurmCpusPerTask);
-  r.memoryFrom = at(slurmMemory);
-  r.extraOptionsFrom = at(slurmOptions);
+  r.partitionFrom = locationOf(slurmPartition);
+  r.timeFrom = locationOf(slurmTime);
+  r.cpusPerTaskFrom = locationOf(slurmCpusPerTask);
+  r.memoryFrom = locationOf(slurmMemory);
+  r.extraOptionsFrom = locationOf(slurmOptions);
   return r;
 }
 

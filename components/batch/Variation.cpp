@@ -14,43 +14,39 @@ const Choices<Distribution>& distributionChoices() {
   return c;
 }
 
-namespace {
-SourceLocation at(const PropertyBase& p, const Component& c) { return p.location().known() ? p.location() : c.location(); }
-}  // namespace
-
 void Variation::validate(DiagnosticList& out) const {
   if (properties().empty())
-    out.error(at(properties, *this), describe() + ": <properties> names nothing", "name what is varied, e.g. model:/forceset/MCL/linear_stiffness");
+    out.error(locationOf(properties), describe() + ": <properties> names nothing", "name what is varied, e.g. model:/forceset/MCL/linear_stiffness");
   const int ways = (values().empty() ? 0 : 1) + (range().empty() ? 0 : 1) + (sampled() ? 1 : 0) + (isFixed() ? 1 : 0);
   if (ways != 1)
     out.error(location(), describe() + ": give exactly one of <values>, <range>, <distribution> or <fixed> (it has " + std::to_string(ways) + ")",
               "a list: <values>1 2 3</values>; a range: <range>start end step</range>; <distribution>uniform</distribution> with its bounds; "
               "or <fixed>TEXT</fixed> for one setting in every case");
   if (!factors().empty() && factors().size() != properties().size())
-    out.error(at(factors, *this), describe() + ": " + std::to_string(factors().size()) + " factors for " + std::to_string(properties().size()) +
+    out.error(locationOf(factors), describe() + ": " + std::to_string(factors().size()) + " factors for " + std::to_string(properties().size()) +
                                       " entries of properties", "give one factor per entry, or none");
-  if (!factors().empty() && isFixed()) out.error(at(factors, *this), describe() + ": factors do not apply to a fixed text");
+  if (!factors().empty() && isFixed()) out.error(locationOf(factors), describe() + ": factors do not apply to a fixed text");
   if (!range().empty()) {
     if (range().size() != 3)
-      out.error(at(range, *this), describe() + ": <range> needs start end step (3 numbers), got " + std::to_string(range().size()));
+      out.error(locationOf(range), describe() + ": <range> needs start end step (3 numbers), got " + std::to_string(range().size()));
     else if (!(range()[2] > 0) || range()[1] < range()[0])
-      out.error(at(range, *this), describe() + ": <range> " + range.text() + " has no values", "use a step > 0 and end >= start");
+      out.error(locationOf(range), describe() + ": <range> " + range.text() + " has no values", "use a step > 0 and end >= start");
   }
   if (distribution() == Distribution::Normal || distribution() == Distribution::TruncatedNormal) {
     if (!(standardDeviation() >= 0))
-      out.error(at(standardDeviation, *this), describe() + ": standard_deviation " + standardDeviation.text() + " is negative",
+      out.error(locationOf(standardDeviation), describe() + ": standard_deviation " + standardDeviation.text() + " is negative",
                 "a spread is >= 0 (0 gives the mean every time)");
   }
   if (distribution() == Distribution::Uniform || distribution() == Distribution::TruncatedNormal) {
     if (!(upper() >= lower()))
-      out.error(at(upper, *this), describe() + ": upper " + upper.text() + " is below lower " + lower.text() + " (a negative spread)",
+      out.error(locationOf(upper), describe() + ": upper " + upper.text() + " is below lower " + lower.text() + " (a negative spread)",
                 "give lower <= upper");
   }
   if (distribution() == Distribution::TruncatedNormal && standardDeviation() >= 0 && upper() >= lower()) {
     // Rejection sampling needs the interval to hold some probability: within 6 SD of the mean.
     const double sd = standardDeviation() > 0 ? standardDeviation() : 1e-300;
     if ((lower() - mean()) / sd > 6 || (mean() - upper()) / sd > 6)
-      out.error(at(lower, *this), describe() + ": [lower, upper] lies more than 6 standard deviations from the mean",
+      out.error(locationOf(lower), describe() + ": [lower, upper] lies more than 6 standard deviations from the mean",
                 "put the mean inside or near the truncation interval");
   }
 }

@@ -37,6 +37,12 @@ class Component {
   void setName(std::string n) { name_ = std::move(n); }
   const SourceLocation& location() const { return location_; }
   void setLocation(SourceLocation where) { location_ = std::move(where); }
+  // Where a property of this component was written, or this component's element when the property kept its
+  // default: the place an error about that property points the user to.
+  const SourceLocation& locationOf(const PropertyBase& p) const {
+    return p.location().known() ? p.location() : location_;
+  }
+  const SourceLocation& locationOf(const SocketBase& s) const { return s.location().known() ? s.location() : location_; }
 
   Component* parent() const { return parent_; }
   Component& root();

@@ -10,6 +10,10 @@ namespace kneesim::geometry {
 
 namespace {
 
+// Text without numbers, appended as it is (no format: some compilers reject a non-literal format with no arguments,
+// -Wformat-security).
+void appendf(std::string& out, const char* text) { out += text; }
+
 // printf into a growing text (the file is written whole at the end).
 template <class... Args>
 void appendf(std::string& out, const char* format, Args... args) {

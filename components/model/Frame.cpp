@@ -20,11 +20,11 @@ SimTK::MassProperties Body::massProperties() const {
 }
 
 void Body::validate(DiagnosticList& out) const {
-  const SourceLocation& at = mass.location().known() ? mass.location() : location();
+  const SourceLocation& at = locationOf(mass);
   if (!std::isfinite(mass())) out.error(at, describe() + ": mass " + mass.text() + " is not a finite number", "give a mass >= 0 kg");
   else if (mass() < 0) out.error(at, describe() + ": mass " + mass.text() + " kg is negative", "give a mass >= 0 kg");
   if (inertia().size() != 6) {
-    out.error(inertia.location().known() ? inertia.location() : location(),
+    out.error(locationOf(inertia),
               describe() + ": inertia needs 6 numbers (Ixx Iyy Izz Ixy Ixz Iyz), got " + std::to_string(inertia().size()),
               "list the 3 moments then the 3 products of inertia");
     return;
@@ -32,7 +32,7 @@ void Body::validate(DiagnosticList& out) const {
   const auto& I = inertia();
   for (double v : I)
     if (!std::isfinite(v)) {
-      out.error(inertia.location().known() ? inertia.location() : location(), describe() + ": inertia " + inertia.text() + " has a non-finite value",
+      out.error(locationOf(inertia), describe() + ": inertia " + inertia.text() + " has a non-finite value",
                 "give 6 finite numbers [kg m^2]");
       return;
     }
@@ -43,7 +43,7 @@ void Body::validate(DiagnosticList& out) const {
               "give the body its mass, or set the inertia to 0 0 0 0 0 0");
   const bool triangle = I[0] + I[1] >= I[2] - 1e-12 && I[1] + I[2] >= I[0] - 1e-12 && I[0] + I[2] >= I[1] - 1e-12;
   if (I[0] < 0 || I[1] < 0 || I[2] < 0 || !triangle)
-    out.error(inertia.location().known() ? inertia.location() : location(),
+    out.error(locationOf(inertia),
               describe() + ": inertia moments violate the triangle inequality or are negative",
               "check the units (kg m^2) and the order Ixx Iyy Izz Ixy Ixz Iyz");
 }

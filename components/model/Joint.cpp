@@ -18,7 +18,7 @@ void Coordinate::validate(DiagnosticList& out) const {
   if (!dynamic_cast<const Joint*>(parent()))
     out.error(location(), describe() + " is not inside a joint's <coordinates>", "move it into its joint");
   const auto& r = range();
-  const SourceLocation& at = range.location().known() ? range.location() : location();
+  const SourceLocation& at = locationOf(range);
   if (r.size() != 2) {
     out.error(at, describe() + ": range needs 2 numbers (min max), got " + std::to_string(r.size()), "write <range>min max</range>");
   } else if (r[0] > r[1]) {
@@ -26,7 +26,7 @@ void Coordinate::validate(DiagnosticList& out) const {
               "swap the two values");
   }
   if (prescribed() && !prescribedFunction)
-    out.error(prescribed.location().known() ? prescribed.location() : location(),
+    out.error(locationOf(prescribed),
               describe() + " is prescribed but has no prescribed_function", "add a function of time or set prescribed to false");
   if (locked() && prescribed())
     out.error(location(), describe() + " is both locked and prescribed", "choose one");

@@ -17,9 +17,6 @@ namespace {
 // pose (about 1e-16 m at a metre).
 constexpr double kCoincidentPoints = 1e-12;
 
-const SourceLocation& at(const PropertyBase& p, const Component& c) {
-  return p.location().known() ? p.location() : c.location();
-}
 
 // The surface named `name`. Models keep their surfaces in the <WrapObjectSet> of ground and of the bodies, so those
 // are searched first, in the order of the tree; only a name not found there costs a walk of the whole tree (frames
@@ -54,7 +51,7 @@ const PhysicalFrame* frameOf(const WrapObject& w) {
 
 void ConditionalPathPoint::validate(DiagnosticList& out) const {
   if (range().size() != 2 || range()[0] > range()[1])
-    out.error(at(range, *this), describe() + ": range needs two numbers, min <= max", "give the coordinate's min and max");
+    out.error(locationOf(range), describe() + ": range needs two numbers, min <= max", "give the coordinate's min and max");
 }
 
 void MovingPathPoint::validate(DiagnosticList& out) const {
@@ -73,7 +70,7 @@ void MovingPathPoint::validate(DiagnosticList& out) const {
     if (a.f && j) {
       const std::string joint = j->typeName();
       if (joint == "BallJoint" || (joint == "FreeJoint" && q->indexInJoint() < 3))
-        out.error(a.q.location().known() ? a.q.location() : location(),
+        out.error(locationOf(a.q),
                   describe() + ": <" + a.q.xmlTag() + "> is an angle of a " + joint + "; moving path points need coordinates whose speed is their rate",
                   "use a coordinate of a PinJoint, SliderJoint, CustomJoint or a FreeJoint translation");
     }
@@ -88,7 +85,7 @@ const Choices<WrapMethod>& wrapMethodChoices() {
 
 void PathWrap::validate(DiagnosticList& out) const {
   if (range().size() != 2)
-    out.error(at(range, *this), describe() + ": range needs two point numbers", "use -1 -1 for the whole path");
+    out.error(locationOf(range), describe() + ": range needs two point numbers", "use -1 -1 for the whole path");
   // The surface is looked up by name in the whole model (only possible once the model is read).
   const Component& root = this->root();
   if (!dynamic_cast<const Model*>(&root)) return;
@@ -97,14 +94,14 @@ void PathWrap::validate(DiagnosticList& out) const {
     std::vector<std::string> names;
     for (const WrapObject* o : root.descendantsOfType<WrapObject>()) names.push_back(o->name());
     const std::string guess = nearestName(wrapObject(), names);
-    out.error(at(wrapObject, *this), describe() + ": no WrapObject named '" + wrapObject() + "' in the model",
+    out.error(locationOf(wrapObject), describe() + ": no WrapObject named '" + wrapObject() + "' in the model",
               guess.empty() ? "name a WrapCylinder, WrapSphere or WrapEllipsoid of one of the bodies"
                             : "did you mean '" + guess + "'?");
     return;
   }
   if (!dynamic_cast<const WrapCylinder*>(w) && !dynamic_cast<const WrapSphere*>(w) &&
       !dynamic_cast<const WrapEllipsoid*>(w))
-    out.error(at(wrapObject, *this), describe() + ": paths cannot wrap over a " + w->typeName() + " yet ('" + w->name() + "')",
+    out.error(locationOf(wrapObject), describe() + ": paths cannot wrap over a " + w->typeName() + " yet ('" + w->name() + "')",
               "KneeSim wraps over WrapCylinder, WrapSphere and WrapEllipsoid; remove this PathWrap or use one of those");
   if (!frameOf(*w))
     out.error(w->location(), w->describe() + " is not in the wrap_object_set of a body or frame", "move it into a body's <WrapObjectSet>");
@@ -181,7 +178,7 @@ void GeometryPath::validate(DiagnosticList& out) const {
       const auto* point = dynamic_cast<const PathPoint*>(item.get());
       if (point && previous && !point->parentFrame.path().empty() && point->parentFrame.path() == previous->parentFrame.path() &&
           point->location() == previous->location())
-        out.warning(at(point->location, *point),
+        out.warning(point->locationOf(point->location),
                     "path point '" + point->name() + "' of " + describe() + (parent() ? " of " + parent()->describe() : "") +
                         " is at the same place of the same frame as '" + previous->name() + "' before it: a path segment of zero length",
                     "delete one of the two points, or move it to where the path should run");

@@ -4,7 +4,7 @@ namespace kneesim::paths {
 
 namespace {
 void requirePositive(const Component& c, const ValuePropertyBase& p, double v, DiagnosticList& out) {
-  if (v <= 0) out.error(p.location().known() ? p.location() : c.location(), c.describe() + ": " + p.name() + " must be > 0, got " + p.text(), "give a size in metres");
+  if (v <= 0) out.error(c.locationOf(p), c.describe() + ": " + p.name() + " must be > 0, got " + p.text(), "give a size in metres");
 }
 }  // namespace
 

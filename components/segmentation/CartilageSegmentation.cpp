@@ -113,7 +113,11 @@ CartilageResult segmentCartilage(const SlicedVolume& volume, CartilageKind kind,
   r.decimateSeconds = since(t);
   t = Clock::now();
   const auto centre = [&](const Vec3& p) { return r.centreAt(volume, p); };
-  r.thickness = computeThickness(r.surfaceMm, centre);
+  // The surface's sides from the rays' labelled boundaries of every found slice (LayerSides.h).
+  LayerSides sides(volume);
+  for (const SliceOutcome& o : outcomes)
+    if (o.found) sides.addSlice(o.slice, o.boundaries);
+  r.thickness = computeThickness(r.surfaceMm, raySides(sides));
   r.summary = summariseThickness(kind, prm.side, r.surfaceMm, r.thickness, centre);
   r.thicknessSeconds = since(t);
   r.surfaceSeconds = since(t1);

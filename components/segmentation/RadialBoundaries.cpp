@@ -49,6 +49,47 @@ double stepPositionOnPlateaus(const F& value, double a, double b, double step, d
   return a + integral * h / (vb - va);
 }
 
+// Where two cartilage layers touch (the tibial and femoral), the membership may not fall through 1/2 between
+// them: the thin gap between them is partial-volumed into a shallow valley of the intensity profile. Returns the
+// valley's deepest point within (tIn, tOut) when it lies more than minContrast (the quarter of the cartilage's
+// contrast that marks a tissue boundary, SlicePipeline.cpp) below the mean level on both sides, each side at least
+// minThickness of layer; NaN otherwise. The valley's depth is a one-pixel mean (noise), the sides' their means.
+double touchingValley(const SliceImage& intensity, const Eigen::Vector2d& c, const Eigen::Vector2d& d, double tIn, double tOut,
+                      double step, double px, double minThickness, double minContrast) {
+  if (!(minContrast > 0)) return std::numeric_limits<double>::quiet_NaN();
+  const double margin = std::max(minThickness, px);  // off the layer's own ramps
+  const double a = tIn + margin, b = tOut - margin;
+  if (b - a < 2 * minThickness) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> t, v;
+  for (double x = a; x <= b + 1e-9; x += step) {
+    const Eigen::Vector2d q = c + x * d;
+    t.push_back(x);
+    v.push_back(intensity.sample(q[0], q[1]));
+  }
+  const int w = std::max(1, static_cast<int>(std::lround(0.5 * px / step)));  // +- half a pixel
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (t[i] - a < minThickness || b - t[i] < minThickness) continue;
+    double sum = 0;
+    int n = 0;
+    for (int k = -w; k <= w; ++k) {
+      const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(i) + k;
+      if (j >= 0 && j < static_cast<std::ptrdiff_t>(v.size())) sum += v[static_cast<std::size_t>(j)], ++n;
+    }
+    if (sum / n < best) best = sum / n, at = i;
+  }
+  if (!std::isfinite(best)) return std::numeric_limits<double>::quiet_NaN();
+  double left = 0, right = 0;
+  int nl = 0, nr = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (t[i] < t[at] - 2 * w * step) left += v[i], ++nl;
+    else if (t[i] > t[at] + 2 * w * step) right += v[i], ++nr;
+  }
+  if (nl == 0 || nr == 0) return std::numeric_limits<double>::quiet_NaN();
+  return std::min(left / nl, right / nr) - best > minContrast ? t[at] : std::numeric_limits<double>::quiet_NaN();
+}
+
 RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Vector2d& c, double angle, double reach,
                     const RayParameters& prm, const SliceImage* intensity, double minContrast) {
   RayBoundary b;
@@ -73,6 +114,11 @@ RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Ve
       if (to - tIn < prm.minThickness) {
         tIn = -1;  // noise: search on
       } else {
+        bool touching = false;
+        if (intensity && prm.splitTouchingLayers) {
+          const double split = touchingValley(*intensity, c, d, tIn, to, step, std::max(m.spacingU, m.spacingV), prm.minThickness, minContrast);
+          if (std::isfinite(split)) to = split, touching = true;
+        }
         if (to - tIn <= prm.maxThickness) {
           // Refine both by their areas, over 1.5 pixels each side but within the layer's half and the ray.
           const double px = std::max(m.spacingU, m.spacingV);
@@ -89,7 +135,7 @@ RayBoundary castOne(const SliceImage& m, const SliceMask& edges, const Eigen::Ve
             ro = stepPosition(value, to - w, std::min(reach, to + 1.5 * px), step);
           }
           if (std::isfinite(ri) && std::abs(ri - tIn) < px) tIn = ri;
-          if (std::isfinite(ro) && std::abs(ro - to) < px) to = ro;
+          if (!touching && std::isfinite(ro) && std::abs(ro - to) < px) to = ro;
           b.found = true;
           b.tInner = tIn;
           b.tOuter = to;

@@ -31,6 +31,9 @@ struct RayParameters {
   double maxThickness = 8.0;     // [mm] thicker first layers are not cartilage
   double reachFactor = 1.5;      // rays reach reachFactor * max(|P1 - P2|, |P3 - P2|)
   double edgeTolerance = 1.5;    // [pixels] distance from a boundary to the nearest Canny edge pixel
+  // With intensities: a layer whose profile dips between two cartilage levels (two layers touching, their gap
+  // partial-volumed) ends at the dip (RadialBoundaries.cpp, touchingValley); the thesis corrected such rays by hand.
+  bool splitTouchingLayers = true;
 };
 
 struct RayBoundary {

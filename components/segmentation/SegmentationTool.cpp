@@ -24,22 +24,21 @@ const Choices<SweepArc>& sweepArcChoices() {
 }
 
 void SegmentationTool::validate(DiagnosticList& out) const {
-  auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
-  if (raysPerSlice() < 3) out.error(at(raysPerSlice), describe() + ": rays_per_slice must be >= 3", "90 is the default");
-  if (classes() < 2 || classes() > 8) out.error(at(classes), describe() + ": fcm_classes must be 2..8", "3: dark, soft tissue, cartilage");
-  if (!(fuzziness() > 1)) out.error(at(fuzziness), describe() + ": fcm_fuzziness must be > 1", "2 is the usual choice");
+  if (raysPerSlice() < 3) out.error(locationOf(raysPerSlice), describe() + ": rays_per_slice must be >= 3", "90 is the default");
+  if (classes() < 2 || classes() > 8) out.error(locationOf(classes), describe() + ": fcm_classes must be 2..8", "3: dark, soft tissue, cartilage");
+  if (!(fuzziness() > 1)) out.error(locationOf(fuzziness), describe() + ": fcm_fuzziness must be > 1", "2 is the usual choice");
   if (cartilageClassRank() < 1 || cartilageClassRank() > classes())
-    out.error(at(cartilageClassRank), describe() + ": cartilage_class_rank must be 1..fcm_classes", "1: the brightest class");
-  if (diffusionIterations() < 0) out.error(at(diffusionIterations), describe() + ": diffusion_iterations must be >= 0", "5, or 0 for none");
-  if (!(gradientSigma() > 0)) out.error(at(gradientSigma), describe() + ": gradient_sigma must be > 0 mm", "about two pixels, e.g. 0.6");
-  if (!(seedRadius() > 0)) out.error(at(seedRadius), describe() + ": bone_seed_radius must be > 0 mm", "a few mm, inside the bone");
-  if (contourIterations() < 1) out.error(at(contourIterations), describe() + ": bone_contour_iterations must be >= 1", "400");
-  if (!(cannyVariance() > 0)) out.error(at(cannyVariance), describe() + ": canny_variance must be > 0 mm^2", "about a pixel squared, e.g. 0.09");
+    out.error(locationOf(cartilageClassRank), describe() + ": cartilage_class_rank must be 1..fcm_classes", "1: the brightest class");
+  if (diffusionIterations() < 0) out.error(locationOf(diffusionIterations), describe() + ": diffusion_iterations must be >= 0", "5, or 0 for none");
+  if (!(gradientSigma() > 0)) out.error(locationOf(gradientSigma), describe() + ": gradient_sigma must be > 0 mm", "about two pixels, e.g. 0.6");
+  if (!(seedRadius() > 0)) out.error(locationOf(seedRadius), describe() + ": bone_seed_radius must be > 0 mm", "a few mm, inside the bone");
+  if (contourIterations() < 1) out.error(locationOf(contourIterations), describe() + ": bone_contour_iterations must be >= 1", "400");
+  if (!(cannyVariance() > 0)) out.error(locationOf(cannyVariance), describe() + ": canny_variance must be > 0 mm^2", "about a pixel squared, e.g. 0.09");
   if (!(minThickness() >= 0) || !(maxThickness() > minThickness()))
-    out.error(at(maxThickness), describe() + ": need 0 <= min_thickness < max_thickness", "e.g. 0.3 and 8 mm");
-  if (smoothingIterations() < 0) out.error(at(smoothingIterations), describe() + ": smoothing_iterations must be >= 0", "10");
-  if (targetTriangles() < 100) out.error(at(targetTriangles), describe() + ": target_triangles must be >= 100", "40000 (thesis)");
-  if (threads() < 1) out.error(at(threads), describe() + ": threads must be >= 1", "the cores to use, e.g. 2");
+    out.error(locationOf(maxThickness), describe() + ": need 0 <= min_thickness < max_thickness", "e.g. 0.3 and 8 mm");
+  if (smoothingIterations() < 0) out.error(locationOf(smoothingIterations), describe() + ": smoothing_iterations must be >= 0", "10");
+  if (targetTriangles() < 100) out.error(locationOf(targetTriangles), describe() + ": target_triangles must be >= 100", "40000 (thesis)");
+  if (threads() < 1) out.error(locationOf(threads), describe() + ": threads must be >= 1", "the cores to use, e.g. 2");
 }
 
 SegmentationRunResult SegmentationTool::segment(const ToolOptions& options) const {
@@ -71,6 +70,7 @@ SegmentationRunResult SegmentationTool::segment(const ToolOptions& options) cons
   prm.slice.rays.arc = sweepArc();
   prm.slice.rays.minThickness = minThickness();
   prm.slice.rays.maxThickness = maxThickness();
+  prm.slice.rays.splitTouchingLayers = splitTouchingLayers();
   prm.smoothing.iterations = smoothingIterations();
   prm.targetTriangles = static_cast<std::size_t>(targetTriangles());
   prm.threads = threads();

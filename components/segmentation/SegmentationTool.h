@@ -55,6 +55,8 @@ class SegmentationTool : public Tool {
   Property<double> cannyVariance{this, "canny_variance", 0.09, "mm^2", "Canny's Gaussian variance (sigma 0.3 mm: one pixel)"};
   Property<double> minThickness{this, "min_thickness", 0.3, "mm", "Thinner layers on a ray are noise (cartilage is 1-6 mm)"};
   Property<double> maxThickness{this, "max_thickness", 8.0, "mm", "Thicker first layers on a ray are not cartilage"};
+  Property<bool> splitTouchingLayers{this, "split_touching_layers", true, "",
+                                     "A layer whose intensity dips between two cartilage levels (touching layers) ends at the dip"};
   Property<int> smoothingIterations{this, "smoothing_iterations", 10, "", "Taubin lambda|mu smoothing iterations (Taubin 1995)"};
   Property<int> targetTriangles{this, "target_triangles", 40000, "", "Triangles per cartilage surface after decimation (thesis: ~40,000)"};
   Property<int> threads{this, "threads", 2, "", "Slices segmented at once"};

@@ -20,8 +20,8 @@ using geometry::Vec3;
 
 namespace {
 
-// A vertex is on the outer (inner) surface when its normal is within 60 degrees of (against) the radial direction;
-// the rim between, whose normals run along the layer (its ends and sides), is neither.
+// radialSides: a vertex is on the outer (inner) surface when its normal is within 60 degrees of (against) the radial
+// direction; the rim between, whose normals run along the layer (its ends and sides), is neither.
 constexpr double kRadialCosine = 0.5;
 
 // Triangles binned in a uniform grid of cubic cells (by their bounding boxes), for nearest-point queries.
@@ -122,17 +122,28 @@ double surfaceArea(const TriangleMesh& mesh) {
   return a;
 }
 
-ThicknessMap computeThickness(const TriangleMesh& closed, const std::function<Vec3(const Vec3&)>& centreAt) {
+SideOf raySides(const LayerSides& sides) {
+  return [&sides](const Vec3& p, const Vec3& n) { return sides.classify(p, n); };
+}
+
+SideOf radialSides(const std::function<Vec3(const Vec3&)>& centreAt) {
+  return [centreAt](const Vec3& p, const Vec3& n) {
+    const Vec3 d = p - centreAt(p);
+    const double cosine = d.norm() > 0 ? n.dot(d) / d.norm() : 0.0;
+    return cosine > kRadialCosine ? SurfaceSide::Outer : cosine < -kRadialCosine ? SurfaceSide::Inner : SurfaceSide::Rim;
+  };
+}
+
+ThicknessMap computeThickness(const TriangleMesh& closed, const SideOf& sideOf) {
   ThicknessMap m;
   const std::vector<Vec3> n = vertexNormals(closed);
   const std::size_t nv = closed.vertices_B.size();
   m.outer.assign(nv, 0);
   std::vector<char> inner(nv, 0);
   for (std::size_t i = 0; i < nv; ++i) {
-    const Vec3 d = closed.vertices_B[i] - centreAt(closed.vertices_B[i]);
-    const double cosine = d.norm() > 0 ? n[i].dot(d) / d.norm() : 0.0;
-    m.outer[i] = cosine > kRadialCosine ? 1 : 0;
-    inner[i] = cosine < -kRadialCosine ? 1 : 0;
+    const SurfaceSide side = sideOf(closed.vertices_B[i], n[i]);
+    m.outer[i] = side == SurfaceSide::Outer ? 1 : 0;
+    inner[i] = side == SurfaceSide::Inner ? 1 : 0;
   }
   m.articular = subMesh(closed, m.outer);
   m.inner = subMesh(closed, inner);

@@ -32,7 +32,7 @@ struct SummaryRow {
   std::size_t triangles = 0;
 };
 
-// Rows for one cartilage (all first). The mesh and thickness in mm; centreAt as for computeThickness.
+// Rows for one cartilage (all first). The mesh and thickness in mm; centreAt(p): the bone centre of the slice of p (the femoral central region lies within 30 degrees of inferior of it).
 std::vector<SummaryRow> summariseThickness(CartilageKind kind, KneeSide side, const geometry::TriangleMesh& closedMm,
                                            const ThicknessMap& mapMm,
                                            const std::function<geometry::Vec3(const geometry::Vec3&)>& centreAt);

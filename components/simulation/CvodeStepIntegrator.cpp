@@ -1,6 +1,7 @@
 #include "simulation/CvodeStepIntegrator.h"
 
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <stdexcept>
 #include <utility>
@@ -97,6 +99,7 @@ struct CvodeStepIntegrator::Impl {
   }
   ~Impl() {
     freeSolver();
+    if (savedJacobian) SUNMatDestroy(savedJacobian);
     SUNContext_Free(&context);
   }
 
@@ -161,6 +164,50 @@ struct CvodeStepIntegrator::Impl {
     char text[kMessageSize];
     std::snprintf(text, sizeof text, "%s (in %s)", msg ? msg : "", function ? function : "?");
     store(self.cvodeMessage, text);
+  }
+
+  // CVODE's dense difference-quotient Jacobian, computed here (the increments of CVODE's own cvLsDenseDQJac: SUNDIALS'
+  // CVODE guide, "Difference-quotient Jacobian approximation": sigma_j = max(sqrt(uround) |y_j|, sigma_0 / w_j),
+  // sigma_0 = 1000 |h| uround N ||f||_wrms) so that the last one can be kept across initialize() (the settings'
+  // reuseJacobianAcrossRestarts): the first setup of a continued run returns the previous run's, and any later
+  // one (CVODE asks again after jacobianReuseSteps steps or a Newton failure) computes a fresh one.
+  static int jacobian(realtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void* userData, N_Vector tmp1, N_Vector, N_Vector) {
+    Impl& self = *static_cast<Impl*>(userData);
+    if (self.offerSavedJacobian) {
+      self.offerSavedJacobian = false;
+      SUNMatCopy(self.savedJacobian, J);
+      ++self.jacobiansReused;
+      return 0;
+    }
+    if (CVodeGetErrWeights(self.cvode, self.weights) < 0) return -1;
+    realtype h = 0;
+    CVodeGetCurrentStep(self.cvode, &h);
+    const realtype uround = std::numeric_limits<realtype>::epsilon();
+    const realtype srur = std::sqrt(uround);
+    const realtype fnorm = N_VWrmsNorm(fy, self.weights);
+    const realtype minInc = fnorm != 0 ? 1000 * std::abs(h) * uround * self.ny * fnorm : 1.0;
+    realtype* y = N_VGetArrayPointer(yv);
+    const realtype* w = N_VGetArrayPointer(self.weights);
+    const realtype* f0 = N_VGetArrayPointer(fy);
+    const realtype* f1 = N_VGetArrayPointer(tmp1);
+    for (int j = 0; j < self.ny; ++j) {
+      const realtype saved = y[j];
+      const realtype inc = std::max(srur * std::abs(saved), minInc / w[j]);
+      y[j] += inc;
+      const int flag = rhs(t, yv, tmp1, userData);
+      ++self.rhsForJacobians;
+      y[j] = saved;
+      if (flag != 0) return flag;
+      realtype* column = SUNDenseMatrix_Column(J, j);
+      for (int i = 0; i < self.ny; ++i) column[i] = (f1[i] - f0[i]) / inc;
+    }
+    ++self.jacobiansComputed;
+    if (self.settings.reuseJacobianAcrossRestarts) {
+      if (!self.savedJacobian) self.savedJacobian = SUNDenseMatrix(self.ny, self.ny, self.context);
+      if (!self.savedJacobian) return -1;
+      SUNMatCopy(J, self.savedJacobian);
+    }
+    return 0;
   }
 
   // --- helpers ---
@@ -246,6 +293,7 @@ struct CvodeStepIntegrator::Impl {
     CVodeGetNumNonlinSolvIters(cvode, &c.newtonIterations);
     CVodeGetNumNonlinSolvConvFails(cvode, &c.newtonFailures);
     CVodeGetNumErrTestFails(cvode, &c.errorTestFailures);
+    if (settings.stabilityLimitDetection) CVodeGetNumStabLimOrderReds(cvode, &c.stabilityOrderReductions);
     CVodeGetLastOrder(cvode, &c.lastOrder);
     CVodeGetLastStep(cvode, &c.lastStep);
     return c;
@@ -316,6 +364,10 @@ struct CvodeStepIntegrator::Impl {
   std::vector<long> largestErrorCounts;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver linearSolver = nullptr;
+  SUNMatrix savedJacobian = nullptr;  // the last Jacobian computed (reuseJacobianAcrossRestarts)
+  double lastReportedTime = NAN;      // of the previous run: initialize() at this time continues it
+  bool offerSavedJacobian = false;    // the next Jacobian request may take savedJacobian
+  long jacobiansComputed = 0, jacobiansReused = 0, rhsForJacobians = 0;  // since initialize()
 
   SimTK::State scratch;   // written by every right-hand-side call
   SimTK::State reported;   // last reported (or last good) state
@@ -348,7 +400,12 @@ void CvodeStepIntegrator::initialize(const SimTK::State& s0) {
   Impl& m = *impl_;
   m.freeSolver();
   m.initialized = m.failed = m.rhsFailed = false;
+  // A continuation (the new initial time is the last one reported, as CMC's windows follow each other) may start from
+  // the previous run's last Jacobian; the state there differs by one step's worth at most.
+  m.offerSavedJacobian = m.settings.reuseJacobianAcrossRestarts && m.savedJacobian && s0.getTime() == m.lastReportedTime &&
+                         SUNDenseMatrix_Rows(m.savedJacobian) == s0.getNY();
   m.rhsCalls = m.rhsNewPositions = m.stepsBeforeRestart = m.restarts = 0;
+  m.jacobiansComputed = m.jacobiansReused = m.rhsForJacobians = 0;
   m.countersBeforeRestart = {};
   m.largestErrorCounts.clear();
   m.cvodeMessage[0] = m.rhsMessage[0] = '\0';
@@ -414,10 +471,13 @@ void CvodeStepIntegrator::initialize(const SimTK::State& s0) {
   m.linearSolver = m.matrix ? SUNLinSol_Dense(m.y, m.matrix, m.context) : nullptr;
   if (!m.matrix || !m.linearSolver) throw std::runtime_error("CVODE: dense linear solver creation failed");
   m.check(CVodeSetLinearSolver(m.cvode, m.linearSolver, m.matrix), "CVodeSetLinearSolver");
-  // No Jacobian function: CVODE's difference-quotient Jacobian (ny extra right-hand sides per setup).
+  // The difference-quotient Jacobian (ny extra right-hand sides per setup), CVODE's own or ours (jacobian()).
+  if (m.settings.reuseJacobianAcrossRestarts) m.check(CVodeSetJacFn(m.cvode, &Impl::jacobian), "CVodeSetJacFn");
 
   if (m.settings.jacobianReuseSteps > 0)
     m.check(CVodeSetJacEvalFrequency(m.cvode, m.settings.jacobianReuseSteps), "CVodeSetJacEvalFrequency");
+  if (m.settings.maxOrder > 0) m.check(CVodeSetMaxOrd(m.cvode, m.settings.maxOrder), "CVodeSetMaxOrd");
+  if (m.settings.stabilityLimitDetection) m.check(CVodeSetStabLimDet(m.cvode, SUNTRUE), "CVodeSetStabLimDet");
   m.check(CVodeSetMaxNumSteps(m.cvode, m.settings.maxSteps), "CVodeSetMaxNumSteps");
   if (m.settings.minStep > 0) m.check(CVodeSetMinStep(m.cvode, m.settings.minStep), "CVodeSetMinStep");
   if (m.settings.maxStep > 0) m.check(CVodeSetMaxStep(m.cvode, m.settings.maxStep), "CVodeSetMaxStep");
@@ -473,6 +533,7 @@ void CvodeStepIntegrator::stepTo(double tFinal) {
   m.noteLargestError();
   if (m.correctionNorm(s) > 1) m.restartFrom(s);
   std::swap(m.reported, m.candidate);
+  m.lastReportedTime = tFinal;
 }
 
 const SimTK::State& CvodeStepIntegrator::getState() const {
@@ -498,6 +559,11 @@ CvodeStatistics CvodeStepIntegrator::statistics() const {
   c.rhsEvaluations = m.rhsCalls;
   c.rhsWithNewPositions = m.rhsNewPositions;
   c.addSolverCounters(b);
+  if (m.settings.reuseJacobianAcrossRestarts) {  // our Jacobian function: CVODE counts its calls, not its right-hand sides
+    c.jacobianEvaluations = m.jacobiansComputed;
+    c.rhsForJacobians = m.rhsForJacobians;
+  }
+  c.jacobiansReused = m.jacobiansReused;
   c.largestErrorCounts = m.largestErrorCounts;
   return c;
 }

@@ -32,10 +32,14 @@
 // Jacobian: CVODE's difference quotients, one right-hand side per variable (the positions' columns re-evaluate every
 // path and contact; the speeds' and auxiliary states' columns keep them, see setY), refreshed every
 // settings.jacobianReuseSteps steps (CVodeSetJacEvalFrequency) and after Newton failures.
+// With settings.reuseJacobianAcrossRestarts the difference quotients are ours (the same increments as CVODE's) and
+// the last Jacobian is kept: an initialize() at the time the previous run reached (a continuation, as computed
+// muscle control restarts every window with new controls) starts from it instead of computing one more.
 // statistics() gives CVODE's counters and which variables had the largest error estimate at the reports.
 //
 // Limits: maxSteps -> CVodeSetMaxNumSteps (per stepTo() call), minStep ->
-// CVodeSetMinStep, maxStep -> CVodeSetMaxStep (0 = unlimited).
+// CVodeSetMinStep, maxStep -> CVodeSetMaxStep (0 = unlimited). Order: maxOrder -> CVodeSetMaxOrd,
+// stabilityLimitDetection -> CVodeSetStabLimDet (see IntegratorSettings).
 //
 // Failures: every CVODE error flag becomes IntegrationFailure with the time
 // reached, the flag name, CVODE's own message (CVODE's printing to stderr is
@@ -57,10 +61,12 @@ struct CvodeStatistics {
   long rhsWithNewPositions = 0;     // of those, the ones whose q differed from the previous call's (paths, contact re-evaluated)
   long jacobianEvaluations = 0;     // full finite-difference Jacobians
   long rhsForJacobians = 0;         // right-hand sides spent on them
+  long jacobiansReused = 0;         // the previous run's last Jacobian taken at initialize() (reuseJacobianAcrossRestarts)
   long linearSetups = 0;            // Newton matrix factorizations
   long newtonIterations = 0;
   long newtonFailures = 0;          // nonlinear convergence failures
   long errorTestFailures = 0;
+  long stabilityOrderReductions = 0;  // orders lowered by the stability-limit detection (CVodeGetNumStabLimOrderReds)
   int lastOrder = 0;
   double lastStep = 0;              // [s]
   // What limits the step: per variable of y = [q; u; z], at how many reports it had the largest weighted local error
@@ -74,6 +80,7 @@ struct CvodeStatistics {
     newtonIterations += other.newtonIterations;
     newtonFailures += other.newtonFailures;
     errorTestFailures += other.errorTestFailures;
+    stabilityOrderReductions += other.stabilityOrderReductions;
   }
 };
 

@@ -22,6 +22,7 @@ void validate(const IntegratorSettings& s) {
   if (!(s.constraintTolerance > 0) || !std::isfinite(s.constraintTolerance))
     bad("constraintTolerance must be > 0");
   if (s.jacobianReuseSteps < 0) bad("jacobianReuseSteps must be >= 0 (0 = CVODE's default)");
+  if (s.maxOrder < 0 || s.maxOrder > 5) bad("maxOrder must be 1..5 (BDF's orders), or 0 for CVODE's default 5");
 }
 
 std::unique_ptr<StepIntegrator> makeIntegrator(IntegratorKind kind,

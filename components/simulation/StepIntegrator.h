@@ -37,6 +37,19 @@ struct IntegratorSettings {
   // 300: on DM (192 states, one right-hand side per Jacobian column) CVODE's 51 spent 68 % of the right-hand sides
   // on Jacobians and 300 cut the run's CPU time by a quarter with no more Newton failures (bench/README.md, dm_gait).
   long jacobianReuseSteps = 300;
+  // CVODE only: the largest BDF order (CVodeSetMaxOrd), 1..5; 0: CVODE's own 5. BDF of orders 3-5 is not stable
+  // near the imaginary axis (SUNDIALS' CVODE guide, "BDF stability limit detection"): a lightly damped stiff mode
+  // (DM's patella on its implant contact) then caps the step or fails the error test at orders above 2.
+  int maxOrder = 0;
+  // CVODE only: BDF stability-limit detection (CVodeSetStabLimDet; the guide recommends it for problems with
+  // oscillatory modes whose eigenvalues lie near the imaginary axis): CVODE lowers the order when it detects that
+  // the step sits on the method's stability limit instead of failing the error test there.
+  bool stabilityLimitDetection = false;
+  // CVODE only: keep the last Jacobian across initialize() when the run continues from the time the previous one
+  // reached (CvodeStepIntegrator.h). A stale Jacobian costs Newton iterations, never accuracy (CVODE computes a
+  // fresh one after a Newton failure). Computed muscle control restarts the integrator every window (new controls),
+  // so without it every window paid one more Jacobian: one right-hand side per state variable (192 on DM).
+  bool reuseJacobianAcrossRestarts = true;
 };
 
 // Throws std::invalid_argument if a value is out of range (accuracy <= 0,

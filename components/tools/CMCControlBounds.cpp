@@ -49,7 +49,7 @@ double ControlLinear::maxAt(double time) const { return curveAt(maxNodes, defaul
 
 void ControlLinear::validate(DiagnosticList& out) const {
   if (defaultMin() > defaultMax())
-    out.error(defaultMin.location().known() ? defaultMin.location() : location(),
+    out.error(locationOf(defaultMin),
               describe() + ": default_min " + defaultMin.text() + " exceeds default_max " + defaultMax.text(),
               "give default_min <= default_max (e.g. 0.02 and 1 for a muscle's excitation)");
   for (const ListProperty<ControlLinearNode>* nodes : {&xNodes, &minNodes, &maxNodes})

@@ -44,8 +44,8 @@ class CMCOutputs {
   // One row of every .sto at s (realized here to Dynamics) with `controls` (those applied at s), flushed; a
   // pressure map frame of every contact each pressureMapInterval-th row.
   void record(const SimTK::State& s, const std::vector<double>& controls);
-  // Rows between two pressure map (VTP) frames; 0: none. Default 1: every window, so the knee report
-  // (tools/KneeGaitReport.h) finds a frame within a window of each force peak.
+  // Rows between two pressure map (VTP) frames; 0: none. Default 1: every row; CMCTool sets its
+  // pressure_frame_interval (tools/CMCTool.h says why its default is 5).
   void setPressureMapInterval(int rows) { pressureMapInterval_ = rows; }
   // The controls held from the window's start to windowEnd.
   void window(double windowEnd, const std::vector<double>& controls);

@@ -7,6 +7,7 @@
 #include "io/StorageStreamWriter.h"
 #include "io/TextStreamWriter.h"
 #include "model/ModelBuildContext.h"
+#include "simulation/CvodeStepIntegrator.h"
 #include "simulation/StepIntegrator.h"
 #include "tools/CMCActuatorSelection.h"
 #include "tools/CMCCoordinateRoles.h"
@@ -21,6 +22,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <regex>
 #include <sstream>
 
 namespace kneesim {
@@ -30,14 +32,25 @@ void CMCTool::validate(DiagnosticList& out) const {
     out.error(finalTime.location(), describe() + ": final_time " + finalTime.text() + " s is not after initial_time " + initialTime.text() + " s",
               "set final_time > initial_time");
   if (!(window() > 0) || !std::isfinite(window()))
-    out.error(window.location().known() ? window.location() : location(), describe() + ": cmc_time_window must be > 0 s, got " + window.text(),
+    out.error(locationOf(window), describe() + ": cmc_time_window must be > 0 s, got " + window.text(),
               "OpenSim recommends 0.01 s for CMC");
   if (accuracy() <= 0 || accuracy() >= 1)
     out.error(accuracy.location(), describe() + ": integrator_error_tolerance must be in (0, 1)", "1e-5 is a good start");
   if (minStepSize() <= 0 || maxStepSize() < minStepSize())
-    out.error(minStepSize.location().known() ? minStepSize.location() : location(),
+    out.error(locationOf(minStepSize),
               describe() + ": need 0 < minimum_integrator_step_size <= maximum_integrator_step_size", "e.g. 1e-8 and 1");
   if (maxIterations() < 1) out.error(maxIterations.location(), describe() + ": optimizer_max_iterations must be >= 1", "e.g. 1000");
+  if (pressureFrameInterval() < 0)
+    out.error(pressureFrameInterval.location(), describe() + ": pressure_frame_interval must be >= 0 windows, got " + pressureFrameInterval.text(),
+              "0 writes no pressure map, n one every n-th window (default 5)");
+  if (!traceCoordinates().empty()) {
+    try {
+      (void)std::regex(traceCoordinates());
+    } catch (const std::regex_error& e) {
+      out.error(traceCoordinates.location(), describe() + ": trace_coordinates '" + traceCoordinates() + "' is not a regular expression (" + e.what() + ")",
+                "give an ECMAScript regex of coordinate names, e.g. knee_.*_r|pf_.*_r, or leave it empty (off)");
+    }
+  }
 }
 
 namespace {
@@ -81,13 +94,41 @@ io::StorageTable readDesiredKinematics(const CMCTool& tool, const std::string& p
 // The coordinates' roles from the setup's three lists and the tasks (tools/CMCCoordinateRoles.h).
 CMCCoordinateRoles coordinateRoles(const CMCTool& tool, const Model& model, const std::vector<KneeCMCController::Task>& tasks) {
   auto list = [&](const Property<std::vector<std::string>>& p) {
-    return CMCCoordinateList{p(), p.location().known() ? p.location() : tool.location(), p.name()};
+    return CMCCoordinateList{p(), tool.locationOf(p), p.name()};
   };
   std::vector<std::size_t> tracked;
   for (const KneeCMCController::Task& task : tasks) tracked.push_back(task.coordinate);
   return resolveCoordinateRoles(model, tracked, list(tool.prescribedCoordinates), list(tool.freeCoordinates), list(tool.zeroAccelerationCoordinates));
 }
 
+
+// The window integrations' counters for the log's last line (the integrator resets its own at every initialize(),
+// i.e. every window): the cost of a cycle's integration in steps, for bench/README.md's DM figures.
+struct IntegrationCounts {
+  long steps = 0, rhs = 0;
+  bool cvode = false;
+  simulation::CvodeStatistics cv;  // summed over the windows
+  void add(const simulation::StepIntegrator& integrator) {
+    steps += integrator.stepsTaken();
+    rhs += integrator.rhsEvaluations();
+    if (const auto* c = dynamic_cast<const simulation::CvodeStepIntegrator*>(&integrator)) {
+      const simulation::CvodeStatistics w = c->statistics();
+      cvode = true;
+      cv.rhsWithNewPositions += w.rhsWithNewPositions;
+      cv.jacobiansReused += w.jacobiansReused;
+      cv.addSolverCounters(w);
+    }
+  }
+  std::string str(const std::string& name) const {
+    std::ostringstream o;
+    o << "integrator: " << name << ", " << steps << " steps, " << rhs << " right-hand sides";
+    if (cvode)
+      o << " (" << cv.rhsWithNewPositions << " with new positions), " << cv.jacobianEvaluations << " Jacobians (" << cv.rhsForJacobians
+        << " right-hand sides, " << cv.jacobiansReused << " kept across windows), " << cv.newtonIterations << " Newton iterations, "
+        << cv.newtonFailures << " Newton failures, " << cv.errorTestFailures << " error-test failures";
+    return o.str();
+  }
+};
 }  // namespace
 
 void CMCTool::addToModel(Model& model, const Registry& registry, const ToolOptions&) const {
@@ -181,6 +222,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   for (std::size_t i : roles.zeroAcceleration) settings.zeroAcceleration.push_back(coords[i]->name());
   for (std::size_t i : roles.free) settings.free.push_back(coords[i]->name());
   settings.settleFreeInPlan = settleFreeInPlan();
+  settings.planHeldAtEquilibrium = planZeroAccelerationAtEquilibrium();
+  settings.trace = traceCoordinates();
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 
@@ -214,6 +257,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   integratorSettings.maxStep = std::min(maxStepSize(), T);
   integratorSettings.maxSteps = maxSteps();
   auto integrator = simulation::makeIntegrator(options.integrator.value_or(this->integrator()), model.system(), integratorSettings);
+  IntegrationCounts integrationCounts;  // the windows' integrations (the log's last line)
 
   // Initial auxiliary states (CMCTool.h, step 2). With the desired kinematics from t0 - 0.03 s: the pre-roll over
   // [t0 - 0.03, t0], whose muscle states follow the desired kinematics to t0 (starting them in equilibrium at t0
@@ -237,6 +281,12 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     // the controls found (the non-muscle ramps of the first window start there).
     KneeCMCController::Settings initialSettings = settings;
     initialSettings.window = kInitialWindow;
+    // Its plan takes the free coordinates to their equilibrium at t0 (KneeCMCController::Settings::settleFreeInPlan),
+    // whatever settle_free_coordinates_in_window_plan says: held at their pose of t0 - 0.03 s while the tracked flexion
+    // moves 0.03 s on, the implant opens (DM og1: 2.5 deg of knee flexion, 313 N of tibiofemoral contact at t0 - 0.03 s,
+    // 0 N on the plan at t0), the potentials are those of a knee hung on its ligaments, and the optimum drove the
+    // hamstrings and gastrocnemii to their bounds (biceps femoris 550 N each head at t0; examples/dm_gait_cmc/README.md).
+    if (!settings.free.empty() && settleFreeCoordinates()) initialSettings.settleFreeInPlan = true;
     auto initial = std::make_shared<KneeCMCController>(model, desired, tasks, initialSettings);
     model.setControlSource(initial);
     SimTK::State si = s0;
@@ -299,6 +349,7 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
 
   // 3. Outputs.
   CMCOutputs outputs(outputBase(options, "cmc"), name().empty() ? model.name() : name(), model, tasks, desired, t0, outputPrecision(), groups);
+  outputs.setPressureMapInterval(pressureFrameInterval());
   CMCRunResult result = outputs.files();
   io::TextStreamWriter& log = outputs.log();
   int excludedCount = 0;
@@ -387,11 +438,13 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       outputs.record(s, appliedControls(s));
       const double tNext = (k == windows - 1) ? tf : t0 + (k + 1) * T;
       outputs.window(tNext, controller->controls());
+      if (!traceCoordinates().empty()) controller->traceWindowPath(s);
       const auto integrationStart = std::chrono::steady_clock::now();
       integrator->initialize(s);
       integrator->stepTo(tNext);
       s = integrator->getState();
       result.integrationSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - integrationStart).count();
+      integrationCounts.add(*integrator);
       result.reachedTime = tNext;
     }
     s.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
@@ -406,7 +459,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   std::ostringstream tail;
   tail << "windows: " << result.windows << ", failed: " << result.failedWindows << "\nwall time: " << result.wallSeconds << " s (optimisation "
-       << result.optimiseSeconds << " s, excitations " << result.excitationSeconds << " s, integration " << result.integrationSeconds << " s)\n";
+       << result.optimiseSeconds << " s, excitations " << result.excitationSeconds << " s, integration " << result.integrationSeconds << " s)\n"
+       << integrationCounts.str(integrator->name()) << "\n";
   log.write(tail.str());
   log.close();
   say("done: " + std::to_string(result.windows) + " CMC windows, results in " + result.statesFile + ", report " + result.reportFile);

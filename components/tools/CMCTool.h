@@ -24,6 +24,10 @@
 // at initial_time, before each initial-state pass and after the last (tools/CMCInitialSettle.h; og1: 6 N -> 368 N).
 // Each window's plan moves the free coordinates unaccelerated, at their speed at the window's start
 // (KneeCMCController::Settings::free; extrapolated with their accelerations they left the joint: DM og1 dislocated).
+// The initial-state window's plan (0.03 s) instead takes them to their quasi-static equilibrium at its end
+// (Settings::settleFreeInPlan), whatever settle_free_coordinates_in_window_plan says: held over 0.03 s of flexion the
+// implant opened on the plan and the optimum was one of a knee hung on its ligaments (DM og1: hamstrings and
+// gastrocnemii at 400-550 N at t0, 2.9 kN of contact against 0.44 kN measured; examples/dm_gait_cmc/README.md).
 // Control bounds: constraints_file (tools/CMCControlBounds.h), evaluated at each window's start;
 // actuators_to_exclude (tools/CMCActuatorSelection.h) takes actuators out of CMC's control.
 // Every input is checked before the first output file is opened, the first window's optimisation
@@ -38,6 +42,12 @@
 // A window whose optimisation fails: on_failure stop (OpenSim's behaviour) ends the run with an
 // InputError naming the time and the reason (and the tracked coordinate out of reach when that is the
 // reason); hold keeps the previous window's controls and goes on. Either way the log has the window.
+// Pressure maps: pressure_frame_interval n writes every contact's pressure map (tools/CMCOutputs.h) at the start of
+// windows 0, n, 2n, ... (the first row at initial_time). Default 5: a frame every 0.05 s at T = 0.01 s, so the knee report
+// (tools/KneeGaitReport.h) shows each stance peak at most 0.025 s (2 % of a 1.2 s gait cycle) from it, for a fifth of the
+// disk (DM og1's two implant contacts at every window: ~3.3 MB a window, ~390 MB a cycle); 1: every window; 0: none.
+// trace_coordinates (a regex; empty: off): the controller's per-window diagnostics on stderr (tools/KneeCMCController.h,
+// Settings::trace; examples/dm_gait_cmc/README.md used them).
 // Not implemented (each named once in the log when the setup sets it): rra_controls_file,
 // desired_points_file, analyses and controllers of the setup, and OpenSim's obsolete options.
 #include "framework/EnumProperty.h"
@@ -96,8 +106,14 @@ class CMCTool : public ModelTool {
       "KneeSim: the free coordinates held at zero acceleration in the potentials (q_x, thesis Eq. 8-11); non-empty: 6-dof mode"};
   Property<bool> settleFreeInPlan{this, "settle_free_coordinates_in_window_plan", false, "",
       "KneeSim: each window's plan takes free_coordinates to their quasi-static equilibrium at its end (tools/KneeCMCController.h)"};
+  Property<bool> planZeroAccelerationAtEquilibrium{this, "plan_zero_acceleration_coordinates_at_equilibrium", false, "",
+      "KneeSim: each window's plan moves zero_acceleration_coordinates with their quasi-static equilibrium as the tracked coordinates move (tools/KneeCMCController.h)"};
   Property<bool> settleFreeCoordinates{this, "settle_free_coordinates", true, "",
-      "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h)"};
+      "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h), and at the end of the initial-state window's plan"};
+  Property<int> pressureFrameInterval{this, "pressure_frame_interval", 5, "",
+      "KneeSim: a pressure map frame (VTP, NAME_CONTACT.pvd) of every contact at every n-th window's start; 0: none (the header says why 5)"};
+  Property<std::string> traceCoordinates{this, "trace_coordinates", "", "",
+      "KneeSim diagnostic: coordinates (an ECMAScript regex, e.g. knee_.*_r|pf_.*_r) traced per window to stderr; empty: off"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),
                                        "KneeSim: a window whose optimisation fails stops the run (stop) or keeps the previous controls (hold)"};
   IgnoredProperty desiredPointsFile{this, "desired_points_file", "point tasks are not implemented"};

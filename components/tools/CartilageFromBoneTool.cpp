@@ -27,14 +27,14 @@ namespace fs = std::filesystem;
 
 void CartilageFromBoneTool::validate(DiagnosticList& out) const {
   if (!(thickness() > 0) || !std::isfinite(thickness()) || thickness() > 0.02)
-    out.error(where(thickness), describe() + ": thickness " + std::to_string(thickness()) + " m is not a cartilage thickness",
+    out.error(locationOf(thickness), describe() + ": thickness " + std::to_string(thickness()) + " m is not a cartilage thickness",
               "give it in metres, in (0, 0.02]: knee cartilage is 1-6 mm (0.003 for 3 mm)");
   if (!(rimFraction() > 0) || rimFraction() > 1)
-    out.error(where(rimFraction), describe() + ": rim_fraction must be in (0, 1]", "0.5 is the measured taper; 1 gives a uniform map");
+    out.error(locationOf(rimFraction), describe() + ": rim_fraction must be in (0, 1]", "0.5 is the measured taper; 1 gives a uniform map");
   if (!(taperWidth() >= 0) || !std::isfinite(taperWidth()) || taperWidth() > 0.05)
-    out.error(where(taperWidth), describe() + ": taper_width must be in [0, 0.05] m", "give it in metres (0.005 for 5 mm)");
+    out.error(locationOf(taperWidth), describe() + ": taper_width must be in [0, 0.05] m", "give it in metres (0.005 for 5 mm)");
   if (modelFile().empty() != contactMesh().empty())
-    out.error(where(modelFile().empty() ? contactMesh : modelFile), describe() + ": model_file and contact_mesh go together",
+    out.error(locationOf(modelFile().empty() ? contactMesh : modelFile), describe() + ": model_file and contact_mesh go together",
               "name the model and the contact mesh that gets the new cartilage, or neither");
 }
 
@@ -66,7 +66,7 @@ std::string modelWithNewMesh(const CartilageFromBoneTool& tool, const Registry& 
   if (meshes.empty()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(tool.where(tool.contactMesh).str() + ": " + source + " has no contact mesh named '" + tool.contactMesh() +
+    throw InputError(tool.locationOf(tool.contactMesh).str() + ": " + source + " has no contact mesh named '" + tool.contactMesh() +
                      "'; its components with a mesh_file: " + (list.empty() ? "none" : list));
   }
   for (ValuePropertyBase* mesh : meshes) {
@@ -90,17 +90,17 @@ CartilageFromBoneResult CartilageFromBoneTool::grow(const Registry& registry, co
   try {
     bone = geometry::loadMesh(bonePath);
   } catch (const std::exception& e) {
-    throw InputError(where(boneMeshFile).str() + ": " + e.what());
+    throw InputError(locationOf(boneMeshFile).str() + ": " + e.what());
   }
   std::vector<double> h;
   if (!thicknessMapFile().empty()) {
     try {
       h = geometry::readVertexThickness(resolve(thicknessMapFile()));
     } catch (const std::exception& e) {
-      throw InputError(where(thicknessMapFile).str() + ": " + e.what());
+      throw InputError(locationOf(thicknessMapFile).str() + ": " + e.what());
     }
     if (h.size() != bone.vertices_B.size())
-      throw InputError(where(thicknessMapFile).str() + ": " + thicknessMapFile() + " has " + std::to_string(h.size()) + " values, " + bonePath +
+      throw InputError(locationOf(thicknessMapFile).str() + ": " + thicknessMapFile() + " has " + std::to_string(h.size()) + " values, " + bonePath +
                        " has " + std::to_string(bone.vertices_B.size()) + " vertices: give one thickness per vertex of the bone mesh, in its order");
   } else {
     h = geometry::taperedThickness(geometry::distanceFromBorder(bone), {thickness(), rimFraction() * thickness(), taperWidth()});
@@ -109,7 +109,7 @@ CartilageFromBoneResult CartilageFromBoneTool::grow(const Registry& registry, co
   try {
     cartilage = geometry::grownCartilage(bone, h, flipNormals());
   } catch (const std::invalid_argument& e) {
-    throw InputError(where(thicknessMapFile().empty() ? static_cast<const PropertyBase&>(thickness) : thicknessMapFile).str() + ": " + e.what());
+    throw InputError(locationOf(thicknessMapFile().empty() ? static_cast<const PropertyBase&>(thickness) : thicknessMapFile).str() + ": " + e.what());
   }
 
   const std::string name = !cartilageName().empty() ? cartilageName() : !this->name().empty() ? this->name() : "cartilage";

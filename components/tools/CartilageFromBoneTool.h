@@ -50,7 +50,6 @@ class CartilageFromBoneTool : public Tool {
   // run() with the result (for tests).
   CartilageFromBoneResult grow(const Registry& registry, const ToolOptions& options) const;
   // Where a property was given (its file:line), else where the tool was.
-  SourceLocation where(const PropertyBase& p) const { return p.location().known() ? p.location() : location(); }
 };
 
 void registerCartilageFromBoneTypes(Registry& registry);

@@ -59,18 +59,18 @@ void ForwardTool::validate(DiagnosticList& out) const {
   if (accuracy() <= 0 || accuracy() >= 1)
     out.error(accuracy.location(), describe() + ": integrator_error_tolerance must be in (0, 1)", "1e-5 is a good start");
   if (!std::isfinite(initialTime()) || !std::isfinite(finalTime()))
-    out.error(finalTime.location().known() ? finalTime.location() : location(), describe() + ": initial_time and final_time must be finite",
+    out.error(locationOf(finalTime), describe() + ": initial_time and final_time must be finite",
               "give times in seconds, e.g. 0 and 1");
   if (!(reportingInterval() > 0) || !std::isfinite(reportingInterval()))
     out.error(reportingInterval.location(), describe() + ": reporting_interval must be > 0 s", "e.g. 0.01");
   else if (std::isfinite(initialTime()) && std::isfinite(finalTime()) &&
            (finalTime() - initialTime()) / reportingInterval() > kMaxReportedRows)
-    out.error(finalTime.location().known() ? finalTime.location() : location(),
+    out.error(locationOf(finalTime),
               describe() + ": " + initialTime.text() + " to " + finalTime.text() + " s every " + reportingInterval.text() +
                   " s would write more than " + std::to_string(static_cast<long long>(kMaxReportedRows)) + " rows",
               "shorten the time range or lengthen reporting_interval");
   if (minStepSize() <= 0 || maxStepSize() < minStepSize())
-    out.error(minStepSize.location().known() ? minStepSize.location() : location(),
+    out.error(locationOf(minStepSize),
               describe() + ": need 0 < minimum_integrator_step_size <= maximum_integrator_step_size", "e.g. 1e-8 and 1");
   if (analysisSet.isSet())
     out.warning(analysisSet.location(), "<AnalysisSet> is not run: KneeSim writes states and all force outputs itself");

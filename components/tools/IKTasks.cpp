@@ -13,7 +13,7 @@ const Choices<IKValueType>& ikValueTypeChoices() {
 
 void IKTask::validate(DiagnosticList& out) const {
   if (!(weight() >= 0) || !std::isfinite(weight()))
-    out.error(weight.location().known() ? weight.location() : location(), describe() + ": weight " + weight.text() + " is not a finite number >= 0",
+    out.error(locationOf(weight), describe() + ": weight " + weight.text() + " is not a finite number >= 0",
               "give a weight >= 0 (0 keeps the task out of the objective), or <apply>false</apply>");
 }
 

@@ -46,19 +46,19 @@ std::string numberText(double v) {
 void InverseDynamicsTool::validate(DiagnosticList& out) const {
   const double fc = lowpassCutoff();
   if (!std::isfinite(fc) || (fc < 0 && fc != -1.0) || fc == 0)
-    out.error(lowpassCutoff.location().known() ? lowpassCutoff.location() : location(),
+    out.error(locationOf(lowpassCutoff),
               describe() + ": lowpass_cutoff_frequency_for_coordinates " + lowpassCutoff.text() +
                   (fc == 0 ? " Hz would remove the whole motion" : " Hz is not a cutoff"),
               "give -1 for no filtering, or a cutoff in Hz above 0 (6 Hz is common for walking)");
   const std::vector<double>& range = timeRange();
   if (range.size() != 2 || std::isnan(range[0]) || std::isnan(range[1]))
-    out.error(timeRange.location().known() ? timeRange.location() : location(), describe() + ": time_range needs two times in seconds",
+    out.error(locationOf(timeRange), describe() + ": time_range needs two times in seconds",
               "e.g. <time_range>0.4 1.6</time_range>");
   else if (range[0] > range[1])
     out.error(timeRange.location(), describe() + ": time_range " + timeRange.text() + " ends before it starts",
               "give the first time, then the last");
   if (outputGenForceFile().empty())
-    out.error(outputGenForceFile.location().known() ? outputGenForceFile.location() : location(),
+    out.error(locationOf(outputGenForceFile),
               describe() + ": output_gen_force_file is empty", "name the .sto file, e.g. inverse_dynamics.sto");
   if (!jointsToReportBodyForces().empty())
     out.warning(jointsToReportBodyForces.location(),

@@ -83,13 +83,12 @@ double InverseKinematicsTool::constraintWeightValue() const {
 }
 
 void InverseKinematicsTool::validate(DiagnosticList& out) const {
-  const auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
   if (std::isnan(constraintWeightValue()))
-    out.error(at(constraintWeight), describe() + ": constraint_weight '" + constraintWeight() + "' is neither a number > 0 nor Infinity",
+    out.error(locationOf(constraintWeight), describe() + ": constraint_weight '" + constraintWeight() + "' is neither a number > 0 nor Infinity",
               "give e.g. 20 (constraints weighted against the markers) or Infinity (constraints exact)");
-  if (!(accuracy() > 0) || accuracy() >= 1) out.error(at(accuracy), describe() + ": accuracy must be in (0, 1)", "1e-5 is OpenSim's default");
+  if (!(accuracy() > 0) || accuracy() >= 1) out.error(locationOf(accuracy), describe() + ": accuracy must be in (0, 1)", "1e-5 is OpenSim's default");
   if (!timeRange().empty() && (timeRange().size() != 2 || !(timeRange()[0] <= timeRange()[1])))
-    out.error(at(timeRange), describe() + ": time_range must be two times, first <= last", "e.g. <time_range>0.4 1.6</time_range>");
+    out.error(locationOf(timeRange), describe() + ": time_range must be two times, first <= last", "e.g. <time_range>0.4 1.6</time_range>");
   if (ikTaskSet) {
     std::map<std::string, int> seen;
     for (const auto& task : ikTaskSet.get()->objects) {

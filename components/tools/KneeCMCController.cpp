@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <regex>
 
 namespace kneesim {
@@ -199,13 +200,6 @@ int integrateDormandPrince(const Rate& rate, SimTK::Vector& z, double T, double&
   return evaluations;
 }
 
-// Diagnostics (KNEESIM_CMC_TRACE=REGEX, e.g. "knee_.*_r|pf_.*_r"): per window, to stderr, the coordinates matching it
-// at s and on the plan at t+T (raw and projected accelerations), the previous window's plan against the state reached,
-// the knee_contact force at both, and the non-muscle levels above 20. Off unless set.
-const char* traceFilter() {
-  static const char* f = std::getenv("KNEESIM_CMC_TRACE");
-  return f;
-}
 double contactTotal(const Model& model, const SimTK::State& s) {
   try {
     static thread_local const Model* cached = nullptr;
@@ -216,6 +210,42 @@ double contactTotal(const Model& model, const SimTK::State& s) {
   } catch (...) {
     return SimTK::NaN;
   }
+}
+
+// Diagnostics (trace_coordinates): each force group's share of the accelerations at s, the accelerations with every
+// force less those with the group's Simbody forces disabled; a group is a contact (by its name) or a component type
+// (the ligaments, the muscles, ...), and "other" the Simbody forces of no component (gravity). `project` maps a share
+// as the window's problem sees it (the 6-dof mode's projection; identity otherwise). The shares sum to the total.
+std::vector<std::pair<std::string, SimTK::Vector>> forceShares(const Model& model, const SimTK::State& s,
+                                                              const std::function<SimTK::Vector(const SimTK::Vector&)>& project) {
+  const SimTK::GeneralForceSubsystem& forces = model.buildContext().forces;
+  std::map<const ModelElement*, std::string> groupOf;
+  model.forEach([&](const Component& c) {
+    if (!dynamic_cast<const Force*>(&c)) return;
+    if (const ModelElement* e = model.elementOf(c))
+      groupOf[e] = c.typeName().find("Contact") != std::string::npos ? c.name() : c.typeName();
+  });
+  std::map<std::string, std::vector<SimTK::ForceIndex>> members;
+  for (int i = 0; i < forces.getNumForces(); ++i) {
+    const SimTK::Force& f = forces.getForce(SimTK::ForceIndex(i));
+    std::string group = "other";
+    if (SimTK::Force::Custom::isInstanceOf(f)) {
+      const auto* e = dynamic_cast<const ModelElement*>(&customForceImplementation(SimTK::Force::Custom::downcast(f)));
+      if (auto it = groupOf.find(e); it != groupOf.end()) group = it->second;
+    }
+    members[group].push_back(SimTK::ForceIndex(i));
+  }
+  SimTK::State all = s;
+  model.system().realize(all, SimTK::Stage::Acceleration);
+  const SimTK::Vector total = all.getUDot();
+  std::vector<std::pair<std::string, SimTK::Vector>> out;
+  for (const auto& [group, indices] : members) {
+    SimTK::State without = s;
+    for (SimTK::ForceIndex i : indices) forces.setForceIsDisabled(without, i, true);
+    model.system().realize(without, SimTK::Stage::Acceleration);
+    out.emplace_back(group, project(total - without.getUDot()));
+  }
+  return out;
 }
 
 }  // namespace
@@ -253,6 +283,14 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   }
   if (!settings_.zeroAcceleration.empty()) secondary_ = cmc::secondaryCoordinates(model, s, settings_.zeroAcceleration);
   rampFrom_ = controls_;
+  if (!settings_.trace.empty()) {
+    try {
+      trace_ = std::make_unique<std::regex>(settings_.trace);
+    } catch (const std::regex_error& e) {
+      throw InputError("computed muscle control: trace_coordinates '" + settings_.trace + "' is not a regular expression (" + e.what() +
+                       "); give an ECMAScript regex of coordinate names, e.g. knee_.*_r|pf_.*_r, or leave it empty");
+    }
+  }
 }
 
 double KneeCMCController::control(int i, const SimTK::State& s) const {
@@ -480,8 +518,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   WindowProblem problem;
   try {
     SimTK::Vector udotPlan = s.getUDot();
-    if (secondary_.size() > 0)
-      udotPlan = cmc::ZeroTranslationProjection(cmc::accelerationSensitivity(model_, s, secondary_), secondary_, s.getTime()).project(udotPlan);
+    std::unique_ptr<cmc::ZeroTranslationProjection> planProjection;
+    if (secondary_.size() > 0) {
+      planProjection = std::make_unique<cmc::ZeroTranslationProjection>(cmc::accelerationSensitivity(model_, s, secondary_), secondary_, s.getTime());
+      udotPlan = planProjection->project(udotPlan);
+    }
     const auto coords = model_.coordinates();
     for (std::size_t j = 0; j < coords.size(); ++j) {
       const CoordinateAddress a = model_.buildContext().address(*coords[j]);
@@ -491,6 +532,24 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       const Coordinate* c = model_.findCoordinate(name);
       if (!c) throw InputError(model_.describe() + " has no free coordinate '" + name + "'; name one of its coordinates");
       plannedAcceleration_[static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin())] = 0;
+    }
+    if (settings_.planHeldAtEquilibrium && planProjection) {
+      // q_x planned to follow its quasi-static equilibrium as the tracked coordinates move (the header says why):
+      // dq_x,eq / dq_t = -(S_x,xx)^-1 (du'/dq_t)_x, by the same central differences as S_x.
+      std::vector<std::string> trackedNames;
+      for (const Task& task : tasks_) trackedNames.push_back(coords[task.coordinate]->name());
+      const SimTK::Matrix St = cmc::accelerationSensitivity(model_, s, cmc::secondaryCoordinates(model_, s, trackedNames));
+      std::vector<std::size_t> planIndex;  // each q_x coordinate's place among the model's coordinates
+      for (std::size_t i = 0; i < secondary_.size(); ++i) {
+        const Coordinate* c = model_.findCoordinate(secondary_.names[i]);
+        planIndex.push_back(static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin()));
+        plannedAcceleration_[planIndex.back()] = 0;
+      }
+      for (std::size_t k = 0; k < tasks_.size(); ++k) {
+        const SimTK::Vector dq = planProjection->shift(St.col(static_cast<int>(k)));
+        for (std::size_t i = 0; i < secondary_.size(); ++i) plannedAcceleration_[planIndex[i]] += dq[static_cast<int>(i)] * desired_qdd_[k];
+      }
+      report.sensitivityRealizations += 2 * static_cast<int>(tasks_.size());
     }
     plannedFeedforward_.assign(coords.size(), 0.0);
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
@@ -527,10 +586,10 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     return report;
   }
   report.sensitivityRealizations = 4 * static_cast<int>(secondary_.size());  // S_x at s (the plan) and at t+T
-  if (traceFilter()) {
-    static std::vector<double> previousPlanQ;
-    static double previousPlanTime = SimTK::NaN;
-    const std::regex filter(traceFilter());
+  if (trace_) {
+    std::vector<double>& previousPlanQ = tracePreviousPlanQ_;
+    double& previousPlanTime = tracePreviousPlanTime_;
+    const std::regex& filter = *trace_;
     const auto coords = model_.coordinates();
     SimTK::State e = s;
     setPlannedKinematics(e, s, settings_.window);
@@ -546,6 +605,19 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
                    c.name().c_str(), model_.coordinateValue(s, c), model_.coordinateSpeed(s, c), s.getUDot()[u], plannedAcceleration_[j],
                    model_.coordinateValue(e, c), e.getUDot()[u], reached ? "" : "\n");
       if (reached) std::fprintf(stderr, " | last plan q=%+.6f (miss %+.3e)\n", previousPlanQ[j], model_.coordinateValue(s, c) - previousPlanQ[j]);
+    }
+    {
+      // The force groups' shares of the tracked accelerations on the plan at t+T, as the window's problem takes them.
+      std::unique_ptr<cmc::ZeroTranslationProjection> projection;
+      if (secondary_.size() > 0)
+        projection = std::make_unique<cmc::ZeroTranslationProjection>(cmc::accelerationSensitivity(model_, e, secondary_), secondary_, s.getTime());
+      const auto shares = forceShares(model_, e, [&](const SimTK::Vector& v) { return projection ? projection->project(v) : v; });
+      for (std::size_t k = 0; k < tasks_.size(); ++k) {
+        std::fprintf(stderr, "TRACE   shares of %s's acceleration at t+T [rad/s^2]:", tasks_[k].name.c_str());
+        for (const auto& [group, udot] : shares)
+          if (std::abs(udot[uIndex_[k]]) > 1) std::fprintf(stderr, " %s %+.1f", group.c_str(), udot[uIndex_[k]]);
+        std::fprintf(stderr, "\n");
+      }
     }
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
       std::fprintf(stderr, "TRACE   task %-12s qdd_des=%+.4e udot(s)=%+.4e rhs=%+.4e", tasks_[k].name.c_str(), desired_qdd_[k], s.getUDot()[uIndex_[k]],
@@ -568,9 +640,32 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
   // 3. Static optimisation (Eq. 13), fast or slow target.
   const bool ok = optimise(problem, levels_, report);
   report.optimiseSeconds = since(start);
-  if (traceFilter())
+  if (trace_) {
     for (std::size_t i = 0; i < actuators_.size(); ++i)
       if (!actuators_[i]->isMuscle() && std::abs(levels_[i]) > 20) std::fprintf(stderr, "TRACE   level %s = %.1f\n", actuators_[i]->name().c_str(), levels_[i]);
+    // The muscles the optimum asks above 100 N at t+T: level, force at s and asked, and the potentials (per kN) on the
+    // tracked coordinates as the window uses them (projected in the 6-dof mode) and unprojected (constrained only).
+    SimTK::State e = s;
+    setPlannedKinematics(e, s, settings_.window);
+    model_.system().realize(e, SimTK::Stage::Acceleration);
+    std::unique_ptr<ConstrainedResponse> constrained;
+    if (model_.matter().getNumConstraints() > 0) constrained = std::make_unique<ConstrainedResponse>(model_.matter(), e);
+    for (std::size_t i = 0; i < actuators_.size(); ++i) {
+      if (!actuators_[i]->isMuscle()) continue;
+      const double asked = problem.gain[i] * levels_[i] + problem.bias[i];
+      if (std::abs(asked) < 100) continue;
+      SimTK::Vector tau(s.getNU()), udot;
+      tau = 0;
+      actuators_[i]->addUnitGeneralizedForces(e, tau);
+      model_.matter().multiplyByMInv(e, tau, udot);
+      if (constrained) constrained->apply(udot);
+      std::fprintf(stderr, "TRACE   muscle %-10s level %.4f in [%.4f, %.4f] force(s) %.1f asked %.1f N | per kN:", actuators_[i]->name().c_str(), levels_[i],
+                   problem.lower[i], problem.upper[i], actuators_[i]->actuation(s), asked);
+      for (std::size_t k = 0; k < tasks_.size(); ++k)
+        std::fprintf(stderr, " %s %+.1f (unprojected %+.1f)", tasks_[k].name.c_str(), 1e3 * problem.A[k][i], 1e3 * udot[uIndex_[k]]);
+      std::fprintf(stderr, "\n");
+    }
+  }
   if (!ok) {
     report.seconds = since(start);
     return report;  // previous controls kept
@@ -674,7 +769,7 @@ void KneeCMCController::excitations(const SimTK::State& s, const WindowProblem& 
       const bool atBound = controls_[i] <= problem.controlMin[i] || controls_[i] >= problem.controlMax[i];
       if (stepFourAtBound[i]) --report.excitationsAtBound;
       if (atBound && std::abs(f[i] - forceTarget[i]) > forceTolerance(gain[i])) ++report.excitationsAtBound;
-      if (traceFilter() && std::abs(f[i] - forceTarget[i]) > 1)
+      if (trace_ && std::abs(f[i] - forceTarget[i]) > 1)
         std::fprintf(stderr, "TRACE   force solve %s: target %.2f N, reached %.2f N at u = %.6f in [%g, %g]; plan's forces at the bounds %.2f, %.2f N; level %.5f in [%.5f, %.5f]\n",
                      actuators_[i]->name().c_str(), forceTarget[i], f[i], controls_[i], problem.controlMin[i], problem.controlMax[i], problem.forceAtMin[i],
                      problem.forceAtMax[i], levels_[i], problem.lower[i], problem.upper[i]);
@@ -725,6 +820,35 @@ std::vector<double> KneeCMCController::forwardForcesAfterWindow(const SimTK::Sta
   return f;
 }
 
+void KneeCMCController::traceWindowPath(const SimTK::State& s) {
+  if (!trace_) return;
+  const auto coords = model_.coordinates();
+  const double t = s.getTime(), T = settings_.window;
+  SimTK::State w = s;
+  w.invalidateAllCacheAtOrAbove(SimTK::Stage::Velocity);
+  windowIntegrator_->initialize(w);
+  SimTK::State plan = s;
+  for (int quarter = 1; quarter <= 4; ++quarter) {
+    const double dt = T * quarter / 4;
+    windowIntegrator_->stepTo(t + dt);
+    const SimTK::State& x = windowIntegrator_->getState();
+    setPlannedKinematics(plan, s, dt);
+    std::fprintf(stderr, "TRACE   path t+%.4f:", dt);
+    for (std::size_t j = 0; j < coords.size(); ++j) {
+      const Coordinate& c = *coords[j];
+      if (!std::regex_match(c.name(), *trace_)) continue;
+      const CoordinateAddress a = model_.buildContext().address(c);
+      const int u = model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u;
+      const double ka = plannedFeedforward_[j];
+      const double planAcc = ka == 0 ? plannedAcceleration_[j]
+                                     : ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * desired_.acceleration(j, t + T);
+      std::fprintf(stderr, " %s dq=%+.2e du=%+.2e udot=%+.3e plan=%+.3e", c.name().c_str(), model_.coordinateValue(x, c) - model_.coordinateValue(plan, c),
+                   model_.coordinateSpeed(x, c) - model_.coordinateSpeed(plan, c), x.getUDot()[u], planAcc);
+    }
+    std::fprintf(stderr, "\n");
+  }
+}
+
 std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {
   // The muscle states alone are integrated over the window, the kinematics prescribed by the plan (as OpenSim's
   // CMC integrates its actuator subsystem with the coordinates prescribed): each muscle's force at t+T then
@@ -736,6 +860,10 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   const double h = settings_.window / kWindowSteps;
   SimTK::State& w = windowState_;
   w = s;
+  // Only the forces z' depends on, no constraints (tools/AuxiliaryStateDynamics.h: on og1 this integration was half
+  // of the run, the constraint solve and the ligaments' paths most of it).
+  if (!windowForces_) windowForces_ = std::make_unique<AuxiliaryStateDynamics>(model_);
+  windowForces_->disableOthers(w);
   const SimTK::Vector z0 = s.getZ();
   SimTK::Vector z = z0;
   auto rate = [&](double dt, const SimTK::Vector& zAt, SimTK::Vector& out) {
@@ -761,11 +889,20 @@ void KneeCMCController::followDesiredKinematics(SimTK::State& s, double t1) {
   const double t0 = s.getTime();
   const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / settings_.window * kWindowSteps - 1e-9)));
   const double h = (t1 - t0) / steps;
+  // The free coordinates (Settings::free) stay where s has them, at rest: their desired values are those of an IK
+  // that held them (DM og1: the patella's pf_ty_r 8.2 mm there, -1.5 mm settled), and the muscles crossing the knee
+  // would otherwise integrate their fibre lengths along paths of a pose the run never has.
+  std::vector<bool> held(coords.size(), false);
+  std::vector<double> heldValue(coords.size(), 0.0);
+  for (const std::string& name : settings_.free) {
+    const auto j = static_cast<std::size_t>(std::find(coords.begin(), coords.end(), model_.findCoordinate(name)) - coords.begin());
+    if (j < coords.size()) held[j] = true, heldValue[j] = model_.coordinateValue(s, *coords[j]);
+  }
   auto pose = [&](double t) {
     s.setTime(t);
     for (std::size_t j = 0; j < coords.size(); ++j) {
-      model_.setCoordinateValue(s, *coords[j], desired_.value(j, t));
-      model_.setCoordinateSpeed(s, *coords[j], desired_.speed(j, t));
+      model_.setCoordinateValue(s, *coords[j], held[j] ? heldValue[j] : desired_.value(j, t));
+      model_.setCoordinateSpeed(s, *coords[j], held[j] ? 0.0 : desired_.speed(j, t));
     }
   };
   SimTK::Vector z = s.getZ(), k1, k2, k3, k4;

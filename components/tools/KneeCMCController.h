@@ -78,17 +78,26 @@
 // forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
 // whose patellar ligament is at zero strain at the reference pose, the quadriceps have no potential to extend the
 // knee until the ligament is stretched.
-// Diagnostics: KNEESIM_CMC_TRACE=REGEX prints, per window to stderr, the coordinates matching it at s and on the plan at
+// Settings::planHeldAtEquilibrium plans the q_x instead with the acceleration of their quasi-static equilibrium as the
+// tracked coordinates move: q''_x = J q''_des, J = dq_x,eq/dq_t = -(S_x,xx)^-1 (du'/dq_t)_x (the projection's shift of
+// the tracked coordinates' own acceleration sensitivities: 2 more realizations per tracked coordinate and window). Why:
+// a patella travels with the knee, at its acceleration, and the vasti insert on it; planned unaccelerated, the plan
+// gave them a fibre velocity at t+T off by ~0.03 v_max l_M0 on the generated knee flexing 0-30-0 deg in 0.4 s (~10 % of
+// force on the force-velocity slope), and the knee tracked to 1.03 deg RMS; planned at equilibrium, 0.41 deg
+// (tests/tools/knee_flexion_tracking_test.cpp). Velocity terms of the coupling (dJ/dt q'_t) are left out.
+// Diagnostics: Settings::trace (CMCTool's trace_coordinates, a regex) prints, per window to stderr, the coordinates matching it at s and on the plan at
 // t+T, the previous plan against the state reached, the knee_contact force at both, the desired accelerations, the
 // non-muscle levels above 20 and the muscles the force solve misses by over 1 N (examples/dm_gait_cmc/README.md).
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
+#include "tools/AuxiliaryStateDynamics.h"
 #include "tools/CoordinateTrajectory.h"
 #include "tools/ZeroTranslationPotentials.h"
 
 #include <functional>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -135,6 +144,16 @@ class KneeCMCController : public ControlSource {
     // Plan the free coordinates to reach their quasi-static equilibrium at t+T instead (the header says why and what
     // it costs).
     bool settleFreeInPlan = false;
+    // 6-dof mode: plan each q_x coordinate with the acceleration of its quasi-static equilibrium as the tracked
+    // coordinates move, q''_x = (dq_x,eq/dq_t) q''_des (the header says why), instead of unaccelerated.
+    bool planHeldAtEquilibrium = false;
+    // Diagnostics (CMCTool's trace_coordinates; empty: off): an ECMAScript regex of coordinate names; per window, to
+    // stderr, the matching coordinates at s and on the plan at t+T (raw and planned accelerations), the previous plan
+    // against the state reached, the knee_contact force at both, each task's desired acceleration and own-reserve
+    // potential, each force group's share of the tracked accelerations at t+T (contacts by name, the rest by type), the
+    // muscles asked above 100 N with their potentials, the non-muscle levels above 20, the muscles the force solve
+    // misses by over 1 N, and the window's true path against its plan (traceWindowPath: one more integration of it).
+    std::string trace;
   };
   // One window's static optimisation problem at s (steps 2 and 3): the tracked accelerations are
   //   q''_k = rhs_k + sum_i A_ki f_i  ... written as  q''_k(a) - q''_des,k = sum_i A_ki (gain_i a_i + bias_i) - rhs_k,
@@ -206,8 +225,13 @@ class KneeCMCController : public ControlSource {
   std::vector<double> forwardForcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
   const std::vector<double>& levels() const { return levels_; }
   // s carried to time t1 with the present controls held: the auxiliary (muscle) states integrated, the coordinates on the
-  // desired kinematics (OpenSim's CMC actuator subsystem with zero corrections); s ends at t1 on the desired q, q'.
+  // desired kinematics (OpenSim's CMC actuator subsystem with zero corrections), the free coordinates (Settings::free) held
+  // where s has them, at rest; s ends at t1 on the desired q, q' (the free coordinates as held).
   void followDesiredKinematics(SimTK::State& s, double t1);
+  // Diagnostics (Settings::trace; nothing without it): the window from s integrated on a copy with the present
+  // controls, stopping at T/4, T/2, 3T/4 and T, and per traced coordinate the state reached against the window's plan
+  // there (q, u and the acceleration): where inside the window the true motion leaves the plan. The run is not changed.
+  void traceWindowPath(const SimTK::State& s);
 
  private:
   const Model& model_;
@@ -224,11 +248,15 @@ class KneeCMCController : public ControlSource {
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
   std::vector<double> plannedFeedforward_;   // per coordinate: its task's ka, 0 if untracked
   SimTK::State windowState_;                 // forcesAfterWindow's work state
+  std::unique_ptr<AuxiliaryStateDynamics> windowForces_;  // ... with only what z' needs on (AuxiliaryStateDynamics.h)
   double windowStep_ = 0;                    // ... and its last step [s] (the next window's first guess)
   bool excluded(std::size_t i) const { return !settings_.excluded.empty() && settings_.excluded[i]; }
   void setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const;
   std::unique_ptr<simulation::StepIntegrator> windowIntegrator_;
   cmc::SecondaryCoordinates secondary_;  // the 6-dof mode's q_x (empty: off)
+  std::unique_ptr<std::regex> trace_;    // Settings::trace compiled (null: off)
+  std::vector<double> tracePreviousPlanQ_;  // ... the last window's plan at its t+T, to compare with the state reached
+  double tracePreviousPlanTime_ = SimTK::NaN;
 };
 
 }  // namespace kneesim

@@ -14,7 +14,7 @@ namespace {
 constexpr double kMassRatioLimit = 1e12;
 
 std::string where(const Body& b) {
-  const SourceLocation& at = b.mass.location().known() ? b.mass.location() : b.location();
+  const SourceLocation& at = b.locationOf(b.mass);
   return at.known() ? " (" + at.str() + ")" : "";
 }
 

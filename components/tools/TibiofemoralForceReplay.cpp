@@ -53,8 +53,8 @@ TibiofemoralForceRow TibiofemoralForceProbe::at(const SimTK::State& s) const {
   const SimTK::Vec3 fLateral_B(v[lateral_], v[lateral_ + 1], v[lateral_ + 2]);
   TibiofemoralForceRow row;
   row.time = s.getTime();
-  row.medial = -SimTK::dot(fMedial_B, a_B_);
-  row.lateral = -SimTK::dot(fLateral_B, a_B_);
+  row.medial = insertCompression(fMedial_B, a_B_);
+  row.lateral = insertCompression(fLateral_B, a_B_);
   row.total = row.medial + row.lateral;
   return row;
 }
@@ -92,7 +92,7 @@ int setStateFromRow(const Model& model, const io::StorageTable& table, std::size
 void TibiofemoralForcesTool::validate(DiagnosticList& out) const {
   const Vec3d& a = tibiaLongAxis();
   if (a[0] == 0 && a[1] == 0 && a[2] == 0)
-    out.error(tibiaLongAxis.location().known() ? tibiaLongAxis.location() : location(), describe() + ": tibia_long_axis is 0 0 0",
+    out.error(locationOf(tibiaLongAxis), describe() + ": tibia_long_axis is 0 0 0",
               "give the tibia's proximal axis in its body frame, 0 1 0 in OpenSim models");
   if (outputFile().empty()) out.error(location(), describe() + ": output_file is empty", "e.g. tibiofemoral_forces.csv");
 }

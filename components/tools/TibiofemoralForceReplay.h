@@ -31,6 +31,10 @@ struct TibiofemoralForceRow {
   double medial = 0, lateral = 0, total = 0;  // [N], compressive
 };
 
+// The law above, written once for the replay and for a run's force outputs (tools/TibiofemoralForces.h): the
+// compression on the insert of the contact force f_B on it, along the tibia's long axis a_B. [N]
+inline double insertCompression(const SimTK::Vec3& f_B, const SimTK::UnitVec3& a_B) { return -SimTK::dot(f_B, a_B); }
+
 // The forces of one contact at a state (realized to Position or further).
 class TibiofemoralForceProbe {
  public:

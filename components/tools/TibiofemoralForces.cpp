@@ -51,17 +51,23 @@ std::string tibiofemoralContactName(const io::StorageTable& forces, const std::s
 }
 
 gait::KneeForces tibiofemoralForces(const io::StorageTable& forces, const std::string& contact) {
-  for (const std::string& c : {column(contact, kMedial), column(contact, kLateral), contact + ".casting_force_y"})
-    if (forces.columnIndex(c) < 0)
-      throw InputError(source(forces) + ": no column '" + c + "' (ElasticFoundationContact's output, in the NAME_forces.sto that CMCTool and ForwardTool write)");
+  std::vector<std::vector<double>> f[2];  // per region, the x, y, z columns of its casting force
+  const char* regions[2] = {kMedial, kLateral};
+  for (int r = 0; r < 2; ++r)
+    for (const char* axis : {"x", "y", "z"}) {
+      const std::string c = contact + "." + regions[r] + "_casting_force_" + axis;
+      if (forces.columnIndex(c) < 0)
+        throw InputError(source(forces) + ": no column '" + c + "' (ElasticFoundationContact's output, in the NAME_forces.sto that CMCTool and ForwardTool write)");
+      f[r].push_back(forces.column(c));
+    }
+  // The casting body's y axis is the tibia's long axis (the header's assumption).
+  const SimTK::UnitVec3 a_B(0, 1, 0);
   gait::KneeForces out;
   out.time = forces.time();
-  const auto medial = forces.column(column(contact, kMedial)), lateral = forces.column(column(contact, kLateral)),
-             total = forces.column(contact + ".casting_force_y");
   for (std::size_t i = 0; i < out.time.size(); ++i) {
-    out.medial.push_back(-medial[i]);  // the force on the tibia along -y is compression
-    out.lateral.push_back(-lateral[i]);
-    out.total.push_back(-total[i]);
+    out.medial.push_back(insertCompression(SimTK::Vec3(f[0][0][i], f[0][1][i], f[0][2][i]), a_B));
+    out.lateral.push_back(insertCompression(SimTK::Vec3(f[1][0][i], f[1][1][i], f[1][2][i]), a_B));
+    out.total.push_back(out.medial.back() + out.lateral.back());  // as the replay: the regions cover the contact
   }
   return out;
 }

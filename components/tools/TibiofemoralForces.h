@@ -2,9 +2,10 @@
 // The tibiofemoral contact forces of a co-simulation as the instrumented implant measures them: the
 // compressive load on the tibial insert along the tibia's long axis, medial, lateral and total [N], over
 // the trial's own time. Taken from a contact's outputs in a force-outputs table (NAME_forces.sto, written
-// by CMCTool and ForwardTool; plugins/contact/ElasticFoundationContact.h):
-//   compression = -REGION_casting_force_y,
-// the force on the casting body in its own frame, along its y axis. This assumes what DM.osim, Lenhart
+// by CMCTool and ForwardTool; plugins/contact/ElasticFoundationContact.h) by the replay's law
+// (insertCompression, tools/TibiofemoralForceReplay.h) with the long axis a_B = y:
+//   compression = -REGION_casting_force . y,
+// REGION_casting_force_x/_y/_z the force on the casting body in its own frame. This assumes what DM.osim, Lenhart
 // 2015 and the JAM models do: the tibial insert (or cartilage) is the casting mesh, fixed to the tibia,
 // whose y axis is its long axis (OpenSim's segment convention: y proximal), so the femur pushes it along -y.
 // The regions are the contact's region_names (medial lateral by default): medial + lateral = total.

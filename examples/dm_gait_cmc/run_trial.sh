@@ -152,9 +152,12 @@ covers "$trc_first" "$trc_last" "$t0" "$tf" 0.0042 ||
 
 # 2. Inverse kinematics with the knee's secondary coordinates held (DM_Setup_IK.xml says why).
 ik_setup="$out/${trial}_Setup_IK.xml" ik_mot="$out/${trial}_ik.mot"
-# 0.05 s of margin (6 frames at 120 Hz) for the CMC's filter and splines, within the markers' frames.
-ik_t0="$(awk -v t="$t0" -v f="$trc_first" 'BEGIN { v = t - 0.05; if (v < f) v = f; printf "%.10g", v }')"
-ik_tf="$(awk -v t="$tf" -v l="$trc_last" 'BEGIN { v = t + 0.05; if (v > l) v = l; printf "%.10g", v }')"
+# 0.25 s of margin, within the markers' frames: CMC's start-up window begins 0.03 s before the cycle, and the
+# desired kinematics' 6 Hz low-pass (OpenSim's 3rd-order Butterworth run both ways, functions/ButterworthLowpass.h)
+# still feels a data end ~0.15 s in (time constant 1/(2 pi 6 Hz) = 27 ms, 1 % after ~5 of them). With 0.05 s the
+# heel-strike state moved with the IK's length (session 24, H2: og1's contact at t0 447 N or 909 N).
+ik_t0="$(awk -v t="$t0" -v f="$trc_first" 'BEGIN { v = t - 0.25; if (v < f) v = f; printf "%.10g", v }')"
+ik_tf="$(awk -v t="$tf" -v l="$trc_last" 'BEGIN { v = t + 0.25; if (v > l) v = l; printf "%.10g", v }')"
 esc() { printf '%s' "$1" | sed 's/[&|\\]/\\&/g'; }
 sed_drop=""
 for name in $dropped; do sed_drop="$sed_drop/<IKMarkerTask name=\"$name\">/d;"; done

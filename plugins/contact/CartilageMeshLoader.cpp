@@ -98,17 +98,16 @@ void CartilageMeshLoader::loadSurface() {
 }
 
 void CartilageMeshLoader::validate(DiagnosticList& out) const {
-  auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
-  if (elasticModulus() <= 0) out.error(at(elasticModulus), describe() + ": elastic_modulus must be > 0 Pa", "cartilage is about 5e6 Pa");
+  if (elasticModulus() <= 0) out.error(locationOf(elasticModulus), describe() + ": elastic_modulus must be > 0 Pa", "cartilage is about 5e6 Pa");
   if (poissonsRatio() <= -1 || poissonsRatio() >= 0.5)
-    out.error(at(poissonsRatio), describe() + ": poissons_ratio " + poissonsRatio.text() + " must be in (-1, 0.5); at 0.5 the foundation modulus is infinite",
+    out.error(locationOf(poissonsRatio), describe() + ": poissons_ratio " + poissonsRatio.text() + " must be in (-1, 0.5); at 0.5 the foundation modulus is infinite",
               "cartilage is about 0.45");
   if (!useVariableThickness() && thickness() <= 0)
-    out.error(at(thickness), describe() + ": thickness must be > 0 m", "give the cartilage thickness in metres (3 mm = 0.003)");
+    out.error(locationOf(thickness), describe() + ": thickness must be > 0 m", "give the cartilage thickness in metres (3 mm = 0.003)");
   if (thickness() > 0.05)
-    out.error(at(thickness), describe() + ": thickness " + thickness.text() + " m is over 5 cm: is it in millimetres?", "give it in metres");
+    out.error(locationOf(thickness), describe() + ": thickness " + thickness.text() + " m is over 5 cm: is it in millimetres?", "give it in metres");
   if (minThickness() <= 0 || maxThickness() < minThickness())
-    out.error(at(minThickness), describe() + ": need 0 < min_thickness <= max_thickness", "e.g. 0.0005 and 0.01 m");
+    out.error(locationOf(minThickness), describe() + ": need 0 < min_thickness <= max_thickness", "e.g. 0.0005 and 0.01 m");
 }
 
 void CartilageMeshLoader::loadData(DiagnosticList& out) {

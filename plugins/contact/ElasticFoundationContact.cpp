@@ -38,16 +38,15 @@ const Choices<geometry::ContactBackend>& contactBackendChoices() {
 }
 
 void ElasticFoundationContact::validate(DiagnosticList& out) const {
-  auto at = [&](const PropertyBase& p) { return p.location().known() ? p.location() : location(); };
   if (maxProximity() <= minProximity())
-    out.error(at(maxProximity), describe() + ": max_proximity must exceed min_proximity", "e.g. 0 and 0.01 m");
+    out.error(locationOf(maxProximity), describe() + ": max_proximity must exceed min_proximity", "e.g. 0 and 0.01 m");
   if (maxProximity() > 0.1)
-    out.error(at(maxProximity), describe() + ": max_proximity " + maxProximity.text() + " m is over 10 cm: is it in millimetres?", "give metres");
-  if (threads() < 0) out.error(at(threads), describe() + ": threads must be >= 0", "0 uses every core");
+    out.error(locationOf(maxProximity), describe() + ": max_proximity " + maxProximity.text() + " m is over 10 cm: is it in millimetres?", "give metres");
+  if (threads() < 0) out.error(locationOf(threads), describe() + ": threads must be >= 0", "0 uses every core");
   if (!std::isfinite(coherenceSlack()))
-    out.error(at(coherenceSlack), describe() + ": coherence_slack must be a finite length [m]",
+    out.error(locationOf(coherenceSlack), describe() + ": coherence_slack must be a finite length [m]",
               "e.g. 1e-04 (0.1 mm); 0 collects the lists at every evaluation; -1 chooses it from the target mesh");
-  if (regionNames().size() != 2) out.error(at(regionNames), describe() + ": region_names needs 2 names", "e.g. medial lateral");
+  if (regionNames().size() != 2) out.error(locationOf(regionNames), describe() + ": region_names needs 2 names", "e.g. medial lateral");
 }
 
 geometry::ContactOptions ElasticFoundationContact::contactOptions() const {
@@ -225,7 +224,7 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
     evaluator = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), contactOptions(),
                                                [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
   } catch (const std::exception& e) {
-    throw InputError((broadphase.location().known() ? broadphase.location() : location()).str() + ": " + describe() + ": broadphase " +
+    throw InputError(locationOf(broadphase).str() + ": " + describe() + ": broadphase " +
                      geometry::toString(choice) + ": " + e.what() +
                      (choice == geometry::ContactBackend::Gpu ? " (use cpu, or auto to fall back to the CPU)" : ""));
   }

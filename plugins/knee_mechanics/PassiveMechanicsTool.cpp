@@ -74,7 +74,7 @@ bool isRotational(const Coordinate& c) { return c.motionType() != Coordinate::Mo
 void PassiveMechanicsTool::validate(DiagnosticList& out) const {
   if (!(flexionStep() > 0) || !std::isfinite(flexionStep())) out.error(flexionStep.location(), describe() + ": flexion_step must be > 0", "e.g. 5");
   if (!std::isfinite(flexionStart()) || !std::isfinite(flexionEnd()))
-    out.error(flexionEnd.location().known() ? flexionEnd.location() : location(), describe() + ": flexion_start and flexion_end must be finite [deg]");
+    out.error(locationOf(flexionEnd), describe() + ": flexion_start and flexion_end must be finite [deg]");
   else if (flexionEnd() < flexionStart()) out.error(flexionEnd.location(), describe() + ": flexion_end must be >= flexion_start");
   else if (flexionStep() > 0 && (flexionEnd() - flexionStart()) / flexionStep() > kMaxFlexionFrames)
     out.error(flexionStep.location(), describe() + ": flexion_step " + flexionStep.text() + " deg from " + flexionStart.text() + " to " + flexionEnd.text() +

@@ -33,9 +33,6 @@ double BlankevoortLaw::energyPerSlackLength(double e) const {
 
 namespace {
 
-const SourceLocation& at(const PropertyBase& p, const Component& c) {
-  return p.location().known() ? p.location() : c.location();
-}
 
 // The Simbody force element: the bundle as built, with its path and its slack length l0.
 class LigamentForceElement : public SimTK::Force::Custom::Implementation, public ModelElement {
@@ -91,25 +88,25 @@ const LigamentForceElement& elementOfBundle(const LigamentBundle& l) { return el
 
 void LigamentBundle::validate(DiagnosticList& out) const {
   if (linearStiffness() < 0 || !std::isfinite(linearStiffness()))
-    out.error(at(linearStiffness, *this), describe() + ": linear_stiffness must be >= 0 N, got " + linearStiffness.text(),
+    out.error(locationOf(linearStiffness), describe() + ": linear_stiffness must be >= 0 N, got " + linearStiffness.text(),
               "give the force per unit strain of the linear region (thesis Table 3: 1000 to 5000 N)");
   if (!(transitionStrain() > 0) || !std::isfinite(transitionStrain()))
-    out.error(at(transitionStrain, *this), describe() + ": transition_strain must be > 0, got " + transitionStrain.text(),
+    out.error(locationOf(transitionStrain), describe() + ": transition_strain must be > 0, got " + transitionStrain.text(),
               "use 0.06 (2 e_l with e_l = 0.03)");
   if (dampingCoefficient() < 0 || !std::isfinite(dampingCoefficient()))
-    out.error(at(dampingCoefficient, *this), describe() + ": damping_coefficient must be >= 0, got " + dampingCoefficient.text(),
+    out.error(locationOf(dampingCoefficient), describe() + ": damping_coefficient must be >= 0, got " + dampingCoefficient.text(),
               "negative damping adds energy; use 0.003 N s (OpenSim's default) or 0");
   if (slackLength.isSet() && referenceStrain.isSet())
-    out.error(at(referenceStrain, *this), describe() + ": both slack_length and reference_strain are given",
+    out.error(locationOf(referenceStrain), describe() + ": both slack_length and reference_strain are given",
               "keep one: slack_length in metres, or reference_strain to compute it at the default pose");
   else if (referenceStrain.isSet()) {
     if (!(referenceStrain() > -1) || !std::isfinite(referenceStrain()))
-      out.error(at(referenceStrain, *this), describe() + ": reference_strain must be > -1, got " + referenceStrain.text(),
+      out.error(locationOf(referenceStrain), describe() + ": reference_strain must be > -1, got " + referenceStrain.text(),
                 "a strain of -1 would make the slack length infinite");
   } else if (!slackLength.isSet()) {
     out.error(location(), describe() + ": no slack_length", "add <slack_length> (m), or <reference_strain> (thesis Eq. 4)");
   } else if (!(slackLength() > 0) || !std::isfinite(slackLength())) {
-    out.error(at(slackLength, *this), describe() + ": slack_length must be > 0 m, got " + slackLength.text(),
+    out.error(locationOf(slackLength), describe() + ": slack_length must be > 0 m, got " + slackLength.text(),
               "give the length at which the bundle starts to carry tension");
   }
 }

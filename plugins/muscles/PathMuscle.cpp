@@ -130,10 +130,6 @@ MuscleParameters PathMuscle::parameters() const {
   return {maxIsometricForce(), optimalFiberLength(), tendonSlackLength(), pennationAngleAtOptimal(), maxContractionVelocity()};
 }
 
-const SourceLocation& PathMuscle::locationOf(const PropertyBase& p) const {
-  return p.location().known() ? p.location() : location();
-}
-
 void PathMuscle::requirePositive(const Property<double>& p, const char* fix, DiagnosticList& out) const {
   if (!(p() > 0) || !std::isfinite(p())) out.error(locationOf(p), describe() + ": " + p.name() + " must be > 0, got " + p.text(), fix);
 }

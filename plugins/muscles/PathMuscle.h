@@ -124,7 +124,6 @@ class PathMuscle : public Actuator {
   // For the muscle types' validate(): where an error about `p` points (its line, or the muscle's when the value is
   // a default); p > 0 and finite; and the checks every fixed-width-pennation, first-order-activation muscle shares:
   // minimum_activation in [0, 1), maximum_pennation_angle in (0, pi/2] and above pennation_angle_at_optimal.
-  const SourceLocation& locationOf(const PropertyBase& p) const;
   void requirePositive(const Property<double>& p, const char* fix, DiagnosticList& out) const;
   void validateActivationFloorAndPennationLimit(const Property<double>& minimumActivation,
                                                 const Property<double>& maximumPennationAngle, DiagnosticList& out) const;

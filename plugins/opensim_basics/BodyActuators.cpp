@@ -21,7 +21,7 @@ void checkBodyName(const Component& c, const Property<std::string>& p, Diagnosti
   std::vector<std::string> names{"ground"};
   for (Body* b : dynamic_cast<const Model&>(c.root()).bodies()) names.push_back(b->name());
   const std::string guess = nearestName(p(), names);
-  out.error(p.location().known() ? p.location() : c.location(),
+  out.error(c.locationOf(p),
             c.describe() + ": <" + p.name() + "> '" + p() + "' is not a body of the model",
             guess.empty() ? "give the name of a body or ground" : "did you mean '" + guess + "'?");
 }

@@ -13,7 +13,7 @@ void checkCoordinateName(const Component& c, const Property<std::string>& p, Dia
   std::vector<std::string> names;
   for (Coordinate* k : model->coordinates()) names.push_back(k->name());
   const std::string guess = nearestName(p(), names);
-  out.error(p.location().known() ? p.location() : c.location(),
+  out.error(c.locationOf(p),
             c.describe() + ": <" + p.name() + "> '" + p() + "' is not a coordinate of the model",
             guess.empty() ? "give the name of one of the model's coordinates" : "did you mean '" + guess + "'?");
 }

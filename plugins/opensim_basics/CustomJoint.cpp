@@ -30,10 +30,10 @@ void TransformAxis::validate(DiagnosticList& out) const {
   const Vec3d& a = axis();
   const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
   if (!std::isfinite(norm))
-    out.error(axis.location().known() ? axis.location() : location(), describe() + " has a non-finite axis (" + axis.text() + ")",
+    out.error(locationOf(axis), describe() + " has a non-finite axis (" + axis.text() + ")",
               "give three finite numbers");
   else if (norm < 1e-12)
-    out.error(axis.location().known() ? axis.location() : location(), describe() + " has a zero axis", "give a nonzero direction");
+    out.error(locationOf(axis), describe() + " has a zero axis", "give a nonzero direction");
   if (!function && coordinateNames().size() > 1)
     out.error(location(), describe() + " takes several coordinates but has no function", "add a function of those coordinates");
 }
@@ -63,14 +63,14 @@ void SpatialTransform::validate(DiagnosticList& out) const {
         if (SimTK::cross(unitAxis(*moving[i]), unitAxis(*moving[j])).norm() < kParallelAxesSine) {
           parallel = true;
           const TransformAxis& second = *moving[j];
-          out.error(second.axis.location().known() ? second.axis.location() : second.location(),
+          out.error(second.locationOf(second.axis),
                     joint + ": " + kind + " axes " + moving[i]->name() + " (" + moving[i]->axis.text() + ") and " + second.name() +
                         " (" + second.axis.text() + ") are parallel, so their coordinates move the joint the same way",
                     "give each moving " + std::string(kind) + " axis its own direction (e.g. 1 0 0, 0 1 0, 0 0 1)");
         }
     if (!parallel && moving.size() == 3 &&
         std::abs(~unitAxis(*moving[0]) * SimTK::cross(unitAxis(*moving[1]), unitAxis(*moving[2]))) < kCoplanarAxesVolume)
-      out.error(moving[2]->axis.location().known() ? moving[2]->axis.location() : moving[2]->location(),
+      out.error(moving[2]->locationOf(moving[2]->axis),
                 joint + ": the three " + kind + " axes lie in one plane, so they cannot span three directions",
                 "give three independent axes (e.g. 1 0 0, 0 1 0, 0 0 1)");
   }
@@ -89,7 +89,7 @@ void CustomJoint::validate(DiagnosticList& out) const {
     if (!ax) continue;
     for (const auto& n : ax->coordinateNames())
       if (coordinateIndex(n) < 0)
-        out.error(ax->coordinateNames.location().known() ? ax->coordinateNames.location() : ax->location(),
+        out.error(ax->locationOf(ax->coordinateNames),
                   describe() + ": " + ax->describe() + " names coordinate '" + n + "', which is not one of the joint's coordinates",
                   "add it to the joint's <coordinates> or correct the name");
   }

@@ -504,9 +504,11 @@ namespace {
 // kneesim knee-report: a results folder "r" with a run's force outputs (r/run_forces.sto), three rows.
 std::vector<BadInputCase> kneeReportCases() {
   const std::string forces =
-      "Force outputs\nversion=1\nnRows=3\nnColumns=4\ninDegrees=no\nendheader\n"
-      "time\tknee_contact.casting_force_y\tknee_contact.medial_casting_force_y\tknee_contact.lateral_casting_force_y\n"
-      "0\t-1000\t-600\t-400\n0.5\t-1500\t-900\t-600\n1\t-1000\t-600\t-400\n";
+      "Force outputs\nversion=1\nnRows=3\nnColumns=8\ninDegrees=no\nendheader\n"
+      "time\tknee_contact.casting_force_y\tknee_contact.medial_casting_force_x\tknee_contact.medial_casting_force_y\t"
+      "knee_contact.medial_casting_force_z\tknee_contact.lateral_casting_force_x\tknee_contact.lateral_casting_force_y\t"
+      "knee_contact.lateral_casting_force_z\n"
+      "0\t-1000\t0\t-600\t0\t0\t-400\t0\n0.5\t-1500\t0\t-900\t0\t0\t-600\t0\n1\t-1000\t0\t-600\t0\t0\t-400\t0\n";
   const std::string noContact = "Force outputs\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tMCL.force\n0\t10\n";
   return {
       {"knee-report of a folder without force outputs", {{"empty/notes.txt", "x"}}, "knee-report empty --body-weight 700", 1,

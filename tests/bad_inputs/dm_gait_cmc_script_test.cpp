@@ -145,7 +145,8 @@ TEST_CASE("TheDMPipelineScriptRunsGaitCycleIKCMCAndTheForcesInOrder") {
   // The static-trial landmarks the trial lacks are dropped from the IK setup, with a note; the rest are kept.
   CHECK_THAT(r.output, Catch::Contains("no column for the static-trial marker(s) R_ShoulderAnterior"));
   const std::string ik = kneesim::test::readFileText(dir + "/out/T_Setup_IK.xml");
-  CHECK_THAT(ik, !Catch::Contains("\"R_Knee_Medial\"") && Catch::Contains("\"R_Heel\"") && Catch::Contains("<time_range>0.95 1.1</time_range>"));
+  // The IK spans the window 1.0-1.05 s and 0.25 s either side (run_trial.sh says why), within the markers (0.5-2.0 s).
+  CHECK_THAT(ik, !Catch::Contains("\"R_Knee_Medial\"") && Catch::Contains("\"R_Heel\"") && Catch::Contains("<time_range>0.75 1.3</time_range>"));
   // Without the 6-dof mode (the stand-in's CMCTool has no prescribed_coordinates) the tracked variant runs.
   const std::string cmc = kneesim::test::readFileText(dir + "/out/T_Setup_CMC.xml");
   CHECK_THAT(cmc, Catch::Contains("DM_CMC_Tasks_without_6dof_mode.xml") && Catch::Contains("DM_left_patella_reserves.xml") &&
@@ -174,9 +175,10 @@ TEST_CASE("TheDMPipelineScriptKeepsTheResultsUpToAFailedCMCAndWritesTheirForces"
   CHECK(fs::exists(dir + "/out/T_states.sto"));
   CHECK(fs::exists(dir + "/out/tibiofemoral_forces.csv"));
   CHECK(fs::exists(dir + "/out/pipeline_log.txt"));
-  // --mode 6dof: the agreed properties and the thesis' four tasks.
+  // --mode 6dof: the agreed properties (q_x: the thesis' and the knee's adduction, DM_Setup_CMC.xml says why) and the
+  // thesis' four tasks.
   const std::string cmc = kneesim::test::readFileText(dir + "/out/T_Setup_CMC.xml");
-  CHECK_THAT(cmc, Catch::Contains("<prescribed_coordinates>pelvis_*") && Catch::Contains("<zero_acceleration_coordinates>knee_tx_r knee_ty_r knee_tz_r pf_ty_r") &&
+  CHECK_THAT(cmc, Catch::Contains("<prescribed_coordinates>pelvis_*") && Catch::Contains("<zero_acceleration_coordinates>knee_add_r knee_tx_r knee_ty_r knee_tz_r pf_ty_r") &&
                       Catch::Contains("DM_CMC_Tasks.xml"));
 }
 

@@ -3,12 +3,14 @@
 // places the cartilage in the generated knee by the condyles' knee frame, writes a model that loads and runs its passive
 // flexion.
 #include "TestSupport.h"
+#include "geometry/MeshReader.h"
 #include "io/StorageReader.h"
 #include "segmentation/PointsFile.h"
 
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
@@ -117,10 +119,8 @@ Output runKneesim(const std::string& args) {
   return {r.exitCode, r.text};
 }
 
-}  // namespace
-
-TEST_CASE("MrModelOfASyntheticKneeLoadsAndFlexesPassively", "[segmentation][mr_model]") {
-  const std::string dir = test::tempDirectory("mr_model");
+// The synthetic knee's image, its key-slice points and a segmentation setup of them (segment.xml) in `dir`.
+void writeSyntheticKneeSegmentation(const std::string& dir) {
   writeKneeImage(dir);
   writePointsFile(dir + "/points.csv", kneePoints(), {"synthetic knee (mr_model_test.cpp)"});
   test::writeFile(dir + "/segment.xml", R"(<?xml version="1.0"?>
@@ -133,6 +133,13 @@ TEST_CASE("MrModelOfASyntheticKneeLoadsAndFlexesPassively", "[segmentation][mr_m
   </SegmentationTool>
 </OpenSimDocument>
 )");
+}
+
+}  // namespace
+
+TEST_CASE("MrModelOfASyntheticKneeLoadsAndFlexesPassively", "[segmentation][mr_model]") {
+  const std::string dir = test::tempDirectory("mr_model");
+  writeSyntheticKneeSegmentation(dir);
   const std::string out = dir + "/mr";
   const Output r = runKneesim("mr-model '" + dir + "/segment.xml' '" + out + "' --flexion-end 10 --flexion-step 10");
   INFO(r.text);
@@ -140,6 +147,18 @@ TEST_CASE("MrModelOfASyntheticKneeLoadsAndFlexesPassively", "[segmentation][mr_m
   CHECK_THAT(r.text, Contains("knee frame from the femoral condyles"));
   const std::string model = test::readFileText(out + "/mr_knee.osim");
   CHECK_THAT(model, Contains("femoral_articular_mr.vtp") && Contains("tibial_articular_mr.vtp") && Contains("Registration: the image's LPS axes"));
+  // The tibial contact surface faces the femur: no triangle steeper than 60 deg from the tibia's superior axis (y of
+  // the generated knee's tibia_plateau frame; the layer's sides stalled the passive solve, FacingSurface.h).
+  CHECK_THAT(r.text, Contains("tibial contact surface:"));
+  const geometry::TriangleMesh plateau = geometry::readMesh(out + "/Geometry/tibial_articular_mr.vtp");
+  REQUIRE(!plateau.triangles.empty());
+  int steep = 0;
+  for (const auto& t : plateau.triangles) {
+    const auto& a = plateau.vertices_B[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d w = (plateau.vertices_B[static_cast<std::size_t>(t[1])] - a).cross(plateau.vertices_B[static_cast<std::size_t>(t[2])] - a);
+    steep += w.normalized().y() < 0.5 - 1e-9;
+  }
+  CHECK(steep == 0);
   // The model loads (kneesim inspect) with its 19 ligament bundles and the segmented meshes.
   const Output inspect = runKneesim("inspect '" + out + "/mr_knee.osim'");
   INFO(inspect.text);
@@ -152,4 +171,64 @@ TEST_CASE("MrModelOfASyntheticKneeLoadsAndFlexesPassively", "[segmentation][mr_m
   const io::StorageTable f = io::readStorage(out + "/passive_flexion/passive_flexion_outputs.sto");
   for (const char* side : {"tf_contact.medial_force", "tf_contact.lateral_force"})
     for (double v : f.column(side)) CHECK(v > 1.0);
+}
+
+// --into a user's model: Lenhart et al. 2015's (../shared/data/lenhart2015), whose femoral cartilage mesh is not
+// public, so the model does not load as shipped; mr-model replaces that mesh and the tibial one with the segmented
+// surfaces, and the model it writes loads and its passive flexion runs (one frame, few settler iterations: the
+// synthetic knee's cartilage is not Lenhart's subject's, so the frame is not expected to settle here).
+TEST_CASE("MrModelIntoLenhart2015ReplacesItsMissingFemoralCartilageAndTheModelLoadsAndFlexes", "[segmentation][mr_model]") {
+  const std::string data = test::realData("lenhart2015");
+  if (data.empty()) return;
+  const std::string dir = test::tempDirectory("mr_model_lenhart");
+  writeSyntheticKneeSegmentation(dir);
+  // examples/mr_to_model/lenhart2015_passive_flexion.xml's names, 0 deg only, 5 settler iterations (a test: it
+  // checks that the tool runs on the model, not the knee's equilibrium).
+  test::writeFile(dir + "/passive.xml", R"(<?xml version="1.0"?>
+<OpenSimDocument Version="40000">
+  <PassiveMechanicsTool name="passive_flexion">
+    <model_file>mr_knee.osim</model_file>
+    <flexion_coordinate>knee_flex_r</flexion_coordinate>
+    <free_coordinates>knee_add_r knee_rot_r knee_tx_r knee_ty_r knee_tz_r pf_flex_r pf_rot_r pf_tilt_r pf_tx_r pf_ty_r pf_tz_r</free_coordinates>
+    <flexion_start>0</flexion_start>
+    <flexion_end>0</flexion_end>
+    <flexion_step>10</flexion_step>
+    <tibia_body>tibia_proximal_r</tibia_body>
+    <femur_body>femur_distal_r</femur_body>
+    <patella_body>patella_r</patella_body>
+    <laxity_flexion_angles></laxity_flexion_angles>
+    <max_iterations>5</max_iterations>
+  </PassiveMechanicsTool>
+</OpenSimDocument>
+)");
+  const std::string out = dir + "/mr";
+  const Output r = runKneesim("mr-model '" + dir + "/segment.xml' '" + out + "' --into '" + data + "/lenhart2015.osim' --femoral-mesh femur_cartilage "
+                              "--tibial-mesh tibia_cartilage --passive '" + dir + "/passive.xml'");
+  INFO(r.text);
+  REQUIRE(r.exitCode == 0);
+  const std::string model = test::readFileText(out + "/mr_knee.osim");
+  // The contact meshes read the segmented surfaces (the femur's display mesh keeps its unpublished file's name).
+  CHECK_THAT(model, Contains("<mesh_file>femoral_articular_mr.vtp</mesh_file>") && Contains("<mesh_file>tibial_articular_mr.vtp</mesh_file>") &&
+                        Contains(data + "/lenhart2015.osim"));
+  const Output inspect = runKneesim("inspect '" + out + "/mr_knee.osim'");
+  INFO(inspect.text);
+  CHECK(inspect.exitCode == 0);
+  const io::StorageTable k = io::readStorage(out + "/passive_flexion/passive_flexion_kinematics.sto");
+  CHECK(k.rowCount() == 1);
+}
+
+TEST_CASE("MrModelIntoAModelWithAnotherMissingMeshNamesThatMesh", "[segmentation][mr_model]") {
+  const std::string data = test::realData("lenhart2015");
+  if (data.empty()) return;
+  const std::string dir = test::tempDirectory("mr_model_lenhart_bad");
+  writeKneeImage(dir);
+  writePointsFile(dir + "/points.csv", kneePoints(), {"synthetic knee (mr_model_test.cpp)"});
+  test::writeFile(dir + "/segment.xml", "<OpenSimDocument Version=\"40000\"><SegmentationTool name=\"k\"><image_file>knee.mhd</image_file>"
+                                        "<points_file>points.csv</points_file><target_triangles>2000</target_triangles></SegmentationTool></OpenSimDocument>\n");
+  // The femoral cartilage (missing) is kept and the patella's replaced instead: the missing femoral mesh is an error.
+  const Output r = runKneesim("mr-model '" + dir + "/segment.xml' '" + dir + "/mr' --into '" + data + "/lenhart2015.osim' --femoral-mesh patella_cartilage "
+                              "--tibial-mesh tibia_cartilage");
+  INFO(r.text);
+  CHECK(r.exitCode != 0);
+  CHECK_THAT(r.text, Contains("lenhart2015.osim:13801") && Contains("lenhart2015-R-femur-cartilage.stl"));
 }

@@ -96,3 +96,41 @@ TEST_CASE("SliceWithoutCartilageIsReportedNotFound", "[segmentation][pipeline]")
   CHECK(o.slice == 17);
   CHECK_FALSE(o.note.empty());
 }
+
+TEST_CASE("RaysEndALayerAtTheValleyWhereItTouchesAnotherLayer", "[segmentation][rays]") {
+  // Two cartilage layers, 2.5 and 2.4 mm, on either side of a 0.2 mm gap (tibial and femoral cartilage touching):
+  // partial volume leaves the gap a shallow valley of the intensity (to 64-84 % of the cartilage's contrast), and the
+  // membership, which saturates inside a class as fuzzy C-means' does (here 1.5 x the fraction, at most 1), stays
+  // above 1/2 across it.
+  const Eigen::Vector2d c(30.07, 29.81);
+  const double r0 = 15.0, t1 = 2.5, gap = 0.2, t2 = 2.4;
+  SliceImage intensity(192, 192, 0.3125, 0.3125), m(192, 192, 0.3125, 0.3125);
+  for (int v = 0; v < m.height; ++v)
+    for (int u = 0; u < m.width; ++u) {
+      const double f = synthetic::pixelCoverage(m, u, v, [&](const Eigen::Vector2d& q) {
+        const double r = (q - c).norm();
+        return (r >= r0 && r <= r0 + t1) || (r >= r0 + t1 + gap && r <= r0 + t1 + gap + t2);
+      }, 32);
+      intensity.at(u, v) = static_cast<float>(100 + 300 * f);  // dark 100, cartilage 400
+      m.at(u, v) = static_cast<float>(std::min(1.0, 1.5 * f));  // its membership
+    }
+  const auto at = [&](double deg) { return Eigen::Vector2d(c + (r0 + t1 / 2) * Eigen::Vector2d(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180))); };
+  RayParameters p;
+  p.arc = SweepArc::Short;
+  const double minContrast = 0.25 * 300;  // as SlicePipeline sets it: a quarter of the cartilage's contrast
+  const RadialResult split = castRadialRays(m, SliceMask{}, at(20), c, at(160), p, &intensity, minContrast);
+  p.splitTouchingLayers = false;
+  const RadialResult whole = castRadialRays(m, SliceMask{}, at(20), c, at(160), p, &intensity, minContrast);
+  int n = 0;
+  double worst = 0, wholeMean = 0;
+  for (std::size_t i = 0; i < split.rays.size(); ++i) {
+    REQUIRE(split.rays[i].found);
+    REQUIRE(whole.rays[i].found);
+    worst = std::max(worst, std::abs(split.rays[i].tOuter - (r0 + t1 + gap / 2)));  // the valley's bottom: the gap's middle
+    wholeMean += whole.rays[i].tOuter - whole.rays[i].tInner;
+    ++n;
+  }
+  INFO("worst outer boundary error " << worst << " mm; without the split the layer is " << wholeMean / n << " mm");
+  CHECK(worst < 0.1);
+  CHECK(wholeMean / n > t1 + gap + t2 - 0.3);  // without it, both layers are one
+}

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -154,6 +155,13 @@ std::string pendulumModelXml(double mass, double length, double theta0, const st
 </OpenSimDocument>
 )";
   return x.str();
+}
+
+double rootMeanSquare(const std::vector<double>& v, std::size_t from) {
+  if (from >= v.size()) return 0;
+  double sum = 0;
+  for (std::size_t i = from; i < v.size(); ++i) sum += v[i] * v[i];
+  return std::sqrt(sum / static_cast<double>(v.size() - from));
 }
 
 }  // namespace kneesim::test

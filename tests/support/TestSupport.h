@@ -47,6 +47,9 @@ struct CommandOutput {
 CommandOutput runCapturingOutput(const std::string& commandLine);
 std::string readFileText(const std::string& path);
 
+// The root mean square of v[from..], 0 for none: the tracking and agreement figures the tests bound.
+double rootMeanSquare(const std::vector<double>& v, std::size_t from = 0);
+
 // A pendulum: a point mass (mass m) on a massless rod of length L about ground's Z axis,
 // released at angle theta0; written as an OpenSim 4 model.
 std::string pendulumModelXml(double mass, double length, double theta0, const std::string& extraForces = "");

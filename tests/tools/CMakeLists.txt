@@ -1,4 +1,4 @@
-kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp quasi_static_settler_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp tibiofemoral_force_csv_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
+kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp auxiliary_state_dynamics_test.cpp quasi_static_settler_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp tibiofemoral_force_csv_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
 kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_test.cpp LIBS kneesim_test_support)
 # The real models load whole: their muscles need the ligaments (GeometryPath) and muscles plugins.
 add_dependencies(tools_tests kneesim_ligaments kneesim_muscles kneesim_contact)
@@ -10,3 +10,6 @@ kneesim_add_test(NAME knee_report_tests SOURCES knee_report_test.cpp SyntheticKn
 # CMC's initial settle on the generated knee (contact and ligaments).
 kneesim_add_test(NAME cmc_settle_tests SOURCES cmc_initial_settle_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
 add_dependencies(cmc_settle_tests kneesim_ligaments kneesim_contact)
+# Issue 17's test (b): 6-dof CMC tracks knee flexion on the generated knee with quadriceps and hamstrings.
+kneesim_add_test(NAME cmc_knee_flexion_tests SOURCES knee_flexion_tracking_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
+add_dependencies(cmc_knee_flexion_tests kneesim_ligaments kneesim_muscles kneesim_contact)

@@ -50,7 +50,8 @@ SyntheticKneeFiles writeSyntheticKneeResults(const std::string& folder, const Sy
   io::StorageTable forces, kin, pErr, controls;
   forces.name = "Force outputs";
   forces.labels = {"time"};
-  for (const char* q : {"casting_force_x", "casting_force_y", "casting_force_z", "medial_casting_force_y", "lateral_casting_force_y", "medial_cop_x",
+  for (const char* q : {"casting_force_x", "casting_force_y", "casting_force_z", "medial_casting_force_x", "medial_casting_force_y",
+                        "medial_casting_force_z", "lateral_casting_force_x", "lateral_casting_force_y", "lateral_casting_force_z", "medial_cop_x",
                         "medial_cop_y", "medial_cop_z", "lateral_cop_x", "lateral_cop_y", "lateral_cop_z"})
     forces.labels.push_back(std::string("knee_contact.") + q);
   for (const char* lig : {"MCLs1", "MCLs2", "PCLpm1"})
@@ -67,7 +68,7 @@ SyntheticKneeFiles writeSyntheticKneeResults(const std::string& folder, const Sy
     const double x = k / double(run.rows - 1), t = run.start + x * T;
     const double total = syntheticTotalForce(x, W);
     // Ligaments: MCLs bundles 100 and 50 N, PCLpm 20 N x (1 + x).
-    forces.rows.push_back({t, 0, -total, 0, -0.6 * total, -0.4 * total, 0, 0, -0.01, 0, 0, 0.01,  //
+    forces.rows.push_back({t, 0, -total, 0, 0, -0.6 * total, 0, 0, -0.4 * total, 0, 0, 0, -0.01, 0, 0, 0.01,  //
                            0.03, 0.02, 0, 100, 0.03, 0.02, 0, 50, 0.04, 0.01, 0, 20 * (1 + x), 0.5});
     // Kinematics: flexion 5..60 deg, add +-2 deg, rotation +-8 deg, translations in m.
     kin.rows.push_back({t, 5 + 55 * x * x, 2 * std::sin(2 * M_PI * x), 8 * std::cos(2 * M_PI * x), -0.004, 0.008, -0.0096});

@@ -45,11 +45,6 @@ GaitRun runGait(const std::string& tag, double finalTime, bool fastTarget) {
   return run;
 }
 
-double rms(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x * x;
-  return std::sqrt(sum / static_cast<double>(v.size()));
-}
 
 }  // namespace
 
@@ -72,7 +67,7 @@ TEST_CASE("CMCOnGait2354MeetsEveryWindowsAccelerationsAndMuscleForcesWhileTheGro
   // body weight (~700 N, what FY would carry without them).
   for (const char* r : {"FX", "FY", "FZ"}) {
     INFO(r);
-    CHECK(rms(run.actuation.column(r)) < 50);
+    CHECK(test::rootMeanSquare(run.actuation.column(r)) < 50);
   }
   // From the first window on, every tracked coordinate follows the RRA kinematics (the muscles start on the forces
   // of the desired accelerations, from the 0.03 s pre-roll before initial_time): rotations within 0.1 deg RMS over the
@@ -83,7 +78,7 @@ TEST_CASE("CMCOnGait2354MeetsEveryWindowsAccelerationsAndMuscleForcesWhileTheGro
     const std::string& c = run.pErr.labels[j];
     if (c.rfind("mtp_angle", 0) == 0) continue;
     const bool translation = c == "pelvis_tx" || c == "pelvis_ty" || c == "pelvis_tz";
-    const double e = rms(run.pErr.column(c));
+    const double e = test::rootMeanSquare(run.pErr.column(c));
     INFO(c << " RMS " << (translation ? e * 1e3 : e * 180 / M_PI) << (translation ? " mm" : " deg"));
     CHECK(e < (translation ? 1e-4 : 0.1 * M_PI / 180));
   }

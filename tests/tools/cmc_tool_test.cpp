@@ -114,11 +114,6 @@ std::string controlSet(const std::string& control, const std::string& body) {
          "<ControlLinear name=\"" + control + "\">\n" + body + "\n</ControlLinear>\n</objects>\n<groups/>\n</ControlSet>\n</OpenSimDocument>\n";
 }
 
-double rms(const std::vector<double>& v, std::size_t from = 0) {
-  double sum = 0;
-  for (std::size_t i = from; i < v.size(); ++i) sum += v[i] * v[i];
-  return std::sqrt(sum / static_cast<double>(v.size() - from));
-}
 
 }  // namespace
 
@@ -128,9 +123,9 @@ TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBl
   // One row per window of 0.01 s from 0 to 0.9 s, and the end.
   CHECK(run.pErr.rows.size() == 91);
   const std::vector<double> err = run.pErr.column("block_ty");
-  INFO("pErr RMS " << rms(err) << " m, max " << *std::max_element(err.begin(), err.end()));
-  WARN("pErr RMS " << rms(err) << " m");
-  CHECK(rms(err) <= 1e-4);
+  INFO("pErr RMS " << test::rootMeanSquare(err) << " m, max " << *std::max_element(err.begin(), err.end()));
+  WARN("pErr RMS " << test::rootMeanSquare(err) << " m");
+  CHECK(test::rootMeanSquare(err) <= 1e-4);
   CHECK(run.log.find("optimizer FAILED") == std::string::npos);
   // The options the setup gives that KneeSim does not act on are named once.
   CHECK(run.log.find("ignored (not implemented): AnalysisSet, ControllerSet") != std::string::npos);
@@ -159,6 +154,21 @@ TEST_CASE("CMCTracksTheHangingBlockToATenthOfAMillimetreAndItsMuscleCarriesTheBl
   WARN("muscle force against m (g + y''_des) asked one window earlier: largest difference " << worst << " N");
 }
 
+// trace_coordinates integrates each window once more on a copy (KneeCMCController::traceWindowPath, the true path
+// against the plan at the window's quarters): a diagnostic that must not change the run it reports on.
+TEST_CASE("TracingTheWindowsPathAgainstItsPlanLeavesTheRunUnchangedToTheLastDigit") {
+  BlockEdits plain, traced;
+  plain.finalTime = traced.finalTime = "0.3";
+  traced.setupExtra = "<trace_coordinates>.*</trace_coordinates>";
+  const BlockRun a = runBlock("cmc_block_untraced", plain), b = runBlock("cmc_block_traced", traced);
+  if (a.pErr.rows.empty()) return;  // the real data skipped (test::realData says)
+  REQUIRE(a.error.empty());
+  REQUIRE(b.error.empty());
+  REQUIRE(a.states.rowCount() > 10);
+  CHECK(test::readFileText(a.base + "_states.sto") == test::readFileText(b.base + "_states.sto"));
+  CHECK(test::readFileText(a.base + "_controls.sto") == test::readFileText(b.base + "_controls.sto"));
+}
+
 TEST_CASE("UnderAGrowingExternalLoadTheBlocksMuscleCarriesTheLoadOfTheWindowsEndNotOfItsStart") {
   // The block pushed down by an external force growing as F_ext(t) = -c t. The controls computed at t_k-1 are for
   // the accelerations at t_k = t_k-1 + T, so the force they ask of the muscle is that of the load at t_k (OpenSim's
@@ -180,8 +190,8 @@ TEST_CASE("UnderAGrowingExternalLoadTheBlocksMuscleCarriesTheLoadOfTheWindowsEnd
   if (run.pErr.rows.empty()) return;
   REQUIRE(run.error.empty());
   const std::vector<double> err = run.pErr.column("block_ty");
-  INFO("pErr RMS " << rms(err) << " m");
-  CHECK(rms(err) <= 2e-4);  // it still tracks (1.2e-4 m measured; the unloaded block's 1e-4 m above is not the claim here)
+  INFO("pErr RMS " << test::rootMeanSquare(err) << " m");
+  CHECK(test::rootMeanSquare(err) <= 2e-4);  // it still tracks (1.2e-4 m measured; the unloaded block's 1e-4 m above is not the claim here)
   auto model = test::modelFromXml(test::readFileText(test::realData("opensim-core-tests/block_hanging_from_muscle.osim")));
   model->build();
   const CoordinateTrajectory desired(run.forward, *model, -1, [](const std::string&) {});
@@ -407,8 +417,8 @@ TEST_CASE("AnUpperBoundOnOneOfTwoTwinMusclesShiftsTheBlocksLoadOntoTheOther") {
     CHECK(bTwin[k] <= bound + 1e-12);
     if (k > 2) CHECK(fMuscle[k] > 1.5 * fTwin[k]);
   }
-  INFO("pErr RMS " << rms(run.pErr.column("block_ty")));
-  CHECK(rms(run.pErr.column("block_ty")) <= 1e-4);
+  INFO("pErr RMS " << test::rootMeanSquare(run.pErr.column("block_ty")));
+  CHECK(test::rootMeanSquare(run.pErr.column("block_ty")) <= 1e-4);
 }
 
 TEST_CASE("BoundsThatLeaveTheBlocksAccelerationOutOfReachAtInitialTimeAreAnInputErrorWithNoOutputFile") {
@@ -442,7 +452,7 @@ TEST_CASE("AnExcludedMuscleGetsNoExcitationAndItsTwinCarriesTheBlockAlone") {
   REQUIRE(run.error.empty());
   for (double u : run.controls.column("twin")) CHECK(u == 0);
   CHECK_THAT(run.log, Catch::Contains("excluded from CMC (control 0): twin"));
-  CHECK(rms(run.pErr.column("block_ty")) <= 1e-4);
+  CHECK(test::rootMeanSquare(run.pErr.column("block_ty")) <= 1e-4);
 }
 
 TEST_CASE("AnExcitationBoundTooLowForTheBlocksWeightStopsTheRunAtThatTimeNamingTheCoordinateAndTheBound") {
@@ -485,7 +495,7 @@ TEST_CASE("StifferTrackingGainsShrinkTheBlocksTrackingErrorAsTheClosedLoopPredic
   stiffer.kp = "400";
   stiffer.kv = "40";
   const BlockRun stiff = runBlock("cmc_block_stiff", stiffer);
-  const double eSoft = rms(soft.pErr.column("block_ty")), eStiff = rms(stiff.pErr.column("block_ty"));
+  const double eSoft = test::rootMeanSquare(soft.pErr.column("block_ty")), eStiff = test::rootMeanSquare(stiff.pErr.column("block_ty"));
   // The tracking error obeys e'' + kv e' + kp e = d (Eq. 7 met at each window's end), d the acceleration the
   // force misses by. The misses follow the block's motion, about one swing in its 0.9 s (w ~ 2 pi / 0.9
   // = 7 rad/s), so their content lies in 0..10 rad/s, where |H(jw)| = 1 / |kp - w^2 + j kv w|. Going from

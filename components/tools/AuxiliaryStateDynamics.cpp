@@ -1,0 +1,52 @@
+#include "tools/AuxiliaryStateDynamics.h"
+
+#include "model/AuxiliaryStates.h"
+#include "model/Force.h"
+#include "model/ModelBuildContext.h"
+
+#include <set>
+
+namespace kneesim {
+
+namespace {
+
+// A pointer to the protected member, named through a derived class, may be applied to any Force::Custom.
+struct CustomForceAccess : SimTK::Force::Custom {
+  static const Implementation& of(const SimTK::Force::Custom& force) {
+    const Implementation& (SimTK::Force::Custom::*get)() const = &CustomForceAccess::getImplementation;
+    return (force.*get)();
+  }
+};
+
+}  // namespace
+
+const SimTK::Force::Custom::Implementation& customForceImplementation(const SimTK::Force::Custom& force) { return CustomForceAccess::of(force); }
+
+AuxiliaryStateDynamics::AuxiliaryStateDynamics(const Model& model) : model_(model) {
+  std::set<const SimTK::Force::Custom::Implementation*> kept;
+  for (const Actuator* a : model.actuators())
+    if (const auto* element = dynamic_cast<const SimTK::Force::Custom::Implementation*>(model.elementOf(*a))) kept.insert(element);
+  for (const AuxiliaryState& z : model.auxiliaryStates()) {
+    if (const auto* element = dynamic_cast<const SimTK::Force::Custom::Implementation*>(z.element)) kept.insert(element);
+    if (z.component)
+      if (const auto* element = dynamic_cast<const SimTK::Force::Custom::Implementation*>(model.elementOf(*z.component))) kept.insert(element);
+  }
+  const SimTK::GeneralForceSubsystem& forces = model.buildContext().forces;
+  for (int i = 0; i < forces.getNumForces(); ++i) {
+    const SimTK::ForceIndex index(i);
+    const SimTK::Force& f = forces.getForce(index);
+    // Simbody's own elements (gravity, the linear springs and dampers of SpringGeneralizedForce) are never a muscle's.
+    if (!SimTK::Force::Custom::isInstanceOf(f) || !kept.count(&customForceImplementation(SimTK::Force::Custom::downcast(f)))) otherForces_.push_back(index);
+  }
+}
+
+void AuxiliaryStateDynamics::disableOthers(SimTK::State& s) const {
+  const SimTK::GeneralForceSubsystem& forces = model_.buildContext().forces;
+  for (SimTK::ForceIndex i : otherForces_) forces.setForceIsDisabled(s, i, true);
+  const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
+  for (int i = 0; i < matter.getNumConstraints(); ++i) matter.getConstraint(SimTK::ConstraintIndex(i)).disable(s);
+}
+
+int AuxiliaryStateDynamics::constraintsCount() const { return model_.matter().getNumConstraints(); }
+
+}  // namespace kneesim
