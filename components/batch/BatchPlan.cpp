@@ -2,6 +2,7 @@
 // before any case runs.
 #include "batch/BatchPlan.h"
 
+#include "batch/CaseOutputs.h"
 #include "batch/PlanData.h"
 #include "batch/PropertyPath.h"
 #include "framework/InputFiles.h"
@@ -23,6 +24,7 @@ namespace kneesim::batch {
 namespace fs = std::filesystem;
 using detail::Parameter;
 using detail::PlanData;
+using detail::Step;
 using detail::Target;
 
 std::string BatchPlan::caseName(int k) const {
@@ -67,13 +69,17 @@ std::string valueText(const Target& t, double value, int caseIndex, const std::s
 void applyCase(const PlanData& data, const std::vector<double>& values, int caseIndex) {
   for (std::size_t p = 0; p < data.parameters.size(); ++p) {
     const Parameter& param = data.parameters[p];
+    const Variation& v = *param.variation;
     for (const Target& t : param.targets) {
-      const double v = (param.variation->relative() ? values[p] * t.base : values[p]) * t.factor;
-      const std::string problem = t.property->parseText(valueText(t, v, caseIndex, param.name));
+      const double change = values[p] * t.factor;
+      const double value = v.relative() ? change * t.base : v.additive() ? t.base + change : change;
+      std::string text = valueText(t, value, caseIndex, param.name), problem;
+      if (t.element >= 0) text = withElement(*t.property, t.element, value, problem);
+      if (problem.empty()) problem = t.property->parseText(text);
       if (!problem.empty())
-        throw InputError(param.variation->location().str() + ": case " + std::to_string(caseIndex) + ": " + t.where + ": " + problem + " (it must be " +
+        throw InputError(v.location().str() + ": case " + std::to_string(caseIndex) + ": " + t.where + ": " + problem + " (it must be " +
                          t.property->typeDescription() + ")");
-      t.property->markSet(param.variation->locationOf(*t.property));
+      t.property->markSet(v.locationOf(*t.property));
     }
   }
 }
@@ -108,23 +114,29 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
   if (options.noDefaultPlugins) plan.caseOptions.push_back("--no-default-plugins");
   const fs::path caseFolder = fs::path(plan.resultsDirectory) / "cases" / "case_0000";  // every case folder is at this depth
 
-  // 2. The base setup, its plugins and its model.
-  const std::string baseFile = tool.resolve(tool.baseSetupFile());
-  if (!fs::exists(baseFile))
-    throw InputError(tool.baseSetupFile.location().str() + ": base_setup_file '" + tool.baseSetupFile() + "' not found (looked for " + baseFile +
-                     "); give the path of a tool setup relative to the batch setup");
-  data->setup = XmlComponentReader(registry).readFile(baseFile, "");
-  if (data->setup.diagnostics.hasErrors()) throw InputError("base setup " + baseFile + " has errors:", data->setup.diagnostics);
-  auto* baseTool = dynamic_cast<Tool*>(data->setup.root.get());
-  if (!baseTool || dynamic_cast<BatchTool*>(baseTool))
-    throw InputError(tool.baseSetupFile.location().str() + ": base_setup_file " + baseFile + " holds <" + data->setup.root->sourceTag() +
-                     ">, not a tool setup a case can run (a batch of batches is not supported)");
+  // 2. The case's setups (the base setup, then the next ones), their plugins, and the base setup's model.
+  auto readStep = [&](const std::string& given, const SourceLocation& from, const char* property) {
+    const std::string file = tool.resolve(given);
+    if (!fs::exists(file))
+      throw InputError(from.str() + ": " + property + " '" + given + "' not found (looked for " + file +
+                       "); give the path of a tool setup relative to the batch setup");
+    Step step{XmlComponentReader(registry).readFile(file, ""), data->steps.empty() ? "setup.xml" : "setup_" + std::to_string(data->steps.size() + 1) + ".xml"};
+    if (step.setup.diagnostics.hasErrors()) throw InputError("setup " + file + " has errors:", step.setup.diagnostics);
+    auto* stepTool = dynamic_cast<Tool*>(step.setup.root.get());
+    if (!stepTool || dynamic_cast<BatchTool*>(stepTool))
+      throw InputError(from.str() + ": " + property + " " + file + " holds <" + step.setup.root->sourceTag() +
+                       ">, not a tool setup a case can run (a batch of batches is not supported)");
+    if (auto* m = dynamic_cast<ModelTool*>(stepTool))
+      for (const auto& p : m->plugins()) plugins.load(m->resolve(p));
+    data->steps.push_back(std::move(step));
+  };
+  readStep(tool.baseSetupFile(), tool.baseSetupFile.location(), "base_setup_file");
+  for (const std::string& next : tool.nextSetupFiles()) readStep(next, tool.nextSetupFiles.location(), "next_setup_files entry");
+  auto toolOf = [&](std::size_t i) { return dynamic_cast<Tool*>(data->steps[i].setup.root.get()); };
+  auto* baseTool = toolOf(0);
   auto* modelTool = dynamic_cast<ModelTool*>(baseTool);
   std::string modelFile;
-  if (modelTool) {
-    for (const auto& p : modelTool->plugins()) plugins.load(modelTool->resolve(p));
-    modelFile = modelTool->resolve(modelTool->modelFile());
-  }
+  if (modelTool) modelFile = modelTool->resolve(modelTool->modelFile());
   for (const auto& vp : tool.variations)
     for (const std::string& spec : vp->properties())
       if (spec.rfind("model:", 0) == 0) data->modelVaried = true;
@@ -146,31 +158,46 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
     for (std::size_t entry = 0; entry < v.properties().size(); ++entry) {
       const std::string& spec = v.properties()[entry];
       const std::string where = v.properties.location().str() + ": " + v.describe();
-      const bool inModel = spec.rfind("model:", 0) == 0;
-      if (!inModel && spec.rfind("setup:", 0) != 0)
-        throw InputError(where + ": '" + spec + "' must begin with model: (a property of the base setup's model) or setup: (of the base setup)");
-      Component& root = inModel ? *data->model.root : *data->setup.root;
-      for (auto [component, property] : detail::findProperties(root, spec, where)) {
-        const std::string type = property->typeDescription();
-        const std::string at = (inModel ? "model:" : "setup:") + (component->path() == "/" ? std::string("/") : component->path() + "/") + property->name();
+      const std::string prefix = spec.substr(0, spec.find(':'));
+      const bool inModel = prefix == "model";
+      const std::size_t step = detail::setupIndex(prefix);
+      if (!inModel && (spec.find(':') == std::string::npos || step == 0 || step > data->steps.size()))
+        throw InputError(where + ": '" + spec + "' must begin with model: (a property of the base setup's model), setup: (of the base setup)" +
+                         (data->steps.size() > 1 ? " or setup2: to setup" + std::to_string(data->steps.size()) + ": (of the next setups)" : std::string()));
+      Component& root = inModel ? *data->model.root : *data->steps[step - 1].setup.root;
+      for (const detail::PropertyRef& ref : detail::findProperties(root, spec, where)) {
+        ValuePropertyBase* property = ref.property;
+        const std::string type = ref.element >= 0 ? "number" : property->typeDescription();
+        const std::string at = prefix + ":" + (ref.component->path() == "/" ? std::string("/") : ref.component->path() + "/") + property->name() +
+                               (ref.element >= 0 ? "[" + std::to_string(ref.element) + "]" : std::string());
         if (v.isFixed()) {  // one text for every case: put in now, checked by the property's own parser
-          const std::string problem = property->parseText(v.fixed());
+          std::string problem, text = v.fixed();
+          if (ref.element >= 0) {  // the number put into the element, the others kept
+            double number = 0;
+            problem = property_text::parse(v.fixed(), number);
+            if (problem.empty()) text = detail::withElement(*property, ref.element, number, problem);
+          }
+          if (problem.empty()) problem = property->parseText(text);
           if (!problem.empty())
             throw InputError(v.fixed.location().str() + ": " + v.describe() + ": <fixed> " + v.fixed() + " for " + at + ": " + problem + " (it must be " + type + ")");
           property->markSet(v.locationOf(*property));
           continue;
         }
         if (type != "number" && type != "integer")
-          throw InputError(where + ": " + at + " is a property of type " + type + "; a variation sets numbers");
-        Target t{inModel, component, property, 0, v.factors().empty() ? 1.0 : v.factors()[entry], type == "integer", at};
-        property_text::parse(property->text(), t.base);
+          throw InputError(where + ": " + at + " is a property of type " + type + "; a variation sets numbers" +
+                           (type == "3 numbers" || type == "list of numbers" ? " (one element of it: " + property->name() + "[0])" : std::string()));
+        Target t{inModel, ref.component, property, ref.element, 0, v.factors().empty() ? 1.0 : v.factors()[entry], type == "integer", at};
+        if (ref.element >= 0) t.base = detail::elementValue(*property, ref.element);
+        else property_text::parse(property->text(), t.base);
         targets.push_back(t);
       }
     }
     if (v.isFixed()) continue;
     if (v.sampled()) {
       for (Target& t : targets) {
-        const std::string name = targets.size() == 1 ? v.name() : v.name() + "." + t.component->name();
+        const std::string name = targets.size() == 1 ? v.name()
+                                 : v.name() + "." + t.component->name() +
+                                       (t.element >= 0 ? "." + t.property->name() + "[" + std::to_string(t.element) + "]" : std::string());
         for (const Parameter& q : data->parameters)
           if (q.name == name) throw InputError(v.location().str() + ": two varied properties share the column " + name + "; give the variations other names");
         data->parameters.push_back({name, &v, {t}, drawIndex++});
@@ -225,21 +252,33 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
       plan.values.push_back(std::move(row));
     }
 
-  // 5. The trees as the case folders see them: inputs found from cases/case_K, the tool's results in the case folder.
+  // 5. The trees as the case folders see them: inputs found from cases/case_K, the setups' outputs in the case folder.
   if (data->modelVaried) {
     auto* model = dynamic_cast<Model*>(data->model.root.get());
     rebaseInputFiles(*data->model.root, [model](const std::string& f) { return model->findModelFile(f); }, caseFolder);
   }
-  rebaseInputFiles(*data->setup.root, [baseTool](const std::string& f) {
-    const std::string p = baseTool->resolve(f);
-    return fs::exists(p) ? p : std::string();
-  }, caseFolder);
-  if (modelTool) {
-    if (data->modelVaried) modelTool->modelFile.set("model.osim");
-    modelTool->resultsDirectory.set("results");
-  } else if (auto* results = dynamic_cast<ValuePropertyBase*>(baseTool->findProperty("results_directory"))) {
-    results->parseText("results");
-    results->markSet(results->location());
+  std::vector<fs::path> outputFolders;  // the setups' own results folders: what lies there is the case's own
+  for (std::size_t i = 0; i < data->steps.size(); ++i) {
+    const fs::path folder = detail::resultsFolderOf(*toolOf(i));
+    if (!folder.empty() && !detail::isInside(fs::weakly_canonical(fs::absolute(toolOf(i)->resolve("."))), folder, true)) outputFolders.push_back(folder);
+  }
+  for (std::size_t i = 0; i < data->steps.size(); ++i) {
+    Tool* stepTool = toolOf(i);
+    auto* m = dynamic_cast<ModelTool*>(stepTool);
+    const bool caseModel = m && data->modelVaried && fs::weakly_canonical(fs::absolute(m->resolve(m->modelFile()))) == fs::weakly_canonical(fs::absolute(modelFile));
+    detail::pointOutputsIntoCase(*stepTool, outputFolders, caseFolder);
+    if (m) {
+      if (data->modelVaried) {
+        if (caseModel) m->modelFile.set("model.osim");
+        else
+          options.say("note: " + data->steps[i].caseFile + " (" + m->location().str() + ") reads the model " + m->modelFile() +
+                      ", not the base setup's; the model: variations do not change it");
+      }
+      m->resultsDirectory.set("results");
+    } else if (auto* results = dynamic_cast<ValuePropertyBase*>(stepTool->findProperty("results_directory"))) {
+      results->parseText("results");
+      results->markSet(results->location());
+    }
   }
 
   // 6. Every case's values taken by its properties and passing its components' checks, before any case runs.
@@ -247,7 +286,7 @@ BatchPlan readBatchPlan(const std::string& setupFile, Registry& registry, Plugin
     detail::applyCase(*data, plan.values[k], k);
     DiagnosticList problems;
     if (data->modelVaried) validateTree(*data->model.root, problems);
-    validateTree(*data->setup.root, problems);
+    for (const Step& step : data->steps) validateTree(*step.setup.root, problems);
     if (problems.hasErrors()) {
       std::string values;
       for (std::size_t p = 0; p < plan.parameters.size(); ++p) values += (p ? ", " : "") + plan.parameters[p] + " = " + property_text::format(plan.values[k][p]);

@@ -11,7 +11,8 @@
 //   RESULTS/report.html (+ SVGs)  curves of every case overlaid per metric, metric-versus-parameter plots
 //   RESULTS/cases/case_0007/      one finished case: setup.xml (and model.osim when the model is varied)
 //                                 with the case's values, so `kneesim run cases/case_0007/setup.xml`
-//                                 reproduces it alone; results/ (the tool's outputs); log.txt;
+//                                 reproduces it alone (a sequence: setup.xml, then setup_2.xml, setup_3.xml,
+//                                 ... in order); results/ (the outputs of every setup); log.txt;
 //                                 status.txt ("done" or "failed", then the error); metrics.csv
 //   RESULTS/cases/.case_0007.partial/  a case being run: renamed to case_0007 only when status.txt is
 //                                 written, so a case folder without the dot is always complete.
@@ -59,8 +60,8 @@ struct CaseOutcome {
   std::string error;  // a failed case's error ("" otherwise)
 };
 
-// Runs case k in this process: writes its setup (and model) with the varied values into the case's
-// .partial folder, runs the base tool there, collects the metrics, writes status.txt and renames the
+// Runs case k in this process: writes its setups (and model) with the varied values into the case's
+// .partial folder, runs them there in order, collects the metrics, writes status.txt and renames the
 // folder into place. A failing case is returned as Failed (never thrown); throws only when the batch's
 // own folders cannot be written.
 CaseOutcome runCase(const BatchPlan& plan, int k, Registry& registry, PluginLoader& plugins, const ToolOptions& options);

@@ -5,6 +5,7 @@
 //
 //   <BatchTool name="thickness">
 //     <base_setup_file>loaded_flexion_setup.xml</base_setup_file>
+//     <next_setup_files>cmc_setup.xml forces_setup.xml</next_setup_files>   (optional: a sequence per case)
 //     <results_directory>results</results_directory>
 //     <combination>grid</combination>
 //     <variations> <Variation name="..."> ... </Variation> ... </variations>
@@ -14,6 +15,15 @@
 // Cases: the list and range variations combined (grid: every combination, the first variation slowest;
 // zip: the i-th values together, all lists of one length), each repeated sample_count times when there
 // are distributions (then case k draws its own values). No list variation and no distribution: one case.
+//
+// A sequence per case (next_setup_files): every case runs the base setup, then each next setup in order (IK, then
+// CMC on its motion, then a replay of its states), all in the case's folder and writing into its one results
+// folder; a step that fails fails the case. Every setup whose model_file is the base setup's model runs the case's
+// model (model: variations). A path of a setup inside the results_directory of one of the setups (relative or
+// absolute: the IK's motion that the CMC setup reads) is an output of the case and points into the case's own
+// results folder; other relative paths point back to the inputs. A results_directory that holds its own setup
+// file (".") is not taken for an output folder (its files are the setup's inputs). Variations address the N-th
+// setup as setupN: (setup: and setup1: the base setup).
 #include "batch/Metric.h"
 #include "batch/Variation.h"
 #include "batch/cluster/SlurmRequest.h"
@@ -28,6 +38,8 @@ class BatchTool : public Tool {
   KNEESIM_COMPONENT(BatchTool)
  public:
   Property<std::string> baseSetupFile{this, "base_setup_file", Required{}, "", "The setup every case runs (any tool), relative to this file"};
+  Property<std::vector<std::string>> nextSetupFiles{this, "next_setup_files", std::vector<std::string>{}, "",
+                                                    "Setups run after the base setup in every case, in order, in its folder (setup2:, setup3:, ...)"};
   Property<std::string> resultsDirectory{this, "results_directory", "batch_results", "",
                                          "summary.csv, report.html and cases/, relative to this file"};
   EnumProperty<Combination> combination{this, "combination", Combination::Grid, combinationChoices(),

@@ -1,4 +1,4 @@
-// One case in this process: its documents written with the case's values, the base tool run on them, the
+// One case in this process: its documents written with the case's values, its setups run on them in order, the
 // metrics collected, and the folder renamed into place.
 #include "batch/CaseFolders.h"
 #include "batch/PlanData.h"
@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace kneesim::batch {
 
@@ -76,7 +77,8 @@ CaseOutcome runCase(const BatchPlan& plan, int k, Registry& registry, PluginLoad
   }
   if (data.modelVaried)
     XmlComponentWriter({data.model.documentVersion, header}).writeFile((partial / "model.osim").string(), *data.model.root);
-  XmlComponentWriter({data.setup.documentVersion, header}).writeFile((partial / "setup.xml").string(), *data.setup.root);
+  for (const detail::Step& step : data.steps)
+    XmlComponentWriter({step.setup.documentVersion, header}).writeFile((partial / step.caseFile).string(), *step.setup.root);
   io::writeWholeFile((partial / "parameters.csv").string(), parameters.str());
 
   // 3. The tool, then the metrics; any failure is the case's, never the batch's.
@@ -84,7 +86,17 @@ CaseOutcome runCase(const BatchPlan& plan, int k, Registry& registry, PluginLoad
   try {
     ToolOptions caseOptions = options;
     caseOptions.resultsDirectoryOverride.clear();  // the case's results go into its own folder
-    runToolSetup((partial / "setup.xml").string(), registry, plugins, caseOptions);
+    for (std::size_t i = 0; i < data.steps.size(); ++i) {
+      const detail::Step& step = data.steps[i];
+      try {
+        runToolSetup((partial / step.caseFile).string(), registry, plugins, caseOptions);
+      } catch (const std::exception& e) {
+        if (data.steps.size() == 1) throw;
+        // Which setup of the sequence failed (the later ones did not run).
+        throw std::runtime_error("setup " + std::to_string(i + 1) + " of " + std::to_string(data.steps.size()) + " (" + step.caseFile + ", <" +
+                                 step.setup.root->sourceTag() + ">) failed: " + e.what());
+      }
+    }
     std::ostringstream metrics;
     metrics << "metric,value\n";
     for (const auto& m : data.tool->metrics) metrics << m->name() << "," << number(evaluateMetric(*m, (partial / "results").string())) << "\n";

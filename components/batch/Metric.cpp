@@ -1,10 +1,13 @@
 #include "batch/Metric.h"
 
 #include "framework/Registry.h"
+#include "io/CsvReader.h"
 #include "io/StorageReader.h"
+#include "tools/KneeGaitReport.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,7 +29,24 @@ const Choices<Statistic>& statisticChoices() {
   return c;
 }
 
+const Choices<StancePeak>& stancePeakChoices() {
+  static const Choices<StancePeak> c{{{StancePeak::None, "none", {}}, {StancePeak::First, "first", {"1"}}, {StancePeak::Second, "second", {"2"}}}};
+  return c;
+}
+
 void Metric::validate(DiagnosticList& out) const {
+  if (!window().empty() && (window().size() != 2 || !(window()[1] >= window()[0])))
+    out.error(locationOf(window), describe() + ": <window> " + window.text() + " is not 'from to' with to >= from", "give two numbers, e.g. 0.1 0.4");
+  if (stancePeak() != StancePeak::None) {
+    if (stance().size() != 2 || !(stance()[1] > stance()[0]))
+      out.error(locationOf(stance), describe() + ": stance_peak " + stancePeak.text() + " needs <stance>heel_strike toe_off</stance> with toe_off after heel_strike" +
+                                        (stance().empty() ? std::string() : ", got " + stance.text()),
+                "give the stance's times, e.g. <stance>2.4067 3.1050</stance> (kneesim gait-cycle prints them)");
+    if (statistic() != Statistic::Max && statistic() != Statistic::AtPeakOf)
+      out.error(locationOf(stancePeak), describe() + ": stance_peak picks a peak; it applies to statistic max or at_peak_of, not " + statistic.text());
+    if (!window().empty())
+      out.error(locationOf(window), describe() + ": give <window> or <stance_peak>, not both (the stance peak's half of stance is its window)");
+  }
   if (statistic() == Statistic::AtPeakOf && eventColumn().empty())
     out.error(location(), describe() + ": statistic at_peak_of needs <event_column>", "name the column whose peak picks the row, e.g. the contact force");
   if (statistic() == Statistic::Row && row().empty())
@@ -84,6 +104,15 @@ MetricTable readMetricTable(const std::string& path) {
     t.labels = splitCsvLine(line);
     while (std::getline(in, line))
       if (!line.empty()) t.cells.push_back(splitCsvLine(line));
+    // A table of numbers only (tibiofemoral_forces.csv) is also read as numbers, for the curve statistics.
+    bool numbers = !t.cells.empty();
+    for (const auto& r : t.cells)
+      for (const std::string& c : r) {
+        char* end = nullptr;
+        std::strtod(c.c_str(), &end);
+        numbers = numbers && !c.empty() && r.size() == t.labels.size() && *end == '\0';
+      }
+    if (numbers) t.rows = io::readCsv(path).rows;
     return t;
   }
   io::StorageTable s = io::readStorage(path);
@@ -107,13 +136,26 @@ std::vector<double> columnValues(const std::vector<std::string>& labels, const s
   return y;
 }
 
+// The metric's own column per row, divided by divide_by where it has one.
+std::vector<double> columnValues(const Metric& m, const MetricTable& t) {
+  std::vector<double> y = columnValues(m.column(), m.file(), t);
+  if (!m.divideBy().empty()) {
+    const std::vector<double> d = columnValues(m.divideBy(), m.file(), t);
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = d[i] != 0 ? y[i] / d[i] : std::nan("");
+  }
+  return y;
+}
+
 }  // namespace
 
 std::string Metric::columnLabel() const {
-  if (column().size() == 1) return column()[0];
-  std::string s = "|";
-  for (std::size_t i = 0; i < column().size(); ++i) s += (i ? ", " : "") + column()[i];
-  return s + "|";
+  auto label = [](const std::vector<std::string>& columns) {
+    if (columns.size() == 1) return columns[0];
+    std::string s = "|";
+    for (std::size_t i = 0; i < columns.size(); ++i) s += (i ? ", " : "") + columns[i];
+    return s + "|";
+  };
+  return label(column()) + (divideBy().empty() ? std::string() : " / " + label(divideBy()));
 }
 
 double evaluateMetric(const Metric& m, const std::string& resultsFolder) {
@@ -133,33 +175,66 @@ double evaluateMetric(const Metric& m, const std::string& resultsFolder) {
     throw std::runtime_error(shown + " has no row beginning with '" + m.row() + "'");
   }
   if (t.rows.empty()) throw std::runtime_error(shown + " has no rows of numbers (a .csv metric needs statistic row)");
-  const std::vector<double> y = columnValues(m.column(), m.file(), t);
+  const std::vector<double> y = columnValues(m, t);
+  std::vector<double> x;
+  for (const auto& r : t.rows) x.push_back(r[0]);
+  // The rows the statistic looks at: all, the window's, or (stance_peak) the one row of the peak.
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (m.window().size() != 2 || (x[i] >= m.window()[0] && x[i] <= m.window()[1])) rows.push_back(i);
+  if (rows.empty())
+    throw std::runtime_error(shown + ": no row has " + t.labels[0] + " within the window " + m.window.text() + " (the file spans " +
+                             property_text::format(x.front()) + " to " + property_text::format(x.back()) + ")");
+  auto largest = [&](const std::vector<double>& f) {
+    std::size_t best = rows[0];
+    for (std::size_t i : rows)
+      if (f[i] > f[best]) best = i;
+    return best;
+  };
+  if (m.stancePeak() != StancePeak::None && (m.statistic() == Statistic::Max || m.statistic() == Statistic::AtPeakOf)) {
+    const std::vector<double> event = m.statistic() == Statistic::Max ? y : columnValues(m.eventColumn(), m.file(), t);
+    gait::GaitCycle cycle;
+    cycle.start = m.stance()[0];
+    KneeStancePeak first, second;
+    stancePeaks(x, event, cycle, m.stance()[1], first, second);
+    const KneeStancePeak& peak = m.stancePeak() == StancePeak::First ? first : second;
+    if (!std::isfinite(peak.time))
+      throw std::runtime_error(shown + ": no row in the " + m.stancePeak.text() + " half of the stance " + m.stance.text() + " (the file spans " +
+                               property_text::format(x.front()) + " to " + property_text::format(x.back()) + ")");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i] == peak.time && event[i] == peak.force) return y[i];
+  }
   switch (m.statistic()) {
-    case Statistic::Max: return *std::max_element(y.begin(), y.end());
-    case Statistic::Min: return *std::min_element(y.begin(), y.end());
-    case Statistic::Mean: {
-      double sum = 0;
-      for (double v : y) sum += v;
-      return sum / static_cast<double>(y.size());
-    }
-    case Statistic::Final: return y.back();
-    case Statistic::Range: return *std::max_element(y.begin(), y.end()) - *std::min_element(y.begin(), y.end());
-    case Statistic::AtTime: {
-      const double x = m.time();
-      for (std::size_t i = 0; i + 1 < t.rows.size(); ++i) {
-        const double x0 = t.rows[i][0], x1 = t.rows[i + 1][0];
-        if (x >= std::min(x0, x1) && x <= std::max(x0, x1))
-          return x1 == x0 ? y[i] : y[i] + (y[i + 1] - y[i]) * (x - x0) / (x1 - x0);
-      }
-      if (t.rows.size() == 1 && t.rows[0][0] == x) return y[0];
-      throw std::runtime_error(shown + ": " + t.labels[0] + " = " + std::to_string(x) + " is outside the file's " + std::to_string(t.rows.front()[0]) +
-                               " to " + std::to_string(t.rows.back()[0]));
-    }
-    case Statistic::AtPeakOf: {
-      const std::vector<double> event = columnValues(m.eventColumn(), m.file(), t);
-      const std::size_t best = static_cast<std::size_t>(std::max_element(event.begin(), event.end()) - event.begin());
+    case Statistic::Max: return y[largest(y)];
+    case Statistic::Min: {
+      std::size_t best = rows[0];
+      for (std::size_t i : rows)
+        if (y[i] < y[best]) best = i;
       return y[best];
     }
+    case Statistic::Mean: {
+      double sum = 0;
+      for (std::size_t i : rows) sum += y[i];
+      return sum / static_cast<double>(rows.size());
+    }
+    case Statistic::Final: return y[rows.back()];
+    case Statistic::Range: {
+      double lo = y[rows[0]], hi = y[rows[0]];
+      for (std::size_t i : rows) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+      return hi - lo;
+    }
+    case Statistic::AtTime: {
+      const double at = m.time();
+      for (std::size_t i = 0; i + 1 < t.rows.size(); ++i) {
+        const double x0 = x[i], x1 = x[i + 1];
+        if (at >= std::min(x0, x1) && at <= std::max(x0, x1))
+          return x1 == x0 ? y[i] : y[i] + (y[i + 1] - y[i]) * (at - x0) / (x1 - x0);
+      }
+      if (t.rows.size() == 1 && x[0] == at) return y[0];
+      throw std::runtime_error(shown + ": " + t.labels[0] + " = " + std::to_string(at) + " is outside the file's " + std::to_string(x.front()) +
+                               " to " + std::to_string(x.back()));
+    }
+    case Statistic::AtPeakOf: return y[largest(columnValues(m.eventColumn(), m.file(), t))];
     case Statistic::Row: break;
   }
   return std::nan("");
@@ -171,7 +246,7 @@ Curve metricCurve(const Metric& m, const std::string& resultsFolder) {
   const std::string path = (fs::path(resultsFolder) / m.file()).string();
   const MetricTable t = readMetricTable(path);
   curve.xLabel = t.labels.empty() ? "" : t.labels[0];
-  curve.y = columnValues(m.column(), m.file(), t);
+  curve.y = columnValues(m, t);
   for (const auto& r : t.rows) curve.x.push_back(r[0]);
   return curve;
 }

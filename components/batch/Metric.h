@@ -13,6 +13,18 @@
 // contact area at the peak force; several labels: the row of the largest norm, e.g. of the force's components). row (.csv tables of labelled rows, e.g. NAME_validation.csv): the
 // first row whose first cell begins with <row>; the number the cell begins with ("4.2 mm" gives 4.2), or 1
 // for "yes" and 0 for "no" (a verdict, so that the mean over the cases is the fraction within a range).
+// The column "time" (or whatever the first column is) is a column too: at_peak_of of time is the peak's time.
+//
+// Which rows (curve statistics):
+//   <window>from to</window>        only the rows whose first column lies in [from, to] (a phase of the cycle);
+//   <stance>heel_strike toe_off</stance> <stance_peak>first</stance_peak>   max: the first (or second) peak of a
+//                                   stance curve, at_peak_of: the column at the row of that peak of event_column,
+//                                   the peaks as the DM knee report picks them (tools/KneeGaitReport.h, stancePeaks:
+//                                   the largest value of the first half of stance, heel strike to mid-stance, or of
+//                                   the second, mid-stance to toe-off).
+// <divide_by>total_N</divide_by>: the column divided row by row by this one (several labels: their norm), e.g. the
+// medial share medial_N / total_N; the event column is not divided.
+// .csv files of numbers only (time,medial_N,lateral_N,total_N) are tables of numbers as .sto files are.
 #include "framework/Component.h"
 #include "framework/EnumProperty.h"
 
@@ -23,6 +35,8 @@ namespace kneesim::batch {
 
 enum class Statistic { Max, Min, Mean, Final, Range, AtTime, AtPeakOf, Row };
 const Choices<Statistic>& statisticChoices();
+enum class StancePeak { None, First, Second };
+const Choices<StancePeak>& stancePeakChoices();
 
 class Metric : public Component {
   KNEESIM_COMPONENT(Metric)
@@ -36,6 +50,14 @@ class Metric : public Component {
   Property<std::vector<std::string>> eventColumn{this, "event_column", std::vector<std::string>{}, "",
                                                  "at_peak_of: the column whose largest value picks the row (several: their norm)"};
   Property<std::string> row{this, "row", "", "", "row: the beginning of the row's first cell"};
+  Property<std::vector<double>> window{this, "window", std::vector<double>{}, "",
+                                       "from to: only the rows whose first column lies in [from, to] (empty: every row)"};
+  Property<std::vector<double>> stance{this, "stance", std::vector<double>{}, "",
+                                       "heel_strike toe_off (in the first column's units), for stance_peak"};
+  EnumProperty<StancePeak> stancePeak{this, "stance_peak", StancePeak::None, stancePeakChoices(),
+                                      "none, first or second: max and at_peak_of take that stance peak (the DM knee report's)"};
+  Property<std::vector<std::string>> divideBy{this, "divide_by", std::vector<std::string>{}, "",
+                                              "Column the metric's column is divided by, row by row (several: their norm); empty: none"};
 
   void validate(DiagnosticList& out) const override;
   std::string columnLabel() const;  // "a" or "|a, b, c|"

@@ -1,9 +1,11 @@
 #include "batch/PropertyPath.h"
 
 #include "framework/Diagnostics.h"
+#include "framework/PropertyValue.h"
 #include "framework/Registry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace kneesim::batch::detail {
@@ -31,9 +33,48 @@ std::vector<std::string> split(const std::string& path) {
   return out;
 }
 
+// Whether a property holds numbers by element: a Vec3 ("3 numbers") or a list ("list of numbers").
+bool ofNumbers(const ValuePropertyBase& p) {
+  const std::string type = p.typeDescription();
+  return type == "3 numbers" || type == "list of numbers";
+}
+
+// "orientation[0]" -> ("orientation", 0); "mass" -> ("mass", -1). Throws for a malformed index.
+std::pair<std::string, int> splitElement(const std::string& last, const std::string& spec, const std::string& where) {
+  const std::size_t open = last.find('[');
+  if (open == std::string::npos) return {last, -1};
+  const std::string index = last.substr(open + 1, last.size() >= open + 2 ? last.size() - open - 2 : 0);
+  const bool digits = !index.empty() && std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (last.back() != ']' || !digits || index.size() > 6)
+    throw InputError(where + ": '" + spec + "': '" + last + "' is not PROPERTY[INDEX]; write the element's index from 0 in brackets, e.g. orientation[0]");
+  return {last.substr(0, open), std::stoi(index)};
+}
+
+std::vector<double> numbersOf(const ValuePropertyBase& property) {
+  std::vector<double> v;
+  property_text::parse(property.text(), v);
+  return v;
+}
+
 }  // namespace
 
-std::vector<std::pair<Component*, ValuePropertyBase*>> findProperties(Component& root, const std::string& spec, const std::string& where) {
+double elementValue(const ValuePropertyBase& property, int element) {
+  const std::vector<double> v = numbersOf(property);
+  return element >= 0 && element < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(element)] : std::nan("");
+}
+
+std::string withElement(const ValuePropertyBase& property, int element, double value, std::string& problem) {
+  std::vector<double> v = numbersOf(property);
+  problem.clear();
+  if (element < 0 || element >= static_cast<int>(v.size())) {
+    problem = "it has no element " + std::to_string(element) + " (it holds " + std::to_string(v.size()) + ")";
+    return property.text();
+  }
+  v[static_cast<std::size_t>(element)] = value;
+  return property_text::format(v);
+}
+
+std::vector<PropertyRef> findProperties(Component& root, const std::string& spec, const std::string& where) {
   const std::vector<std::string> parts = split(spec.substr(spec.find(':') + 1));
   if (parts.empty()) throw InputError(where + ": '" + spec + "' names no property (write model:/PATH/PROPERTY or setup:/PATH/PROPERTY)");
   std::vector<Component*> level{&root};
@@ -52,8 +93,8 @@ std::vector<std::pair<Component*, ValuePropertyBase*>> findProperties(Component&
     }
     level = std::move(next);
   }
-  const std::string& name = parts.back();
-  std::vector<std::pair<Component*, ValuePropertyBase*>> out;
+  const auto [name, element] = splitElement(parts.back(), spec, where);
+  std::vector<PropertyRef> out;
   std::vector<std::string> names;
   for (Component* c : level) {
     for (PropertyBase* p : c->properties()) {
@@ -62,7 +103,16 @@ std::vector<std::pair<Component*, ValuePropertyBase*>> findProperties(Component&
         auto* value = dynamic_cast<ValuePropertyBase*>(p);
         if (!value)
           throw InputError(where + ": '" + spec + "': " + p->name() + " of " + c->describe() + " holds components, not a number");
-        out.emplace_back(c, value);
+        if (element >= 0 && !ofNumbers(*value))
+          throw InputError(where + ": '" + spec + "': " + p->name() + " of " + c->describe() + " is of type " + value->typeDescription() +
+                           ", not several numbers, so it has no element [" + std::to_string(element) + "]; vary it whole (" +
+                           p->name() + ")");
+        const std::size_t count = numbersOf(*value).size();
+        if (element >= 0 && element >= static_cast<int>(count))
+          throw InputError(where + ": '" + spec + "': " + p->name() + " of " + c->describe() + " holds " + std::to_string(count) +
+                           " numbers (" + value->text() + "), so it has no element [" + std::to_string(element) + "]; elements count from 0: give [0] to [" +
+                           std::to_string(count > 0 ? count - 1 : 0) + "]");
+        out.push_back({c, value, element});
       }
     }
   }

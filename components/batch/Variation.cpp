@@ -26,6 +26,12 @@ void Variation::validate(DiagnosticList& out) const {
     out.error(locationOf(factors), describe() + ": " + std::to_string(factors().size()) + " factors for " + std::to_string(properties().size()) +
                                       " entries of properties", "give one factor per entry, or none");
   if (!factors().empty() && isFixed()) out.error(locationOf(factors), describe() + ": factors do not apply to a fixed text");
+  if (relative() && additive())
+    out.error(locationOf(additive), describe() + ": relative and additive both set; a value is either a factor of the base value or added to it",
+              "keep one of <relative>true</relative> (factors) or <additive>true</additive> (changes)");
+  if ((relative() || additive()) && isFixed())
+    out.error(locationOf(additive() ? additive : relative), describe() + ": <fixed> text replaces the property; relative and additive do not apply",
+              "remove <relative>/<additive>, or give <values>");
   if (!range().empty()) {
     if (range().size() != 3)
       out.error(locationOf(range), describe() + ": <range> needs start end step (3 numbers), got " + std::to_string(range().size()));

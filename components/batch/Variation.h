@@ -7,9 +7,12 @@
 //     <distribution>uniform</distribution> <lower>0.9</lower> <upper>1.1</upper> <relative>true</relative>
 //   </Variation>
 //
-// properties: where the value goes: "model:" (the base setup's model) or "setup:" (the base setup itself),
-// then a component path and a property name; a path segment "*" matches every child at that level
-// ("model:/forceset/*/linear_stiffness": every force with that property).
+// properties: where the value goes: "model:" (the base setup's model), "setup:" (the base setup itself) or
+// "setupN:" (the N-th setup of the case's sequence, BatchTool.h; setup1: is setup:), then a component path and a
+// property name; a path segment "*" matches every child at that level ("model:/forceset/*/linear_stiffness":
+// every force with that property); PROPERTY[i] is element i (from 0) of a property of several numbers
+// ("model:/bodyset/femur_r/femur_implant/orientation[0]": the first of a frame's three X-Y-Z angles), the
+// other elements keeping their values.
 // A list or range is one column of summary.csv (the variation's name), its value put into every property
 // named. A distribution draws each property independently per case (seed, case and property decide the
 // draw), one column per property: NAME.COMPONENT (NAME alone for one property).
@@ -19,6 +22,9 @@
 // or model changed for the whole batch, with no column in summary.csv.
 // relative: the values are factors of each property's value in the base model or setup (1.1 = +10 %); the
 // columns then hold the factors.
+// additive: the values are added to each property's value in the base model or setup (times its factor), so
+// that a change is written without knowing the base value ("+1 deg about the frame's parent X axis":
+// orientation[0] with values in degrees and the factor pi/180); the columns then hold the changes.
 #include "framework/Component.h"
 #include "framework/EnumProperty.h"
 
@@ -44,6 +50,7 @@ class Variation : public Component {
   Property<double> lower{this, "lower", 0.0, "", "uniform: lower bound; truncated_normal: lower truncation"};
   Property<double> upper{this, "upper", 0.0, "", "uniform: upper bound; truncated_normal: upper truncation"};
   Property<bool> relative{this, "relative", false, "", "Values are factors of the base value of each property"};
+  Property<bool> additive{this, "additive", false, "", "Values (times the factors) are added to the base value of each property"};
   Property<std::vector<double>> factors{this, "factors", std::vector<double>{}, "",
                                         "One per entry of properties: the value put there is value x factor (0.5 0.5 splits a total "
                                         "between two layers); empty: 1 for every entry"};
