@@ -161,3 +161,18 @@ TEST_CASE("StancePeakMetricsPickTheLargestOfEachHalfOfStanceAsTheKneeReport") {
   whole.window.set({2.0, 3.0});
   CHECK_THROWS_WITH(batch::evaluateMetric(whole, dir), Catch::Contains("no row has time within the window 2 3") && Catch::Contains("spans 0 to 1"));
 }
+
+TEST_CASE("AnInputFileWithSpacesInItsNamePointsBackToItFromTheCaseFolder") {
+  // DM.osim's contact meshes are 'Femoral Component contact.stl' and the like: a one-file property is one path,
+  // not three names split at its spaces (which were never found, so left pointing nowhere from the case folder).
+  const std::string file = test::writePendulumBatch("batch_spaces", R"(<Variation name="mass"><properties>model:/bodyset/bob/mass</properties><values>1</values></Variation>)");
+  const fs::path dir = fs::path(file).parent_path();
+  test::writeFile((dir / "my controls.sto").string(), "controls\nendheader\ntime\n0\n1\n");
+  std::string setup = test::readFileText((dir / "forward.xml").string());
+  setup.replace(setup.find("<final_time>"), 0, "<controls_file>my controls.sto</controls_file>");
+  test::writeFile((dir / "forward.xml").string(), setup);
+  const auto p = plan(file);
+  batch::runCase(p, 0, test::registry(), test::pluginLoader(), quietOptions());  // done or not: the setup is written
+  CHECK(test::readFileText((fs::path(p.caseFolder(0)) / "setup.xml").string()).find("<controls_file>../../../my controls.sto</controls_file>") !=
+        std::string::npos);
+}
