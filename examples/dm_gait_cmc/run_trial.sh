@@ -29,6 +29,8 @@
 #                       (default): 6dof when kneesim's CMCTool has <prescribed_coordinates>
 #   --ik-setup FILE     the IK template instead of DM_Setup_IK.xml (a copy with other weights or tasks; same @...@ fields)
 #   --skip-ik           reuse OUT_FOLDER/TRIAL_NAME_ik.mot from an earlier run
+#   --setups-only       write gait_cycle.txt and the IK and CMC setups, run neither (a batch runs them per case:
+#                       examples/batch_alignment_dm/write_batch.sh)
 # Environment: KNEESIM, the kneesim executable (default: build/bin/kneesim of this project, else kneesim on PATH).
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -36,12 +38,12 @@ root="$(cd "$here/../.." && pwd)"
 
 usage() {
   echo "usage: $(sed -n '6p' "${BASH_SOURCE[0]}" | sed 's/^#   //')" >&2
-  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --skip-ik (see the script's header)" >&2
+  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --skip-ik --setups-only (see the script's header)" >&2
   exit 2
 }
 fail() { echo "run_trial.sh: $*" >&2; exit 1; }
 
-t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0 ik_template=""
+t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0 setups_only=0 ik_template=""
 positional=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -53,6 +55,7 @@ while [ $# -gt 0 ]; do
     --mode) [ $# -ge 2 ] || usage; mode="$2"; shift 2 ;;
     --ik-setup) [ $# -ge 2 ] || usage; ik_template="$2"; shift 2 ;;
     --skip-ik) skip_ik=1; shift ;;
+    --setups-only) setups_only=1; shift ;;
     -h|--help) usage ;;
     --*) echo "run_trial.sh: unknown option $1" >&2; usage ;;
     *) positional+=("$1"); shift ;;
@@ -163,7 +166,9 @@ sed_drop=""
 for name in $dropped; do sed_drop="$sed_drop/<IKMarkerTask name=\"$name\">/d;"; done
 sed -e "$sed_drop" -e "s|@NAME@|$(esc "$trial")|g; s|@MODEL@|$(esc "$model")|g; s|@TRC@|$(esc "$trc")|g; s|@OUT@|$(esc "$out")|g" \
     -e "s|@IK_T0@|$ik_t0|g; s|@IK_TF@|$ik_tf|g" "$ik_template" > "$ik_setup" || fail "$ik_setup: cannot write it"
-if [ "$skip_ik" = 1 ] && [ -s "$ik_mot" ]; then
+if [ "$setups_only" = 1 ]; then
+  say "== inverse kinematics: $ik_setup written (--setups-only)"
+elif [ "$skip_ik" = 1 ] && [ -s "$ik_mot" ]; then
   say "== inverse kinematics: reusing $ik_mot (--skip-ik)"
 else
   say "== inverse kinematics: $ik_setup"
@@ -184,6 +189,7 @@ fi
 sed -e "${drop6}" -e "s|@NAME@|$(esc "$trial")|g; s|@MODEL@|$(esc "$model")|g; s|@OUT@|$(esc "$out")|g; s|@FORCE_SET_FILES@|$(esc "$force_sets")|g" \
     -e "s|@T0@|$t0|g; s|@TF@|$tf|g; s|@EXTERNAL_LOADS@|$(esc "$loads")|g; s|@IK_MOT@|$(esc "$ik_mot")|g; s|@TASKS@|$(esc "$tasks")|g" \
     "$here/DM_Setup_CMC.xml" > "$cmc_setup" || fail "$cmc_setup: cannot write it"
+if [ "$setups_only" = 1 ]; then say "== computed muscle control ($mode): $cmc_setup written (--setups-only)"; exit 0; fi
 say "== computed muscle control ($mode): $cmc_setup"
 start=$(date +%s)
 step run "$cmc_setup"
