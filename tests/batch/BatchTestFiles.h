@@ -2,6 +2,8 @@
 // A small batch for the tests: a pendulum's forward simulation (tenths of a second per case) over its
 // release angle and its mass, and the peak and 1 s angle of every case.
 #include "TestSupport.h"
+#include "batch/BatchPlan.h"
+#include "batch/BatchTool.h"
 
 #include <string>
 
@@ -46,6 +48,14 @@ inline std::string writePendulumBatch(const std::string& tag, const std::string&
   writeFile(dir + "/forward.xml", pendulumForwardSetup(finalTime));
   writeFile(dir + "/batch.xml", batchSetup(extra + "<variations>" + variations + "</variations>\n" + kPendulumMetrics));
   return dir + "/batch.xml";
+}
+
+// The plan of a batch file, read quietly with the batch types registered.
+inline batch::BatchPlan plan(const std::string& file) {
+  batch::registerBatchTypes(registry());
+  ToolOptions quiet;
+  quiet.quiet = true;
+  return batch::readBatchPlan(file, registry(), pluginLoader(), quiet);
 }
 
 }  // namespace kneesim::test

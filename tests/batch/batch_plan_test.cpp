@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-batch::BatchPlan plan(const std::string& file) {
-  batch::registerBatchTypes(test::registry());
-  ToolOptions quiet;
-  quiet.quiet = true;
-  return batch::readBatchPlan(file, test::registry(), test::pluginLoader(), quiet);
-}
+using test::plan;
 
 const char* kAngles = R"(<Variation name="theta0"><properties>model:/jointset/pivot/theta/default_value</properties><values>0.1 0.2 0.3</values></Variation>)";
 const char* kMasses = R"(<Variation name="mass"><properties>model:/bodyset/bob/mass</properties><range>1 2 0.5</range></Variation>)";

@@ -18,12 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-batch::BatchPlan plan(const std::string& file) {
-  batch::registerBatchTypes(test::registry());
-  ToolOptions quiet;
-  quiet.quiet = true;
-  return batch::readBatchPlan(file, test::registry(), test::pluginLoader(), quiet);
-}
+using test::plan;
 
 ToolOptions quietOptions() {
   ToolOptions o;
