@@ -43,7 +43,7 @@
        tibia_implant translation[2] +pi/360 x  (t - c)_y = -3.4913043e-04 m
      What the turn leaves out: the patella's out-of-plane coordinates are held at DM.osim's defaults in CMC
      (cmc_setup.xml), and the trochlea turns with the femoral component by dv/2 about c, moving the patellar groove
-     medio-laterally by ~0.3 mm per degree at the patella's height.
+     medio-laterally by dv/2 (in rad) times its height above c (not measured here).
 
      Metrics (tibiofemoral_forces.csv: time,medial_N,lateral_N,total_N; the stance @T0@ (heel strike) to @TOE_OFF@ s
      (toe-off) from the force plate; the peaks as the DM knee report picks them, tools/KneeGaitReport.h stancePeaks: the
