@@ -1,5 +1,6 @@
 #include "geometry/ContactEvaluator.h"
 
+#include "geometry/BoundaryDistance.h"
 #include "geometry/RayCoherence.h"
 #include "geometry/RayQuery.h"
 
@@ -124,7 +125,19 @@ ContactEvaluator::ContactEvaluator(const ContactSurface& casting, const ContactS
   for (std::size_t k = 0; k < n; ++k) {
     const std::int32_t i = order[k];
     cast_[k] = CastTriangle{m.centroids_B[i], m.normals_B[i], m.areas[i], casting.thickness()[i], i,
-                            options_.regionCount > 0 ? options_.regionLabels[i] : 0};
+                            options_.regionCount > 0 ? options_.regionLabels[i] : 0, std::sqrt(m.areas[i])};
+  }
+  if (options_.rimFade) {
+    // Exact distances up to the widest fade and the longest target edge: the corners of a target triangle at the
+    // rim are within one edge of it, so the interpolated distance over that triangle is the true one (for a
+    // straight rim), and a triangle whose corners are all capped is beyond every fade.
+    double cap = 0;
+    for (const CastTriangle& c : cast_) cap = std::max(cap, c.fadeWidth);
+    const TriangleMesh& t = target.mesh();
+    for (const Tri& f : t.triangles)
+      for (int c = 0; c < 3; ++c)
+        cap = std::max(cap, (t.vertices_B[static_cast<std::size_t>(f[c])] - t.vertices_B[static_cast<std::size_t>(f[(c + 1) % 3])]).norm());
+    if (cap > 0) rimDistance_ = distanceToOpenBoundary(t, cap);
   }
   pressureAt_.assign(n, 0.0);
   depthAt_.assign(n, 0.0);
@@ -527,13 +540,21 @@ inline void ContactEvaluator::accumulateOne(ChunkState& state, std::int32_t k, c
   // 5. Force on the casting body, summed in the casting frame.
   Partial& sum = state.sum;
   const Vec3& c_C = tri.c_C;
-  const double pA = p * tri.area;
+  double area = tri.area;
+  if (!rimDistance_.empty()) {  // the rim fade (ContactOptions::rimFade)
+    const Tri& f = target_.mesh().triangles[static_cast<std::size_t>(hit.triangle)];
+    const double s = hit.b0 * rimDistance_[static_cast<std::size_t>(f[0])] + hit.b1 * rimDistance_[static_cast<std::size_t>(f[1])] +
+                     hit.b2 * rimDistance_[static_cast<std::size_t>(f[2])];
+    if (s < tri.fadeWidth) area *= std::max(0.0, s) / tri.fadeWidth;
+    if (!(area > 0)) return;  // the hit is on the rim: no share of the triangle over the target
+  }
+  const double pA = p * area;
   const Vec3 f_C = -pA * tri.n_C;
   sum.force_C += f_C;
   sum.moment_C += c_C.cross(f_C);
   sum.weightedCentroid_C += pA * c_C;
   sum.normalForce += pA;
-  sum.area += tri.area;
+  sum.area += area;
   sum.maxPressure = std::max(sum.maxPressure, p);
   state.pressures[sum.triangles++] = p;
   if (state.regionSum) {
@@ -541,7 +562,7 @@ inline void ContactEvaluator::accumulateOne(ChunkState& state, std::int32_t k, c
     r.force_C += f_C;
     r.weightedCentroid_C += pA * c_C;
     r.normalForce += pA;
-    r.area += tri.area;
+    r.area += area;
     ++r.triangles;
   }
 }

@@ -97,6 +97,11 @@ struct ContactOptions {
   CoherencePlan coherencePlan = CoherencePlan::Auto;  // with coherent and rayTree: what the plan keeps
   TriangleKernel triangleKernel = TriangleKernel::Auto;  // how a batch's triangle tests run: vectorised over its
                                 // (segment, triangle) pairs (Auto: widest the CPU has) or Scalar; same bits
+  bool rimFade = false;         // true: a casting triangle whose hit lies within its own width w = sqrt(A) of the
+                                // target's open boundary carries the fraction s / w of its force and area, s the hit's
+                                // distance to that boundary (BoundaryDistance.h, linear over each target triangle), so
+                                // the load goes to 0 where the hit leaves the surface instead of jumping by p A
+                                // (the centroid rule's share of the triangle over the target, one-sided). CPU only
   bool computeLoads = true;     // false: proximity only (per-triangle hits and depths; pressures 0, no totals), e.g.
                                 // for proximity maps, or to time the ray queries alone (bench/contact)
   int threadCount = 1;          // threads of the internal pool (ignored when a pool is given), >= 1
@@ -269,7 +274,9 @@ class ContactEvaluator {
     double thickness;    // h1 [m]
     std::int32_t triangle;  // index in the casting mesh
     std::int32_t region;    // label, or 0
+    double fadeWidth;       // sqrt(area) [m]: the rim fade's width (ContactOptions::rimFade)
   };
+  std::vector<double> rimDistance_;  // with rimFade: per target vertex, its distance to the target's open boundary [m]
   std::vector<CastTriangle> cast_;
   // Per-state buffers, sized once; by visiting position.
   std::vector<double> pressureAt_, depthAt_;

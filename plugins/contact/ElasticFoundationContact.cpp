@@ -55,6 +55,7 @@ geometry::ContactOptions ElasticFoundationContact::contactOptions() const {
   o.maxProximity = maxProximity();
   o.law = formulation();
   o.formulation = useLumpedModel() ? geometry::ContactFormulation::Lumped : geometry::ContactFormulation::VariableThickness;
+  o.rimFade = rimFade();
   o.coherent = temporalCoherence();
   o.coherenceSlack = coherenceSlack();
   o.threadCount = threads() > 0 ? threads() : std::max(1u, std::thread::hardware_concurrency());

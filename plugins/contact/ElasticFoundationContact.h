@@ -55,6 +55,9 @@ class ElasticFoundationContact : public Force {
   EnumProperty<geometry::ContactBackend> broadphase{this, "broadphase", geometry::ContactBackend::Cpu, contactBackendChoices(),
                                                    "cpu, gpu or auto (GPU if one is usable; kneesim --broadphase overrides)"};
   Property<int> threads{this, "threads", 1, "", "CPU threads for the ray queries (0: all cores)"};
+  Property<bool> rimFade{this, "rim_fade", false, "",
+                         "Fade a casting triangle's load to 0 as its hit nears the target surface's open boundary, over the triangle's own width "
+                         "(ContactEvaluator.h: continuous where the hit leaves the surface; CPU only; the potential energy leaves it out)"};
   Property<bool> temporalCoherence{this, "temporal_coherence", true, "", "Reuse the BVH leaves (or target triangles) each casting batch may hit while the pose moves less than coherence_slack (same answers)"};
   Property<double> coherenceSlack{this, "coherence_slack", -1, "m", "How far the casting surface may move relative to the target before the coherence lists are collected again; -1: chosen from the target mesh"};
   Property<Vec3d> regionPlaneNormal{this, "region_plane_normal", {0, 0, 1}, "", "Normal, in the casting body's frame, of the plane splitting the casting surface into two regions"};

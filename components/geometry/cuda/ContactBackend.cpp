@@ -71,6 +71,12 @@ std::unique_ptr<ContactEvaluatorInterface> makeContactEvaluator(ContactBackend b
   };
   auto cpu = [&] { return std::make_unique<CpuContactEvaluator>(casting, target, std::move(options), std::move(pool)); };
   if (backend == ContactBackend::Cpu) return cpu();
+  if (options.rimFade) {  // the GPU kernels have no rim fade (ContactOptions::rimFade)
+    if (backend == ContactBackend::Gpu)
+      throw GpuError("GPU broadphase requested (broadphase gpu) with the rim fade, which runs on the CPU only: use cpu or auto");
+    say("CPU contact: the rim fade runs on the CPU only");
+    return cpu();
+  }
 
 #if KNEESIM_HAVE_CUDA
   std::string why;
