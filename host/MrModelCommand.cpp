@@ -5,6 +5,7 @@
 
 #ifdef KNEESIM_HAVE_SEGMENTATION
 #include "CartilageMeshLoader.h"
+#include "ElasticFoundationContact.h"
 #include "KneeGenerator.h"
 #include "framework/Registry.h"
 #include "framework/XmlComponentReader.h"
@@ -14,6 +15,7 @@
 #include "model/ModelBuildContext.h"
 #include "segmentation/FacingSurface.h"
 #include "segmentation/KneeFrameFit.h"
+#include "segmentation/LayerSplit.h"
 #include "segmentation/PointsFile.h"
 #include "segmentation/SegmentationTool.h"
 #include "tools/ModelLoading.h"
@@ -155,6 +157,17 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
   const CartilageResult& femoral = cartilage(seg, segmentation::CartilageKind::Femoral, args.setup);
   CartilageResult tibial = cartilage(seg, segmentation::CartilageKind::Tibial, args.setup);
 
+  // The two layers split between their bones where they overlap (segmentation/LayerSplit.h), each against the
+  // other's bone side as segmented; the segmentation's own outputs (OUT/segmentation) keep the layers as found.
+  CartilageResult femoralContact = femoral;
+  {
+    const segmentation::LayerSplitResult f = segmentation::splitAgainstOtherBone(femoralContact.thickness, tibial.thickness.inner);
+    const segmentation::LayerSplitResult t = segmentation::splitAgainstOtherBone(tibial.thickness, femoral.thickness.inner);
+    char line[200];
+    std::snprintf(line, sizeof line, "layers split between the bones: %zu femoral and %zu tibial articular vertices moved, up to %.2f and %.2f mm",
+                  f.moved, t.moved, f.largestMove, t.largestMove);
+    options.say(line);
+  }
   // 2. The knee frame K in the image I.
   const segmentation::KneeFrameFit fit = segmentation::fitKneeFrame(femoral.thickness.articular);
   options.say(fit.description);
@@ -203,6 +216,15 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
     if (remaining.hasErrors())
       throw InputError("model " + modelFile + " has " + std::to_string(remaining.count(Severity::Error)) + " error(s):", remaining);
   }
+  // The contacts of the segmented surfaces fade each load out where its hit nears the target surface's rim
+  // (ElasticFoundationContact's rim_fade, ContactEvaluator.h): the contact patch reaches the segmented femoral
+  // surface's rim at full extension, where single tibial triangles switched 1-37 N on and off as their hits left it
+  // (examples/mr_to_model/README.md, "Result").
+  for (auto* f : model.descendantsOfType<contact::ElasticFoundationContact>()) {
+    const contact::CartilageMeshLoader* c = f->castingMesh.getIfConnected();
+    const contact::CartilageMeshLoader* t = f->targetMesh.getIfConnected();
+    if (c == &tibialMesh || c == &femoralMesh || t == &tibialMesh || t == &femoralMesh) f->rimFade.set(true);
+  }
   const std::string geometryFolder = (out / "Geometry").string();
   io::createFolder(geometryFolder, "the MR knee's meshes");
   // p_M = X_MB p_B; femur body F = K; tibia body T: p_T = X_TF p_F; p_K [m] = 1e-3 X_KI p_I [mm].
@@ -211,7 +233,7 @@ int runMrModelCommand(HostSession& session, const CommandLine& cl) {
   X_KI_mm.translation() *= 1e-3;
   const Eigen::Isometry3d X_MF = toEigen(~femoralMesh.X_BM()), X_MT = toEigen(~tibialMesh.X_BM());
   const std::string femoralText = "the frame of contact mesh " + femoralMesh.name(), tibialText = "the frame of contact mesh " + tibialMesh.name();
-  const std::string femoralFile = writeMeshInFrame(geometryFolder, femoral, X_MF * X_KI_mm, femoralText);
+  const std::string femoralFile = writeMeshInFrame(geometryFolder, femoralContact, X_MF * X_KI_mm, femoralText);
   // The tibial surface first at the femur's pose (X_TF = identity) so that the model builds; rewritten below at
   // the tibia's default pose.
   std::string tibialFile = writeMeshInFrame(geometryFolder, tibial, X_MT * X_KI_mm, tibialText);
