@@ -4,6 +4,7 @@
 #include "model/Force.h"
 #include "model/ModelBuildContext.h"
 
+#include <algorithm>
 #include <set>
 
 namespace kneesim {
@@ -45,6 +46,27 @@ void AuxiliaryStateDynamics::disableOthers(SimTK::State& s) const {
   for (SimTK::ForceIndex i : otherForces_) forces.setForceIsDisabled(s, i, true);
   const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
   for (int i = 0; i < matter.getNumConstraints(); ++i) matter.getConstraint(SimTK::ConstraintIndex(i)).disable(s);
+}
+
+std::vector<SimTK::ForceIndex> AuxiliaryStateDynamics::othersActingOn(const SimTK::State& s, const std::vector<SimTK::UIndex>& u) const {
+  const SimTK::GeneralForceSubsystem& forces = model_.buildContext().forces;
+  const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces;
+  SimTK::Vector_<SimTK::Vec3> particleForces;
+  SimTK::Vector mobilityForces, generalized;
+  std::vector<SimTK::ForceIndex> acting;
+  for (SimTK::ForceIndex i : otherForces_) {
+    forces.getForce(i).calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+    matter.multiplyBySystemJacobianTranspose(s, bodyForces, generalized);
+    generalized += mobilityForces;
+    if (std::any_of(u.begin(), u.end(), [&](SimTK::UIndex k) { return generalized[k] != 0; })) acting.push_back(i);
+  }
+  return acting;
+}
+
+void AuxiliaryStateDynamics::enable(SimTK::State& s, const std::vector<SimTK::ForceIndex>& list) const {
+  const SimTK::GeneralForceSubsystem& forces = model_.buildContext().forces;
+  for (SimTK::ForceIndex i : list) forces.setForceIsDisabled(s, i, false);
 }
 
 int AuxiliaryStateDynamics::constraintsCount() const { return model_.matter().getNumConstraints(); }

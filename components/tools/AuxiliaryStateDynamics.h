@@ -37,6 +37,13 @@ class AuxiliaryStateDynamics {
   // Disables the other forces and every constraint in `s` (Stage::Instance is invalidated: the next realize starts
   // there).
   void disableOthers(SimTK::State& s) const;
+  // Of the forces disableOthers() turns off, those whose generalized force at `s` (realized to Velocity, every force
+  // enabled) has a component on one of the mobilities `u`: what a prediction that integrates those mobilities under
+  // the model's forces must keep (KneeCMCController::forcesAfterFreeWindow). A force on bodies inboard of them has
+  // none, exactly (the tree's Jacobian transpose), so a knee's contact and ligaments are not kept for a free ankle.
+  std::vector<SimTK::ForceIndex> othersActingOn(const SimTK::State& s, const std::vector<SimTK::UIndex>& u) const;
+  // Turns `forces` back on in `s` after disableOthers().
+  void enable(SimTK::State& s, const std::vector<SimTK::ForceIndex>& forces) const;
   // How many force elements and constraints disableOthers() turns off.
   std::size_t otherForcesCount() const { return otherForces_.size(); }
   int constraintsCount() const;

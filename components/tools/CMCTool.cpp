@@ -224,6 +224,9 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
   settings.settleFreeInPlan = settleFreeInPlan();
   settings.planHeldAtEquilibrium = planZeroAccelerationAtEquilibrium();
   settings.trace = traceCoordinates();
+  for (std::size_t i : matchCoordinates(model, CMCCoordinateList{predictionFreeCoordinates(), locationOf(predictionFreeCoordinates), predictionFreeCoordinates.name()}))
+    settings.predictionFree.push_back(coords[i]->name());
+  settings.predictionEndStateWeight = predictionEndStateWeight();
   auto controller = std::make_shared<KneeCMCController>(model, desired, tasks, settings);
   model.setControlSource(controller);
 
@@ -281,6 +284,9 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
     // the controls found (the non-muscle ramps of the first window start there).
     KneeCMCController::Settings initialSettings = settings;
     initialSettings.window = kInitialWindow;
+    // Its muscle states are carried to t0 on the desired kinematics (followDesiredKinematics), every coordinate
+    // prescribed: its force solve predicts on the same, whatever prediction_free_coordinates says.
+    initialSettings.predictionFree.clear();
     // Its plan takes the free coordinates to their equilibrium at t0 (KneeCMCController::Settings::settleFreeInPlan),
     // whatever settle_free_coordinates_in_window_plan says: held at their pose of t0 - 0.03 s while the tracked flexion
     // moves 0.03 s on, the implant opens (DM og1: 2.5 deg of knee flexion, 313 N of tibiofemoral contact at t0 - 0.03 s,
@@ -407,6 +413,8 @@ CMCRunResult CMCTool::simulate(Registry& registry, PluginLoader& plugins, const 
       line << ", " << report.optimiserIterations << " optimiser it. (" << report.optimiseSeconds * 1e3 << " ms), excitations " << report.excitationSeconds * 1e3 << " ms";
       line << ", acceleration residual " << report.accelerationResidual << ", force solve " << report.forceIterations << " it., residual " << report.forceResidual << " N";
       if (report.excitationsAtBound) line << ", " << report.excitationsAtBound << " excitation(s) at a bound";
+      if (report.coupledIterations > 0)
+        line << ", free prediction " << report.coupledIterations << " windows, residual " << report.coupledResidual << " N";
       if (report.planSettleEvaluations > 0)
         line << ", plan's settle " << (report.planSettleConverged ? "" : "NOT converged, ") << report.planSettleEvaluations << " evaluations";
       if (!report.diagnosis.empty()) line << "; " << report.diagnosis << boundSources(report.diagnosis);

@@ -112,6 +112,10 @@ class CMCTool : public ModelTool {
       "KneeSim: put free_coordinates into quasi-static equilibrium at initial_time, the others held (tools/CMCInitialSettle.h), and at the end of the initial-state window's plan"};
   Property<int> pressureFrameInterval{this, "pressure_frame_interval", 5, "",
       "KneeSim: a pressure map frame (VTP, NAME_CONTACT.pvd) of every contact at every n-th window's start; 0: none (the header says why 5)"};
+  Property<std::vector<std::string>> predictionFreeCoordinates{this, "prediction_free_coordinates", std::vector<std::string>{}, "",
+      "KneeSim: coordinates the excitations' force prediction integrates under the model's forces instead of prescribing (e.g. the foot's: ankle_angle_r subtalar_angle_r mtp_angle_r); empty: none (tools/KneeCMCController.h)"};
+  Property<double> predictionEndStateWeight{this, "prediction_end_state_weight", 1e4, "N/rad",
+      "KneeSim: weight of prediction_free_coordinates' position (and speed x T) at t+T against the plan's, against the coupled muscles' force misses; 0: forces alone (tools/KneeCMCController.h)"};
   Property<std::string> traceCoordinates{this, "trace_coordinates", "", "",
       "KneeSim diagnostic: coordinates (an ECMAScript regex, e.g. knee_.*_r|pf_.*_r) traced per window to stderr; empty: off"};
   EnumProperty<CMCOnFailure> onFailure{this, "on_failure", CMCOnFailure::Stop, cmcOnFailureChoices(),

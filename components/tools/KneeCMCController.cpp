@@ -36,6 +36,13 @@ double forceTolerance(double gain) { return std::max(kForceFloor, kForceToleranc
 constexpr int kForceIterations = 20;
 // Excitation step of the finite-difference slope dF(t+T)/du.
 constexpr double kExcitationStep = 1e-4;
+// ... and of the free prediction's Jacobian (solveCoupledExcitations): 1e-3 of excitation moves a gait muscle's force at
+// t+T by ~0.1-3 N, far above the prediction's integration error (~1e-3 N, kZAbsolute), and the activation dynamics are
+// close to linear over it.
+constexpr double kJacobianStep = 1e-3;
+// The least-squares solve (Settings::predictionEndStateWeight > 0) stops when no excitation moves by more than this: 1e-5
+// of excitation is ~0.01-0.03 N of a gait muscle's force at t+T, below OpenSim's 4e-3 N x the few muscles it couples.
+constexpr double kLeastSquaresStep = 1e-5;
 // RK4 steps per window T of the muscle states in followDesiredKinematics, and the first step (T / kWindowSteps)
 // that forcesAfterWindow's Dormand-Prince integration tries: 0.25 ms at T = 10 ms, below the fastest activation
 // time constant (5 ms, as kSubsteps) and the fibre-length time constants of gait2354's Thelen muscles. (RK4 with a
@@ -275,6 +282,36 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   for (const Task& task : tasks_) {
     const CoordinateAddress address = model.buildContext().address(*coords[task.coordinate]);
     uIndex_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
+  }
+  for (const Coordinate* c : coords) {
+    const CoordinateAddress address = model.buildContext().address(*c);
+    coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
+  }
+  if (!settings_.predictionFree.empty()) {
+    // The prediction integrates these coordinates unconstrained (calcResidualForceIgnoringConstraints): one that a
+    // constraint moves (locked, prescribed, coupled) would be integrated off its constraint.
+    SimTK::Matrix G;
+    model.matter().calcG(s, G);
+    for (const std::string& name : settings_.predictionFree) {
+      const Coordinate* c = model.findCoordinate(name);
+      if (!c) throw InputError(model.describe() + " has no coordinate '" + name + "' (prediction_free_coordinates); name one of its coordinates");
+      const auto j = static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin());
+      bool constrained = c->locked();
+      for (int r = 0; r < G.nrow(); ++r) constrained = constrained || G(r, coordinateU_[j]) != 0;
+      if (constrained)
+        throw InputError("prediction_free_coordinates: " + name + " is locked or moved by a constraint (prescribed, coupled) in " + model.describe() +
+                         "; the force prediction integrates its coordinates unconstrained: list only coordinates no constraint acts on");
+      predictionFree_.push_back(j);
+      predictionFreeU_.push_back(coordinateU_[j]);
+    }
+    // The muscles whose unit force has a component on a free coordinate: their forces at t+T couple through its motion.
+    SimTK::Vector tau(s.getNU());
+    for (std::size_t i = 0; i < actuators_.size(); ++i) {
+      if (!actuators_[i]->hasActivationDynamics() || excluded(i)) continue;
+      tau = 0;
+      actuators_[i]->addUnitGeneralizedForces(s, tau);
+      if (std::any_of(predictionFreeU_.begin(), predictionFreeU_.end(), [&](SimTK::UIndex u) { return tau[u] != 0; })) coupled_.push_back(i);
+    }
   }
   for (std::size_t i = 0; i < actuators_.size(); ++i) {
     levels_[i] = actuators_[i]->activationLevel(s);
@@ -741,6 +778,12 @@ void KneeCMCController::excitations(const SimTK::State& s, const WindowProblem& 
       }
       f = forcesAfterWindow(s, controls_);
     }
+    // 5a. The muscles that act on the free coordinates, solved again jointly on the free prediction (the header,
+    // "Free prediction"), from the excitations just found on the plan.
+    if (!coupled_.empty()) {
+      const std::vector<double> fFree = solveCoupledExcitations(s, problem, forceTarget, report);
+      for (std::size_t i : coupled_) f[i] = fFree[i];
+    }
     // 5b. Corrections on the whole model integrated over the window: the actual motion leaves the plan (a muscle's
     // force at t+T is as stiff in the path length as its tendon: 1 mm of vastus path is ~400 N), so the excitations
     // are corrected by the force missed there over the slope dF(t+T)/du of the plan's prediction.
@@ -777,6 +820,106 @@ void KneeCMCController::excitations(const SimTK::State& s, const WindowProblem& 
   }
 }
 
+std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::State& s, const WindowProblem& problem, const std::vector<double>& forceTarget,
+                                                               WindowReport& report) {
+  // Gauss-Newton on the rows of the header ("Free prediction"; w = 0: the force rows alone, Newton): the Jacobian by
+  // forward differences once (one free window per muscle), then Broyden's update per step (Broyden 1965, Math Comp
+  // 19:577), one free window each. A muscle whose step would take it beyond an excitation bound is held there and the
+  // step solved again without it.
+  const int c = static_cast<int>(coupled_.size()), k = static_cast<int>(predictionFree_.size());
+  const double wq = settings_.predictionEndStateWeight;
+  const int rows = c + (wq > 0 ? 2 * k : 0);
+  auto at = [&](int a) { return coupled_[static_cast<std::size_t>(a)]; };
+  std::vector<double> planEnd(2 * k);
+  {
+    SimTK::State e = s;
+    setPlannedKinematics(e, s, settings_.window);
+    const auto coords = model_.coordinates();
+    for (int i = 0; i < k; ++i)
+      planEnd[i] = model_.coordinateValue(e, *coords[predictionFree_[i]]), planEnd[k + i] = model_.coordinateSpeed(e, *coords[predictionFree_[i]]);
+  }
+  std::vector<double> end;
+  auto evaluate = [&](const std::vector<double>& u, SimTK::Vector& out) {
+    const std::vector<double> forces = forcesAfterFreeWindow(s, u, &end);
+    ++report.coupledIterations;
+    out.resize(rows);
+    for (int a = 0; a < c; ++a) out[a] = forces[at(a)] - forceTarget[at(a)];
+    if (wq > 0)
+      for (int i = 0; i < k; ++i) out[c + i] = wq * (end[i] - planEnd[i]), out[c + k + i] = wq * settings_.window * (end[k + i] - planEnd[k + i]);
+    return forces;
+  };
+  SimTK::Vector r;
+  std::vector<double> f = evaluate(controls_, r);
+  auto heldAtBound = [&](int a, const SimTK::Vector& step) {
+    const std::size_t i = at(a);
+    return (controls_[i] <= problem.controlMin[i] && step[a] < 0) || (controls_[i] >= problem.controlMax[i] && step[a] > 0);
+  };
+  auto converged = [&] {
+    report.coupledResidual = 0;
+    bool done = true;
+    for (int a = 0; a < c; ++a) {
+      report.coupledResidual = std::max(report.coupledResidual, std::abs(r[a]));
+      if (std::abs(r[a]) > forceTolerance(problem.gain[at(a)])) done = false;
+    }
+    return done;
+  };
+  if (wq == 0 && converged()) return f;
+  SimTK::Matrix J(rows, c);
+  for (int b = 0; b < c; ++b) {
+    std::vector<double> u = controls_;
+    const std::size_t i = at(b);
+    const double h = controls_[i] + kJacobianStep <= problem.controlMax[i] ? kJacobianStep : -kJacobianStep;
+    u[i] += h;
+    SimTK::Vector rb;
+    evaluate(u, rb);
+    for (int a = 0; a < rows; ++a) J(a, b) = (rb[a] - r[a]) / h;
+  }
+  for (int it = 0; it < kForceIterations; ++it) {
+    // The (least-squares) Newton step on every muscle, then again without those it would push beyond a bound.
+    std::vector<int> active(c);
+    for (int a = 0; a < c; ++a) active[a] = a;
+    SimTK::Vector dx;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int m = static_cast<int>(active.size());
+      SimTK::Matrix Ja(rows, m);
+      for (int p = 0; p < rows; ++p)
+        for (int q = 0; q < m; ++q) Ja(p, q) = J(p, active[q]);
+      SimTK::FactorQTZ qtz(Ja);
+      SimTK::Vector step;
+      const SimTK::Vector minusR = -r;
+      qtz.solve(minusR, step);
+      dx.resize(c);
+      dx = 0;
+      for (int q = 0; q < m; ++q) dx[active[q]] = step[q];
+      std::vector<int> kept;
+      for (int a : active)
+        if (!heldAtBound(a, dx)) kept.push_back(a);
+      if (kept.size() == active.size() || kept.empty()) break;
+      active = kept;
+    }
+    SimTK::Vector du(c);
+    du = 0;
+    for (int a = 0; a < c; ++a) {
+      const std::size_t i = at(a);
+      const double next = std::clamp(controls_[i] + dx[a], problem.controlMin[i], problem.controlMax[i]);
+      du[a] = next - controls_[i];
+      controls_[i] = next;
+    }
+    const SimTK::Vector before = r;
+    f = evaluate(controls_, r);
+    const double dd = ~du * du;
+    if (dd > 0) {
+      const SimTK::Vector miss = (r - before) - J * du;
+      for (int a = 0; a < rows; ++a)
+        for (int b = 0; b < c; ++b) J(a, b) += miss[a] * du[b] / dd;
+    }
+    double largestStep = 0;
+    for (int a = 0; a < c; ++a) largestStep = std::max(largestStep, std::abs(du[a]));
+    if (wq == 0 ? converged() : (converged(), largestStep < kLeastSquaresStep)) break;
+  }
+  return f;
+}
+
 void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const {
   // Every coordinate moves from its value and speed at t. A tracked one accelerates as the desired trajectory does
   // plus the window's constant feedback part (below), reaching q''_des at t+T, where the optimisation asks it: OpenSim
@@ -803,6 +946,14 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
     model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
     model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
   }
+}
+
+double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double dt) const {
+  // As setPlannedKinematics moves coordinate j: its acceleration at s if untracked, else ka q''_exp(t') plus the
+  // window's constant feedback part.
+  const double ka = plannedFeedforward_[j];
+  if (ka == 0) return plannedAcceleration_[j];
+  return ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
 }
 
 std::vector<double> KneeCMCController::forwardForcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {
@@ -839,9 +990,7 @@ void KneeCMCController::traceWindowPath(const SimTK::State& s) {
       if (!std::regex_match(c.name(), *trace_)) continue;
       const CoordinateAddress a = model_.buildContext().address(c);
       const int u = model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u;
-      const double ka = plannedFeedforward_[j];
-      const double planAcc = ka == 0 ? plannedAcceleration_[j]
-                                     : ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * desired_.acceleration(j, t + T);
+      const double planAcc = plannedAccelerationAt(j, t, dt);
       std::fprintf(stderr, " %s dq=%+.2e du=%+.2e udot=%+.3e plan=%+.3e", c.name().c_str(), model_.coordinateValue(x, c) - model_.coordinateValue(plan, c),
                    model_.coordinateSpeed(x, c) - model_.coordinateSpeed(plan, c), x.getUDot()[u], planAcc);
     }
@@ -879,6 +1028,85 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   system.realize(w, SimTK::Stage::Dynamics);
   std::vector<double> f(actuators_.size());
   for (std::size_t i = 0; i < actuators_.size(); ++i) f[i] = actuators_[i]->actuation(w);
+  controls_ = kept;
+  return f;
+}
+
+std::vector<double> KneeCMCController::forcesAfterFreeWindow(const SimTK::State& s, const std::vector<double>& controls, std::vector<double>* end) {
+  // As forcesAfterWindow, with the free coordinates' q and u integrated beside the muscle states: at each evaluation the
+  // other coordinates are on the plan (q, u and their accelerations), and the free ones accelerate as the model's forces
+  // at that state make them, M_ff u'_f = -r_f, r = M u'_known + c - tau_applied with u'_f = 0 in u'_known (Simbody's
+  // inverse dynamics, constraints ignored: none acts on a free coordinate, the constructor checks). The forces on: the
+  // actuators, the auxiliary states' elements, and the other forces that act on the free coordinates (found once per
+  // window at s and on the plan at t+T: the ground reactions, gravity; AuxiliaryStateDynamics::othersActingOn).
+  const std::vector<double> kept = controls_;
+  controls_ = controls;
+  const SimTK::MultibodySystem& system = model_.system();
+  const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
+  const auto coords = model_.coordinates();
+  const double t = s.getTime(), T = settings_.window;
+  if (!windowForces_) windowForces_ = std::make_unique<AuxiliaryStateDynamics>(model_);
+  if (freeChainForcesTime_ != t) {
+    SimTK::State e = s;
+    setPlannedKinematics(e, s, T);
+    system.realize(e, SimTK::Stage::Velocity);
+    system.realize(s, SimTK::Stage::Velocity);
+    freeChainForces_ = windowForces_->othersActingOn(s, predictionFreeU_);
+    for (SimTK::ForceIndex i : windowForces_->othersActingOn(e, predictionFreeU_))
+      if (std::find(freeChainForces_.begin(), freeChainForces_.end(), i) == freeChainForces_.end()) freeChainForces_.push_back(i);
+    freeChainForcesTime_ = t;
+  }
+  SimTK::State& w = windowState_;
+  w = s;
+  windowForces_->disableOthers(w);
+  windowForces_->enable(w, freeChainForces_);
+  const int nz = s.getNZ(), k = static_cast<int>(predictionFree_.size());
+  SimTK::Vector y(nz + 2 * k);
+  y(0, nz) = s.getZ();
+  for (int i = 0; i < k; ++i) {
+    y[nz + i] = model_.coordinateValue(s, *coords[predictionFree_[i]]);
+    y[nz + k + i] = model_.coordinateSpeed(s, *coords[predictionFree_[i]]);
+  }
+  SimTK::Vector known(s.getNU()), residual, unit(s.getNU()), column, r(k), udotFree(k);
+  SimTK::Matrix Mff(k, k);
+  auto rate = [&](double dt, const SimTK::Vector& yAt, SimTK::Vector& out) {
+    setPlannedKinematics(w, s, dt);
+    for (int i = 0; i < k; ++i) {
+      model_.setCoordinateValue(w, *coords[predictionFree_[i]], yAt[nz + i]);
+      model_.setCoordinateSpeed(w, *coords[predictionFree_[i]], yAt[nz + k + i]);
+    }
+    w.updZ() = yAt(0, nz);
+    system.realize(w, SimTK::Stage::Acceleration);
+    known = 0;
+    for (std::size_t j = 0; j < coords.size(); ++j) known[coordinateU_[j]] = plannedAccelerationAt(j, t, dt);
+    for (int i = 0; i < k; ++i) known[predictionFreeU_[i]] = 0;
+    matter.calcResidualForceIgnoringConstraints(w, system.getMobilityForces(w, SimTK::Stage::Dynamics), system.getRigidBodyForces(w, SimTK::Stage::Dynamics),
+                                                known, residual);
+    for (int a = 0; a < k; ++a) {
+      unit = 0;
+      unit[predictionFreeU_[a]] = 1;
+      matter.multiplyByM(w, unit, column);
+      for (int b = 0; b < k; ++b) Mff(b, a) = column[predictionFreeU_[b]];
+      r[a] = -residual[predictionFreeU_[a]];
+    }
+    SimTK::FactorLU lu(Mff);
+    lu.solve(r, udotFree);
+    out.resize(nz + 2 * k);
+    out(0, nz) = w.getZDot();
+    for (int i = 0; i < k; ++i) out[nz + i] = yAt[nz + k + i], out[nz + k + i] = udotFree[i];
+  };
+  if (!(windowStep_ > 0)) windowStep_ = T / kWindowSteps;
+  integrateDormandPrince(rate, y, T, windowStep_);
+  SimTK::Vector rateAtEnd;
+  rate(T, y, rateAtEnd);  // w at t+T, realized
+  std::vector<double> f(actuators_.size());
+  for (std::size_t i = 0; i < actuators_.size(); ++i) f[i] = actuators_[i]->actuation(w);
+  if (end) {
+    end->clear();
+    for (int i = 0; i < k; ++i) end->push_back(y[nz + i]);
+    for (int i = 0; i < k; ++i) end->push_back(y[nz + k + i]);
+    for (int i = 0; i < k; ++i) end->push_back(rateAtEnd[nz + k + i]);
+  }
   controls_ = kept;
   return f;
 }

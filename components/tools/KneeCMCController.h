@@ -88,6 +88,29 @@
 // Diagnostics: Settings::trace (CMCTool's trace_coordinates, a regex) prints, per window to stderr, the coordinates matching it at s and on the plan at
 // t+T, the previous plan against the state reached, the knee_contact force at both, the desired accelerations, the
 // non-muscle levels above 20 and the muscles the force solve misses by over 1 N (examples/dm_gait_cmc/README.md).
+// Free prediction (Settings::predictionFree, CMCTool's prediction_free_coordinates; empty: off, the behaviour above
+// to the last digit). Step 5 predicts each muscle's force at t+T on the plan's kinematics; for a light segment on its
+// muscles' tendons (the foot on the calf tendons: ~600 N m/rad against ~0.01 kg m^2, a mode at ~40 Hz, omega T ~ 2.5
+// at T = 10 ms, examples/dm_gait_cmc/README.md) the true motion inside the window leaves the plan. Listed coordinates
+// are integrated in the prediction under the model's forces instead (forcesAfterFreeWindow: the muscles, the actuators'
+// ramped controls, the other forces that act on them, i.e. the loads on the bodies distal to them; every other
+// coordinate on the plan), and the muscles that act on them (coupled_) are solved again jointly on that prediction
+// (solveCoupledExcitations), from the excitations step 5 found on the plan, by least squares over the rows
+//   f_i(t+T) - f_i,optimal                                    per coupled muscle [N],
+//   w (q_f(t+T) - q_f,plan(t+T)),  w T (u_f(t+T) - u_f,plan(t+T))   per free coordinate (w = predictionEndStateWeight),
+// Gauss-Newton on a forward-difference Jacobian (one free window per coupled muscle) with Broyden's update per step.
+// Why the end state and not the forces alone (w = 0, also available): on the plan, a muscle's force at t+T is met at
+// the planned pose, so where the true foot leaves that pose the tendon's stiffness pushes it back within the window;
+// met on the free motion instead, the forces no longer depend on where the foot goes and nothing but the window-rate
+// feedback (kp, kv) steers it: gait2354's right ankle tracked to 8.5 deg RMS (0.51 on the plan), with w = 1e4 N/rad to
+// 0.05 deg (examples/cmc_gait2354/README.md, "Session 25, H3"). w = 1e4 N/rad: the order of a calf muscle's force per
+// radian of ankle through its tendon (250 kN/m at ~5 cm: 12 kN/rad; gait2354's are softer), so a position miss weighs
+// as the force it would make; the speed row times T weighs a speed miss as the position it makes over the next window.
+// The optimisation (steps 2-3, the force lines at the bounds included) stays on the plan. Cost: the coupled muscles'
+// Jacobian and 5-20 Gauss-Newton steps per window, each one window integration (gait2354's right foot, 4 muscles:
+// 2.6x the run's CPU time). What differs from OpenSim's CMC: its predictor (CMCActuatorSubsystem) prescribes every
+// coordinate and its root solve meets each muscle's force at t+T; here chosen coordinates move in the prediction, and
+// their muscles trade their forces at t+T against the free coordinates' end state.
 #include "model/Model.h"
 #include "model/ModelBuildContext.h"
 #include "simulation/StepIntegrator.h"
@@ -154,6 +177,13 @@ class KneeCMCController : public ControlSource {
     // muscles asked above 100 N with their potentials, the non-muscle levels above 20, the muscles the force solve
     // misses by over 1 N, and the window's true path against its plan (traceWindowPath: one more integration of it).
     std::string trace;
+    // The coordinates the force solve's prediction integrates under the model's forces instead of prescribing them
+    // (CMCTool's prediction_free_coordinates; empty: none, every coordinate on the plan). Step 5 then meets the
+    // optimal forces at t+T on the motion these coordinates will have (the header, "Free prediction").
+    std::vector<std::string> predictionFree;
+    // ... and the weight [N per rad or m; N s per rad or m per T] of their state at t+T against the plan's in that solve
+    // (the header): 0, the coupled muscles' forces at t+T alone.
+    double predictionEndStateWeight = 1e4;
   };
   // One window's static optimisation problem at s (steps 2 and 3): the tracked accelerations are
   //   q''_k = rhs_k + sum_i A_ki f_i  ... written as  q''_k(a) - q''_des,k = sum_i A_ki (gain_i a_i + bias_i) - rhs_k,
@@ -185,6 +215,8 @@ class KneeCMCController : public ControlSource {
     bool unheldSecondary = false;     // 6-dof mode: failed because q_x met no stiffness (diagnosis: when and which)
     bool planSettleConverged = true;  // Settings::settleFreeInPlan: the settle at t+T converged (else its least residual pose)
     int planSettleEvaluations = 0;    // ... its residual evaluations
+    int coupledIterations = 0;        // Settings::predictionFree: the joint solve's free-window integrations (Jacobian columns included)
+    double coupledResidual = 0;       // ... its largest |f(t+T) - f_optimal| over the coupled muscles [N]
   };
 
   // Throws InputError for a model CMC cannot drive yet (actuator types without forceLine), or q_x that the model lacks
@@ -219,6 +251,9 @@ class KneeCMCController : public ControlSource {
   // The actuator forces at t+T from s with `controls` held over the window: the muscle states integrated with the
   // kinematics prescribed by the window's plan (q''_des of the tracked coordinates, from computeControls).
   std::vector<double> forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
+  // The same with Settings::predictionFree integrated under the model's forces, the other coordinates on the plan
+  // (the header, "Free prediction"); `end` (if given) receives those coordinates' q, u and u' at t+T, in their order.
+  std::vector<double> forcesAfterFreeWindow(const SimTK::State& s, const std::vector<double>& controls, std::vector<double>* end = nullptr);
   // Of the last window: the desired accelerations and the optimal levels (activations / controls).
   const std::vector<double>& desiredAccelerations() const { return desired_qdd_; }
   // The same from the whole model integrated over the window (the actual motion).
@@ -252,6 +287,19 @@ class KneeCMCController : public ControlSource {
   double windowStep_ = 0;                    // ... and its last step [s] (the next window's first guess)
   bool excluded(std::size_t i) const { return !settings_.excluded.empty() && settings_.excluded[i]; }
   void setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const;
+  // The plan's acceleration of coordinate j at t + dt (t the window's start).
+  double plannedAccelerationAt(std::size_t j, double t, double dt) const;
+  // Step 5 for the muscles that act on Settings::predictionFree: their excitations solved jointly on the free
+  // prediction (the header: least squares of their force misses and the free coordinates' end state), from the
+  // excitations found on the plan. Returns the forces at t+T of the free prediction at the excitations found.
+  std::vector<double> solveCoupledExcitations(const SimTK::State& s, const WindowProblem& problem, const std::vector<double>& forceTarget,
+                                              WindowReport& report);
+  std::vector<std::size_t> predictionFree_;     // Settings::predictionFree as indices in model.coordinates()
+  std::vector<SimTK::UIndex> predictionFreeU_;  // ... and their mobilities
+  std::vector<SimTK::UIndex> coordinateU_;      // every coordinate's mobility
+  std::vector<std::size_t> coupled_;            // the muscles that act on predictionFree_ (their unit forces at the initial state)
+  std::vector<SimTK::ForceIndex> freeChainForces_;  // the other forces acting on predictionFree_ (AuxiliaryStateDynamics::othersActingOn)
+  double freeChainForcesTime_ = SimTK::NaN;         // ... found for the window starting then
   std::unique_ptr<simulation::StepIntegrator> windowIntegrator_;
   cmc::SecondaryCoordinates secondary_;  // the 6-dof mode's q_x (empty: off)
   std::unique_ptr<std::regex> trace_;    // Settings::trace compiled (null: off)

@@ -544,3 +544,59 @@ TEST_CASE("TheWindowExcitationBringsTheMusclesActivationToItsTargetWithinOneMill
     CHECK(std::abs(muscle.activationLevel(end) - target) <= 1e-6);
   }
 }
+
+// prediction_free_coordinates (tools/KneeCMCController.h, "Free prediction"): the force solve integrates the listed
+// coordinates under the model's forces instead of prescribing them on the window's plan.
+TEST_CASE("WithTheBlockFreeInTheForcePredictionItsWindowsEndNearerTheirPlan") {
+  BlockEdits prescribed, forcesOnly, endState;
+  prescribed.finalTime = forcesOnly.finalTime = endState.finalTime = "0.3";
+  forcesOnly.setupExtra = "<prediction_free_coordinates>block_ty</prediction_free_coordinates><prediction_end_state_weight>0</prediction_end_state_weight>";
+  endState.setupExtra = "<prediction_free_coordinates>block_ty</prediction_free_coordinates>";
+  const BlockRun a = runBlock("cmc_block_prescribed_prediction", prescribed), b = runBlock("cmc_block_free_prediction_forces", forcesOnly),
+                 c = runBlock("cmc_block_free_prediction", endState);
+  if (a.forward.rows.empty()) return;  // the real data skipped (test::realData says)
+  INFO(a.error << b.error << c.error);
+  REQUIRE(a.error.empty());
+  REQUIRE(b.error.empty());
+  REQUIRE(c.error.empty());
+  auto model = test::modelFromXml(test::readFileText(test::realData("opensim-core-tests/block_hanging_from_muscle.osim")));
+  model->build();
+  const CoordinateTrajectory desired(a.forward, *model, -1, [](const std::string&) {});
+  const double m = 1, g = 9.80665, kp = 100, kv = 20;  // the block's mass and gravity, the task file's gains
+  auto worstMiss = [&](const BlockRun& run) {
+    const auto tc = run.actuation.time();
+    const auto f = run.actuation.column("muscle");
+    const auto err = run.pErr.column("block_ty");
+    const auto v = run.states.column("/jointset/ground_block/block_ty/speed");
+    double worst = 0;
+    for (std::size_t k = 1; k < tc.size(); ++k)
+      worst = std::max(worst, std::abs(f[k] - m * (g + desired.acceleration(0, tc[k]) + kp * err[k - 1] + kv * (desired.speed(0, tc[k - 1]) - v[k - 1]))));
+    return worst;
+  };
+  const double missA = worstMiss(a), missB = worstMiss(b), missC = worstMiss(c);
+  const double rmsA = test::rootMeanSquare(a.pErr.column("block_ty")), rmsB = test::rootMeanSquare(b.pErr.column("block_ty")),
+               rmsC = test::rootMeanSquare(c.pErr.column("block_ty"));
+  WARN("force asked at the window's end, largest miss [N] / pErr RMS [m]: on the plan " << missA << " / " << rmsA << ", free (forces) " << missB << " / "
+                                                                                       << rmsB << ", free (end state) " << missC << " / " << rmsC);
+  // Forces alone: each window's force at its end meets the one asked (0.0040 N measured against the plan's 0.0105 N) ...
+  CHECK(missB < 0.5 * missA);
+  // ... with the end state weighed in (the default): the block ends its windows nearer the plan, so it tracks closer
+  // (pErr RMS 1.6e-5 m measured against 2.9e-5 m on the plan; gait2354's right ankle: examples/cmc_gait2354/README.md).
+  CHECK(rmsC < 0.7 * rmsA);
+  CHECK(b.log.find("free prediction") != std::string::npos);
+  CHECK(a.log.find("free prediction") == std::string::npos);
+}
+
+TEST_CASE("APredictionFreeCoordinateThatAConstraintMovesIsAnInputErrorNamingIt") {
+  BlockEdits edits;
+  edits.finalTime = "0.05";
+  edits.setupExtra = "<prediction_free_coordinates>block_ty</prediction_free_coordinates>";
+  edits.model = [](std::string& model) {
+    const std::size_t at = model.find("<locked>false</locked>");
+    if (at != std::string::npos) model.replace(at, 22, "<locked>true</locked>");
+  };
+  const BlockRun run = runBlock("cmc_block_free_locked", edits);
+  if (run.forward.rows.empty()) return;
+  INFO(run.error);
+  CHECK(run.error.find("prediction_free_coordinates: block_ty is locked") != std::string::npos);
+}
