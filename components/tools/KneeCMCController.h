@@ -107,8 +107,9 @@
 // radian of ankle through its tendon (250 kN/m at ~5 cm: 12 kN/rad; gait2354's are softer), so a position miss weighs
 // as the force it would make; the speed row times T weighs a speed miss as the position it makes over the next window.
 // The optimisation (steps 2-3, the force lines at the bounds included) stays on the plan. Cost: the coupled muscles'
-// Jacobian and 5-20 Gauss-Newton steps per window, each one window integration (gait2354's right foot, 4 muscles:
-// 2.6x the run's CPU time). What differs from OpenSim's CMC: its predictor (CMCActuatorSubsystem) prescribes every
+// Jacobian and up to 20 Gauss-Newton steps per window, each one window integration (gait2354's right foot, 4 muscles:
+// 12.8 integrations a window on average, 2.4x the run's CPU time; DM og1's ankle, 12 muscles: 13-33, ~25x the
+// excitations' time, and worse tracking over early stance, examples/dm_gait_cmc/README.md). What differs from OpenSim's CMC: its predictor (CMCActuatorSubsystem) prescribes every
 // coordinate and its root solve meets each muscle's force at t+T; here chosen coordinates move in the prediction, and
 // their muscles trade their forces at t+T against the free coordinates' end state.
 #include "model/Model.h"
