@@ -311,3 +311,24 @@ TEST_CASE("TheBuildOptionsBroadphaseOverridesTheModelsChoice") {
   model->system().realize(s, SimTK::Stage::Acceleration);
   CHECK(s.getUDot()[0] > -9.80665);  // the GPU evaluates the contact
 }
+
+TEST_CASE("TheRimFadeRunsOnTheCpuOnlyGpuRefusesItAndAutoSaysSo", "[contact][rim_fade]") {
+  // The GPU kernels have no rim fade (ContactOptions::rimFade): an explicit GPU request is an error naming it,
+  // whether or not a device is present; auto runs the CPU evaluator and logs why.
+  using namespace kneesim::geometry;
+  const ElasticMaterial cartilage{5e6, 0.45};  // thesis ch. 6
+  const ContactSurface layer(makeGridPatch(4, 4, 0.01, 0.01), 0.002, cartilage), punch(makeGridPatch(4, 4, 0.01, 0.01), 0.002, cartilage);
+  ContactOptions options;
+  options.rimFade = true;
+  try {
+    makeContactEvaluator(ContactBackend::Gpu, layer, punch, options);
+    FAIL("the GPU backend took the rim fade");
+  } catch (const GpuError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("rim fade") && Catch::Contains("use cpu or auto"));
+  }
+  std::vector<std::string> lines;
+  const auto eval = makeContactEvaluator(ContactBackend::Auto, layer, punch, options, [&](const std::string& l) { lines.push_back(l); });
+  REQUIRE(eval != nullptr);
+  REQUIRE(lines.size() == 1);
+  CHECK_THAT(lines[0], Catch::Contains("rim fade runs on the CPU only"));
+}
