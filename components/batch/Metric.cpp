@@ -1,7 +1,6 @@
 #include "batch/Metric.h"
 
 #include "framework/Registry.h"
-#include "io/CsvReader.h"
 #include "io/StorageReader.h"
 #include "tools/KneeGaitReport.h"
 
@@ -105,14 +104,18 @@ MetricTable readMetricTable(const std::string& path) {
     while (std::getline(in, line))
       if (!line.empty()) t.cells.push_back(splitCsvLine(line));
     // A table of numbers only (tibiofemoral_forces.csv) is also read as numbers, for the curve statistics.
+    std::vector<std::vector<double>> rows;
     bool numbers = !t.cells.empty();
-    for (const auto& r : t.cells)
+    for (const auto& r : t.cells) {
+      numbers = numbers && r.size() == t.labels.size();
+      rows.emplace_back();
       for (const std::string& c : r) {
         char* end = nullptr;
-        std::strtod(c.c_str(), &end);
-        numbers = numbers && !c.empty() && r.size() == t.labels.size() && *end == '\0';
+        rows.back().push_back(std::strtod(c.c_str(), &end));
+        numbers = numbers && !c.empty() && *end == '\0';
       }
-    if (numbers) t.rows = io::readCsv(path).rows;
+    }
+    if (numbers) t.rows = std::move(rows);
     return t;
   }
   io::StorageTable s = io::readStorage(path);
@@ -185,12 +188,14 @@ double evaluateMetric(const Metric& m, const std::string& resultsFolder) {
   if (rows.empty())
     throw std::runtime_error(shown + ": no row has " + t.labels[0] + " within the window " + m.window.text() + " (the file spans " +
                              property_text::format(x.front()) + " to " + property_text::format(x.back()) + ")");
-  auto largest = [&](const std::vector<double>& f) {
+  // The row of the window where f is largest (sign +1) or smallest (-1).
+  auto extreme = [&](const std::vector<double>& f, double sign) {
     std::size_t best = rows[0];
     for (std::size_t i : rows)
-      if (f[i] > f[best]) best = i;
+      if (sign * f[i] > sign * f[best]) best = i;
     return best;
   };
+  auto largest = [&](const std::vector<double>& f) { return extreme(f, 1); };
   if (m.stancePeak() != StancePeak::None && (m.statistic() == Statistic::Max || m.statistic() == Statistic::AtPeakOf)) {
     const std::vector<double> event = m.statistic() == Statistic::Max ? y : columnValues(m.eventColumn(), m.file(), t);
     gait::GaitCycle cycle;
@@ -206,12 +211,7 @@ double evaluateMetric(const Metric& m, const std::string& resultsFolder) {
   }
   switch (m.statistic()) {
     case Statistic::Max: return y[largest(y)];
-    case Statistic::Min: {
-      std::size_t best = rows[0];
-      for (std::size_t i : rows)
-        if (y[i] < y[best]) best = i;
-      return y[best];
-    }
+    case Statistic::Min: return y[extreme(y, -1)];
     case Statistic::Mean: {
       double sum = 0;
       for (std::size_t i : rows) sum += y[i];

@@ -10,14 +10,6 @@ using geometry::Vec3;
 
 namespace {
 
-// Cell of the nearest-point grids: twice the mean edge, as ThicknessMap's (a few triangles per cell).
-double cellFor(const geometry::TriangleMesh& m) {
-  double edge = 0;
-  for (const geometry::Tri& t : m.triangles)
-    edge += (m.vertices_B[static_cast<std::size_t>(t[0])] - m.vertices_B[static_cast<std::size_t>(t[1])]).norm();
-  return std::max(2.0 * edge / static_cast<double>(std::max<std::size_t>(1, m.triangles.size())), 1e-9);
-}
-
 // Rings searched: as ThicknessMap's, far beyond a cartilage layer's thickness.
 constexpr int kRings = 200;
 // Bisection steps along the segment to the own bone: 2^-30 of a few millimetres.
@@ -28,7 +20,7 @@ constexpr int kBisections = 30;
 LayerSplitResult splitAgainstOtherBone(ThicknessMap& layer, const geometry::TriangleMesh& otherBone) {
   LayerSplitResult r;
   if (layer.inner.triangles.empty() || otherBone.triangles.empty()) return r;
-  const TriangleGrid own(layer.inner, cellFor(layer.inner)), other(otherBone, cellFor(otherBone));
+  const TriangleGrid own(layer.inner, gridCellFor(layer.inner)), other(otherBone, gridCellFor(otherBone));
   std::vector<Vec3>& x = layer.articular.vertices_B;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Vec3 p = x[i];

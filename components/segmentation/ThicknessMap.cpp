@@ -106,11 +106,7 @@ ThicknessMap computeThickness(const TriangleMesh& closed, const SideOf& sideOf) 
   m.alongNormal.assign(na, 0.0);
   m.vertexArea.assign(na, 0.0);
   if (m.inner.triangles.empty() || na == 0) return m;
-  // Mean edge length of the inner surface sets the grid cell.
-  double edge = 0;
-  for (const Tri& t : m.inner.triangles) edge += (m.inner.vertices_B[static_cast<std::size_t>(t[0])] - m.inner.vertices_B[static_cast<std::size_t>(t[1])]).norm();
-  edge /= static_cast<double>(m.inner.triangles.size());
-  const TriangleGrid grid(m.inner, std::max(2.0 * edge, 1e-9));
+  const TriangleGrid grid(m.inner, gridCellFor(m.inner));
   TriangleMesh innerFinal = m.inner;
   geometry::finalizeMesh(innerFinal);
   const geometry::Bvh bvh(innerFinal);

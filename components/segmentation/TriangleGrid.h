@@ -15,6 +15,15 @@
 
 namespace kneesim::segmentation {
 
+// The grid cell for a mesh: twice the mean length of its triangles' first edges (a few triangles per cell), at least
+// 1e-9 (a degenerate mesh still bins).
+inline double gridCellFor(const geometry::TriangleMesh& m) {
+  double edge = 0;
+  for (const geometry::Tri& t : m.triangles)
+    edge += (m.vertices_B[static_cast<std::size_t>(t[0])] - m.vertices_B[static_cast<std::size_t>(t[1])]).norm();
+  return std::max(2.0 * edge / static_cast<double>(std::max<std::size_t>(1, m.triangles.size())), 1e-9);
+}
+
 // Triangles binned in a uniform grid of cubic cells (by their bounding boxes), for nearest-point queries. The mesh
 // must outlive the grid.
 class TriangleGrid {

@@ -279,14 +279,11 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   levels_.assign(actuators_.size(), 0.0);
   windowIntegrator_ = simulation::makeIntegrator(settings.integrator, model.system(), settings.integratorSettings);
   const auto coords = model.coordinates();
-  for (const Task& task : tasks_) {
-    const CoordinateAddress address = model.buildContext().address(*coords[task.coordinate]);
-    uIndex_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
-  }
   for (const Coordinate* c : coords) {
     const CoordinateAddress address = model.buildContext().address(*c);
     coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
   }
+  for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
     // The prediction integrates these coordinates unconstrained (calcResidualForceIgnoringConstraints): one that a
     // constraint moves (locked, prescribed, coupled) would be integrated off its constraint.
@@ -561,10 +558,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       udotPlan = planProjection->project(udotPlan);
     }
     const auto coords = model_.coordinates();
-    for (std::size_t j = 0; j < coords.size(); ++j) {
-      const CoordinateAddress a = model_.buildContext().address(*coords[j]);
-      plannedAcceleration_[j] = udotPlan[model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u];
-    }
+    for (std::size_t j = 0; j < coords.size(); ++j) plannedAcceleration_[j] = udotPlan[coordinateU_[j]];
     for (const std::string& name : settings_.free) {  // unaccelerated (the header says why)
       const Coordinate* c = model_.findCoordinate(name);
       if (!c) throw InputError(model_.describe() + " has no free coordinate '" + name + "'; name one of its coordinates");
@@ -636,8 +630,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
     for (std::size_t j = 0; j < coords.size(); ++j) {
       const Coordinate& c = *coords[j];
       if (!std::regex_match(c.name(), filter)) continue;
-      const CoordinateAddress a = model_.buildContext().address(c);
-      const int u = model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u;
+      const SimTK::UIndex u = coordinateU_[j];
       std::fprintf(stderr, "TRACE   %-12s q=%+.6f u=%+.5f udot(s)=%+.4e plan=%+.4e | plan t+T: q=%+.6f udot=%+.4e%s",
                    c.name().c_str(), model_.coordinateValue(s, c), model_.coordinateSpeed(s, c), s.getUDot()[u], plannedAcceleration_[j],
                    model_.coordinateValue(e, c), e.getUDot()[u], reached ? "" : "\n");
@@ -915,7 +908,8 @@ std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::Stat
     }
     double largestStep = 0;
     for (int a = 0; a < c; ++a) largestStep = std::max(largestStep, std::abs(du[a]));
-    if (wq == 0 ? converged() : (converged(), largestStep < kLeastSquaresStep)) break;
+    const bool forcesMet = converged();  // also updates report.coupledResidual
+    if (wq == 0 ? forcesMet : largestStep < kLeastSquaresStep) break;
   }
   return f;
 }
@@ -988,8 +982,7 @@ void KneeCMCController::traceWindowPath(const SimTK::State& s) {
     for (std::size_t j = 0; j < coords.size(); ++j) {
       const Coordinate& c = *coords[j];
       if (!std::regex_match(c.name(), *trace_)) continue;
-      const CoordinateAddress a = model_.buildContext().address(c);
-      const int u = model_.matter().getMobilizedBody(a.mobod).getFirstUIndex(s) + a.u;
+      const SimTK::UIndex u = coordinateU_[j];
       const double planAcc = plannedAccelerationAt(j, t, dt);
       std::fprintf(stderr, " %s dq=%+.2e du=%+.2e udot=%+.3e plan=%+.3e", c.name().c_str(), model_.coordinateValue(x, c) - model_.coordinateValue(plan, c),
                    model_.coordinateSpeed(x, c) - model_.coordinateSpeed(plan, c), x.getUDot()[u], planAcc);
@@ -1105,7 +1098,6 @@ std::vector<double> KneeCMCController::forcesAfterFreeWindow(const SimTK::State&
     end->clear();
     for (int i = 0; i < k; ++i) end->push_back(y[nz + i]);
     for (int i = 0; i < k; ++i) end->push_back(y[nz + k + i]);
-    for (int i = 0; i < k; ++i) end->push_back(rateAtEnd[nz + k + i]);
   }
   controls_ = kept;
   return f;

@@ -253,7 +253,7 @@ class KneeCMCController : public ControlSource {
   // kinematics prescribed by the window's plan (q''_des of the tracked coordinates, from computeControls).
   std::vector<double> forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
   // The same with Settings::predictionFree integrated under the model's forces, the other coordinates on the plan
-  // (the header, "Free prediction"); `end` (if given) receives those coordinates' q, u and u' at t+T, in their order.
+  // (the header, "Free prediction"); `end` (if given) receives those coordinates' q, then u, at t+T, in their order.
   std::vector<double> forcesAfterFreeWindow(const SimTK::State& s, const std::vector<double>& controls, std::vector<double>* end = nullptr);
   // Of the last window: the desired accelerations and the optimal levels (activations / controls).
   const std::vector<double>& desiredAccelerations() const { return desired_qdd_; }
