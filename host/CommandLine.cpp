@@ -39,7 +39,8 @@ commands:
                        every case not finished before, on -j N worker processes, then
                        summary.csv and report.html in its results directory
     --case K           run case K alone, in this process (skipped if finished before)
-    --gather           only gather summary.csv and the report from the case folders
+    --gather           only gather summary.csv and the report from the case folders (a metric added
+                       to the setup after a case ran is measured then from that case's results)
     --no-resume        rerun every case (default --resume: skip finished cases)
     --retry-failed     rerun the failed cases too
     -j N               worker processes (default: the setup's workers, else the cores)

@@ -14,10 +14,8 @@ set -u -o pipefail
 out=${1:-${OUT:?give OUTDIR or set OUT}}
 mkdir -p "$out"
 root=$PWD
-pkg=/tmp/kneesim-pkg
-rm -rf "$pkg" && mkdir -p "$pkg" && tar -C "$pkg" -xJf .devpkg/kneesim-pkg.tar.xz || exit 1
-# Plugins link against one another (ligaments on opensim_basics), and the tests load them from their build folder.
-export LD_LIBRARY_PATH=$pkg/lib:$pkg/plugins
+source bench/gpu/device_package.sh
+# The tests load the plugins from their build folder.
 built_plugins=$(cat "$pkg/build_plugin_dir" 2>/dev/null)
 if [ -n "$built_plugins" ] && [ ! -e "$built_plugins" ]; then
   mkdir -p "$(dirname "$built_plugins")" && ln -s "$pkg/plugins" "$built_plugins"

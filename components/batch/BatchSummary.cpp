@@ -1,11 +1,14 @@
 #include "batch/BatchSummary.h"
 
+#include "batch/Metric.h"
+#include "batch/PlanData.h"
 #include "io/WholeFile.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace kneesim::batch {
@@ -21,12 +24,28 @@ std::vector<CaseRow> readCaseRows(const BatchPlan& plan) {
       std::ifstream in(fs::path(plan.caseFolder(k)) / "metrics.csv");
       std::string line;
       std::getline(in, line);  // header
+      std::vector<bool> recorded(plan.metrics.size(), false);
       while (std::getline(in, line)) {
         const auto comma = line.rfind(',');
         if (comma == std::string::npos) continue;
         const std::string name = line.substr(0, comma);
-        for (std::size_t m = 0; m < plan.metrics.size(); ++m)
-          if (plan.metrics[m] == name) row.metrics[m] = std::strtod(line.c_str() + comma + 1, nullptr);
+        for (std::size_t m = 0; m < plan.metrics.size(); ++m) {
+          if (plan.metrics[m] != name) continue;
+          row.metrics[m] = std::strtod(line.c_str() + comma + 1, nullptr);
+          recorded[m] = true;
+        }
+      }
+      // A metric added to the setup after the case ran is measured now, from the case's results (a finished case's
+      // outputs stay in its folder): a user adds a metric to a batch of long cases without rerunning them. Not
+      // written back, so the case folder stays as it finished; a metric that cannot be measured is named, and left empty.
+      const auto& metrics = plan.data->tool->metrics;
+      for (std::size_t m = 0; m < plan.metrics.size() && m < metrics.size(); ++m) {
+        if (recorded[m]) continue;
+        try {
+          row.metrics[m] = evaluateMetric(metrics[m], (fs::path(plan.caseFolder(k)) / "results").string());
+        } catch (const std::exception& e) {
+          std::cerr << "kneesim batch: case " << k << ": metric '" << plan.metrics[m] << "' (not measured when the case ran): " << e.what() << "\n";
+        }
       }
     }
     rows.push_back(std::move(row));

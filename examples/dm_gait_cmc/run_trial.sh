@@ -28,6 +28,13 @@
 #                       for a CMCTool without it, the prescribed coordinates tracked by reserves (tracked); auto
 #                       (default): 6dof when kneesim's CMCTool has <prescribed_coordinates>
 #   --ik-setup FILE     the IK template instead of DM_Setup_IK.xml (a copy with other weights or tasks; same @...@ fields)
+#   --trc FILE --grf FILE --external-loads FILE  the trial's markers, ground reactions and external loads when they
+#                       are not named as the Grand Challenge's (e.g. JAM's overground_17.trc, _grf.mot, _ext_loads.xml)
+#   --heel-marker NAME --pelvis-markers A,B  the markers the gait cycle is found with (default R_Heel, R_Psis,L_Psis;
+#                       kneesim gait-cycle: the next heel strike from the heel's path relative to the pelvis)
+#   --contact NAME      the tibiofemoral contact force of the model (default knee_contact, DM.osim's; lenhart2015's
+#                       is tf_contact) for tibiofemoral_forces.csv and the report
+#   --title TEXT        the report's title (default "DM TRIAL_NAME")
 #   --skip-ik           reuse OUT_FOLDER/TRIAL_NAME_ik.mot from an earlier run
 #   --setups-only       write gait_cycle.txt and the IK and CMC setups, run neither (a batch runs them per case:
 #                       examples/batch_alignment_dm/write_batch.sh)
@@ -38,12 +45,13 @@ root="$(cd "$here/../.." && pwd)"
 
 usage() {
   echo "usage: $(sed -n '6p' "${BASH_SOURCE[0]}" | sed 's/^#   //')" >&2
-  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --skip-ik --setups-only (see the script's header)" >&2
+  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --trc FILE --grf FILE --external-loads FILE --heel-marker NAME --pelvis-markers A,B --contact NAME --title TEXT --skip-ik --setups-only (see the script's header)" >&2
   exit 2
 }
 fail() { echo "run_trial.sh: $*" >&2; exit 1; }
 
 t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0 setups_only=0 ik_template=""
+trc="" grf="" loads="" heel_marker=R_Heel pelvis_markers=R_Psis,L_Psis contact=knee_contact title=""
 positional=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -54,6 +62,13 @@ while [ $# -gt 0 ]; do
     --reserves) [ $# -ge 2 ] || usage; reserves="$2"; shift 2 ;;
     --mode) [ $# -ge 2 ] || usage; mode="$2"; shift 2 ;;
     --ik-setup) [ $# -ge 2 ] || usage; ik_template="$2"; shift 2 ;;
+    --trc) [ $# -ge 2 ] || usage; trc="$2"; shift 2 ;;
+    --grf) [ $# -ge 2 ] || usage; grf="$2"; shift 2 ;;
+    --external-loads) [ $# -ge 2 ] || usage; loads="$2"; shift 2 ;;
+    --heel-marker) [ $# -ge 2 ] || usage; heel_marker="$2"; shift 2 ;;
+    --pelvis-markers) [ $# -ge 2 ] || usage; pelvis_markers="$2"; shift 2 ;;
+    --contact) [ $# -ge 2 ] || usage; contact="$2"; shift 2 ;;
+    --title) [ $# -ge 2 ] || usage; title="$2"; shift 2 ;;
     --skip-ik) skip_ik=1; shift ;;
     --setups-only) setups_only=1; shift ;;
     -h|--help) usage ;;
@@ -78,10 +93,19 @@ fi
 [ -n "$kneesim" ] && [ -x "$kneesim" ] || fail "no kneesim executable (build it: cmake --build build --target kneesim, or set KNEESIM=PATH)"
 [ -d "$trial_folder" ] || fail "$trial_folder: no such trial folder (give the folder holding ${trial}_new.trc, ${trial}_grf.sto and ${trial}_external_loads.xml)"
 trial_folder="$(cd "$trial_folder" && pwd)"
-trc="$trial_folder/${trial}_new.trc" grf="$trial_folder/${trial}_grf.sto" loads="$trial_folder/${trial}_external_loads.xml"
-for f in "$trc" "$grf" "$loads"; do
-  [ -r "$f" ] || fail "$f: no such file (the trial's files are named TRIAL_NAME_new.trc, TRIAL_NAME_grf.sto and TRIAL_NAME_external_loads.xml; check TRIAL_FOLDER and TRIAL_NAME)"
+# A file given by an option is read as given (relative to the working directory), the others by the Grand Challenge names.
+absolute() { printf '%s/%s' "$(cd "$(dirname "$1")" && pwd)" "$(basename "$1")"; }
+for f in trc grf loads; do
+  [ -z "${!f}" ] || [ -r "${!f}" ] || fail "${!f}: no such file (given as --$( [ $f = loads ] && echo external-loads || echo $f))"
+  [ -z "${!f}" ] || printf -v "$f" '%s' "$(absolute "${!f}")"
 done
+[ -n "$trc" ] || trc="$trial_folder/${trial}_new.trc"
+[ -n "$grf" ] || grf="$trial_folder/${trial}_grf.sto"
+[ -n "$loads" ] || loads="$trial_folder/${trial}_external_loads.xml"
+for f in "$trc" "$grf" "$loads"; do
+  [ -r "$f" ] || fail "$f: no such file (the trial's files are named TRIAL_NAME_new.trc, TRIAL_NAME_grf.sto and TRIAL_NAME_external_loads.xml; check TRIAL_FOLDER and TRIAL_NAME, or give --trc, --grf, --external-loads)"
+done
+[ -n "$title" ] || title="DM $trial"
 [ -n "$model" ] || model="$root/../shared/data/tka-grand-challenge-DM/DM.osim"
 [ -r "$model" ] || fail "$model: no such model file (give --model DM.osim)"
 model="$(cd "$(dirname "$model")" && pwd)/$(basename "$model")"
@@ -107,7 +131,7 @@ datafile="$(sed -n 's:.*<datafile>[[:space:]]*\([^<]*[^<[:space:]]\)[[:space:]]*
 [ -n "$datafile" ] || fail "$loads: no <datafile> (the ground reactions file, e.g. ${trial}_grf.sto); add it to the ExternalLoads"
 case "$datafile" in /*) grf_used="$datafile" ;; *) grf_used="$trial_folder/$datafile" ;; esac
 [ -r "$grf_used" ] || fail "$loads: its <datafile> $datafile is not there ($grf_used); name the trial's ground reactions (${trial}_grf.sto)"
-[ "$(cd "$(dirname "$grf_used")" && pwd)/$(basename "$grf_used")" = "$grf" ] || say "note: $loads reads $grf_used, not ${trial}_grf.sto; that file is the one applied and checked"
+[ "$(cd "$(dirname "$grf_used")" && pwd)/$(basename "$grf_used")" = "$grf" ] || say "note: $loads reads $grf_used, not $(basename "$grf"); that file is the one applied and checked"
 # First and last time of a .sto (after endheader and the labels) or of a .trc (from line 6).
 sto_range() { awk 'f == 2 && NF { if (first == "") first = $1; last = $1 } f == 1 { f = 2 } /^endheader/ { f = 1 } END { print first, last }' "$1"; }
 trc_range() { awk -F'\t' 'NR > 5 && NF > 2 && $2 != "" { if (first == "") first = $2; last = $2 } END { print first, last }' "$1"; }
@@ -133,7 +157,7 @@ fi
 # 1. The window: the right leg's gait cycle from the ground reactions (and the markers), or the one given.
 if [ -z "$t0" ]; then
   say "== gait cycle of the right foot: kneesim gait-cycle"
-  step gait-cycle "$loads" "$trc" calcn_r R_Heel R_Psis,L_Psis > "$out/gait_cycle.txt" || fail "the gait cycle could not be found (above); give --initial-time and --final-time"
+  step gait-cycle "$loads" "$trc" calcn_r "$heel_marker" "$pelvis_markers" > "$out/gait_cycle.txt" || fail "the gait cycle could not be found (above); give --initial-time and --final-time"
   t0="$(sed -n 's/^initial_time=//p' "$out/gait_cycle.txt")" tf="$(sed -n 's/^final_time=//p' "$out/gait_cycle.txt")"
   is_number "$t0" && is_number "$tf" || fail "kneesim gait-cycle printed no initial_time/final_time ($out/gait_cycle.txt)"
   toe_off="$(sed -n 's/^toe_off=//p' "$out/gait_cycle.txt")"
@@ -203,7 +227,7 @@ say "CMC: exit status $cmc_status after $(( $(date +%s) - start )) s"
 states="$out/${trial}_states.sto" csv="$out/tibiofemoral_forces.csv"
 rm -f "$csv"
 if "$kneesim" --help 2>/dev/null | grep -q "knee-report"; then
-  report=(knee-report "$out" --cycle "$cycle_t0" "$cycle_tf" --model "$model" --contact knee_contact --out "$out" --title "DM $trial")
+  report=(knee-report "$out" --cycle "$cycle_t0" "$cycle_tf" --model "$model" --contact "$contact" --out "$out" --title "$title")
   is_number "$toe_off" && report+=(--toe-off "$toe_off")
   measured="$trial_folder/../knee_forces/${trial}_tibial_forces.csv"
   [ -r "$measured" ] && report+=(--measured "$measured")
@@ -214,7 +238,7 @@ if "$kneesim" --help 2>/dev/null | grep -q "knee-report"; then
 fi
 if [ ! -s "$csv" ] && [ -s "$states" ]; then
   say "== tibiofemoral forces from the states: $csv"
-  step tool TibiofemoralForcesTool "model_file=$model" "states_file=$states" "results_directory=$out" "output_file=tibiofemoral_forces.csv" ||
+  step tool TibiofemoralForcesTool "model_file=$model" "contact_force=$contact" "states_file=$states" "results_directory=$out" "output_file=tibiofemoral_forces.csv" ||
     say "note: the tibiofemoral forces could not be replayed (above)"
 fi
 forces_status=1

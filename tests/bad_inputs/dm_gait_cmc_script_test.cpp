@@ -118,6 +118,7 @@ TEST_CASE("TheDMPipelineScriptAnswersBadArgumentsAndTrialsWithTheFileAndTheFix")
       {"a trial name whose files are not there", good, "--model model/DM.osim trial DM_ngait_og2 out", 1,
        {"trial/DM_ngait_og2_new.trc: no such file", "TRIAL_NAME_grf.sto"}, {}, {"out"}},
       {"a trial without its external loads", noLoads, kArgs, 1, {"trial/T_external_loads.xml: no such file"}},
+      {"a marker file given that is not there", good, "--trc trial/T.trc " + kArgs, 1, {"trial/T.trc: no such file (given as --trc)"}, {"== "}, {"out"}},
       {"a trial whose markers miss the model's names", trial(trc(lackingPelvis, 0.5, 2.0), grf(0.5, 2.0)), kArgs, 1,
        {"trial/T_new.trc lacks 3 of the model's markers", "Sacral R_Asis R_Psis", "line 4 of the .trc", "<apply>false</apply>", "--ik-setup"}, {"== inverse"},
        {"out/T_ik.mot"}},
@@ -219,4 +220,32 @@ TEST_CASE("TheDMPipelineScriptRunsATrialLackingAMarkerWithAnIKSetupThatLeavesItO
   INFO(r.output);
   CHECK(r.exitCode == 0);
   CHECK_THAT(kneesim::test::readFileText(dir + "/out/T_Setup_IK.xml"), Catch::Contains("<IKMarkerTask name=\"Sacral\"><apply>false</apply>"));
+}
+
+TEST_CASE("TheDMPipelineScriptReadsATrialWhoseFilesAndMarkersAreNamedOtherwise") {
+  // JAM's naming (lenhart2015's overground_17.trc, _grf.mot, _ext_loads.xml; R.Heel, R.PSIS): the files by option,
+  // the gait cycle from the markers given, and the tibiofemoral contact by name (examples/lenhart2015_gait_cmc).
+  const std::string dir = kneesim::test::tempDirectory("dm_script_named_otherwise");
+  std::string loads = kLoads;
+  loads.replace(loads.find("T_grf.sto"), 9, "walk_grf.mot");
+  const std::vector<std::pair<std::string, std::string>> files{{"data/walk.trc", trc(requiredMarkers(), 0.5, 2.0)}, {"data/walk_grf.mot", grf(0.5, 2.0)},
+                                                               {"data/walk_ext_loads.xml", loads}, {"model/DM.osim", "<OpenSimDocument/>"},
+                                                               {"model/DM_reserve_actuators.xml", "<OpenSimDocument/>"}, {"fake_kneesim", kFakeKneesim}};
+  for (const auto& [path, text] : files) {
+    fs::create_directories(fs::path(dir + "/" + path).parent_path());
+    kneesim::test::writeFile(dir + "/" + path, text);
+  }
+  const auto r = kneesim::test::runCommand(script("FAKE_KNEE_REPORT=1"),
+                                           "--duration 0.05 --trc data/walk.trc --grf data/walk_grf.mot --external-loads data/walk_ext_loads.xml "
+                                           "--heel-marker R.Heel --pelvis-markers R.PSIS,L.PSIS --contact tf_contact --title \"walk\" --model model/DM.osim data walk out",
+                                           dir);
+  INFO(r.output);
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.output, !Catch::Contains("not walk_grf.mot"));  // the loads read the ground reactions given
+  const std::string calls = kneesim::test::readFileText(dir + "/calls.txt");
+  CHECK_THAT(calls, Catch::Contains("gait-cycle " + fs::weakly_canonical(dir + "/data/walk_ext_loads.xml").string() + " " +
+                                    fs::weakly_canonical(dir + "/data/walk.trc").string() + " calcn_r R.Heel R.PSIS,L.PSIS"));
+  CHECK_THAT(calls, Catch::Contains("--contact tf_contact") && Catch::Contains("--title walk"));
+  CHECK_THAT(kneesim::test::readFileText(dir + "/out/walk_Setup_IK.xml"), Catch::Contains("/data/walk.trc</marker_file>"));
+  CHECK_THAT(kneesim::test::readFileText(dir + "/out/walk_Setup_CMC.xml"), Catch::Contains("/data/walk_ext_loads.xml</external_loads_file>"));
 }

@@ -12,10 +12,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 using namespace kneesim;
 namespace fs = std::filesystem;
@@ -141,4 +145,60 @@ TEST_CASE("CasesRunOneByOneAndGatheredGiveTheSummaryOfTheLocalWorkers") {
   const auto summary = [](const std::string& file) { return test::readFileText((fs::path(file).parent_path() / "batch" / "summary.csv").string()); };
   CHECK(summary(single) == summary(local));
   CHECK(summary(local).find("\n2,done,0.6,0.6,") != std::string::npos);
+}
+
+TEST_CASE("AMetricAddedAfterTheCasesRanIsMeasuredByGatherFromTheirResultsWithoutRerunningThem") {
+  const std::string file = test::writePendulumBatch(
+      "batch_added_metric", R"(<Variation name="theta0"><properties>model:/jointset/pivot/theta/default_value</properties><values>0.2 0.4</values></Variation>)");
+  const fs::path dir = fs::path(file).parent_path();
+  REQUIRE(runKneesim("batch " + file + " -j 2") == 0);
+  const fs::path case0 = dir / "batch" / "cases" / "case_0000";
+  const std::string before = test::readFileText((case0 / "metrics.csv").string());
+  const auto statusTime = fs::last_write_time(case0 / "status.txt");
+  // The user adds the angle at 0.5 s (and a metric that cannot be measured) to the setup, then gathers.
+  std::string setup = test::readFileText(file);
+  const std::string added = R"(<Metric name="theta_at_half_s"><file>run_states.sto</file><column>/jointset/pivot/theta/value</column><statistic>at_time</statistic><time>0.5</time></Metric>
+<Metric name="missing_column"><file>run_states.sto</file><column>/jointset/pivot/nothing/value</column></Metric>
+</metrics>)";
+  setup.replace(setup.find("</metrics>"), 10, added);
+  test::writeFile(file, setup);
+  REQUIRE(runKneesim("batch " + file + " --gather") == 0);
+  const std::string summary = test::readFileText((dir / "batch" / "summary.csv").string());
+  CHECK(summary.rfind("case,status,theta0,peak_theta,theta_at_1s,theta_at_half_s,missing_column,error\n", 0) == 0);
+  // The new metric has the value the angle has at 0.5 s in the case's states (the forward run's report times), the
+  // unmeasurable one is empty, and the cases were not rerun: their folders are as they finished.
+  std::istringstream rows(summary);
+  std::string header, row0;
+  std::getline(rows, header);
+  std::getline(rows, row0);
+  std::vector<std::string> cells;
+  for (std::stringstream cell(row0); cells.size() < 8;) {
+    std::string c;
+    if (!std::getline(cell, c, ',')) break;
+    cells.push_back(c);
+  }
+  REQUIRE(cells.size() >= 7);
+  CHECK(cells[1] == "done");
+  // The angle at 0.5 s, read from the case's states file by hand.
+  std::istringstream states(test::readFileText((case0 / "results" / "run_states.sto").string()));
+  std::string line;
+  while (std::getline(states, line) && line != "endheader") {
+  }
+  std::getline(states, line);
+  std::vector<std::string> labels;
+  for (std::stringstream l(line); std::getline(l, header, '\t');) labels.push_back(header);
+  const auto column = std::find(labels.begin(), labels.end(), "/jointset/pivot/theta/value") - labels.begin();
+  double expected = std::nan("");
+  while (std::getline(states, line)) {
+    std::stringstream l(line);
+    std::vector<double> v;
+    for (double x; l >> x;) v.push_back(x);
+    if (!v.empty() && std::abs(v[0] - 0.5) < 1e-9 && column < static_cast<long>(v.size())) expected = v[column];
+  }
+  REQUIRE(std::isfinite(expected));
+  CHECK(std::stod(cells[5]) == Approx(expected).epsilon(1e-9));
+  CHECK(std::abs(expected - std::stod(cells[4])) > 1e-6);  // not the 1 s value
+  CHECK(cells[6].empty());
+  CHECK(test::readFileText((case0 / "metrics.csv").string()) == before);
+  CHECK(fs::last_write_time(case0 / "status.txt") == statusTime);
 }
