@@ -582,9 +582,11 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       }
       report.sensitivityRealizations += 2 * static_cast<int>(tasks_.size());
     }
+    plannedTracked_.assign(coords.size(), false);
     plannedFeedforward_.assign(coords.size(), 0.0);
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
       plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
+      plannedTracked_[tasks_[k].coordinate] = true;
       plannedFeedforward_[tasks_[k].coordinate] = tasks_[k].ka;
     }
     if (settings_.settleFreeInPlan && !settings_.free.empty()) {
@@ -915,38 +917,45 @@ std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::Stat
 }
 
 void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const {
-  // Every coordinate moves from its value and speed at t. A tracked one accelerates as the desired trajectory does
-  // plus the window's constant feedback part (below), reaching q''_des at t+T, where the optimisation asks it: OpenSim
-  // prescribes the desired trajectory plus the present error instead, which accelerates with q''_exp(t') as well; with a
-  // constant q''_des the trajectory's jerk was missed and gait2354's right knee tracked to 0.24 deg RMS, not 0.09
-  // (examples/cmc_gait2354/README.md). An untracked one keeps its acceleration at s. (Ramping from the actual
-  // acceleration at s instead was tried twice: it extrapolates every window's miss at t and the run diverges.)
+  // A tracked coordinate follows the desired trajectory with the errors of t held: q_exp(t') + (q - q_exp)(t) and
+  // u_exp(t') + (u - u_exp)(t), OpenSim's CMC predictor (CMCActuatorSubsystem, its coordinate and speed corrections set
+  // in CMC::computeControls), whose state at t+T is also where its fast target is prepared. Its q and u are not each
+  // other's integral (the speed error is not carried into q), nor does it plan the window's feedback acceleration.
+  // Planned from q, u of t with ka q''_exp(t') plus the constant feedback part that reaches q''_des at t+T instead
+  // (sessions 23-25), gait2354's right ankle tracked to 0.51 deg RMS, the right mtp to 1.87; on OpenSim's plan to 0.027
+  // and 0.17, every other coordinate closer too (examples/cmc_gait2354/README.md, "Session 26, H2"). The 6-dof mode
+  // (Settings::zeroAcceleration, KneeSim's) keeps that earlier plan, on which its q_x plan was built: on OpenSim's, the
+  // generated knee's flexion (tests/tools/knee_flexion_tracking_test.cpp) tracked to 0.54 deg RMS, not 0.41.
+  // An untracked coordinate moves from q, u of t with its planned acceleration (at s, or as Settings::free and the 6-dof
+  // mode plan it).
   const auto coords = model_.coordinates();
-  w.setTime(s.getTime() + dt);
+  const double t = s.getTime();
+  w.setTime(t + dt);
   for (std::size_t j = 0; j < coords.size(); ++j) {
     const Coordinate& c = *coords[j];
     const double q = model_.coordinateValue(s, c), u = model_.coordinateSpeed(s, c);
-    const double ka = plannedFeedforward_[j];
-    if (ka == 0) {
+    const double qe = plannedTracked_[j] ? desired_.value(j, t) : 0, ue = plannedTracked_[j] ? desired_.speed(j, t) : 0;
+    if (!plannedTracked_[j]) {
       const double a = plannedAcceleration_[j];
       model_.setCoordinateValue(w, c, q + dt * (u + 0.5 * dt * a));
       model_.setCoordinateSpeed(w, c, u + dt * a);
-      continue;
+    } else if (secondary_.size() == 0) {
+      model_.setCoordinateValue(w, c, q + desired_.value(j, t + dt) - qe);
+      model_.setCoordinateSpeed(w, c, u + desired_.speed(j, t + dt) - ue);
+    } else {
+      const double ka = plannedFeedforward_[j], feedback = plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
+      model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
+      model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
     }
-    // A tracked coordinate accelerates as ka q''_exp(t') plus the window's constant feedback part, so that it reaches
-    // q''_des at t+T: a(t') = ka q''_exp(t') + (q''_des - ka q''_exp(t+T)).
-    const double t = s.getTime(), feedback = plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
-    const double qe = desired_.value(j, t), ue = desired_.speed(j, t);
-    model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
-    model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
   }
 }
 
 double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double dt) const {
-  // As setPlannedKinematics moves coordinate j: its acceleration at s if untracked, else ka q''_exp(t') plus the
-  // window's constant feedback part.
+  // As setPlannedKinematics moves coordinate j: its planned acceleration if untracked, else the desired trajectory's
+  // (in the 6-dof mode ka times it plus the window's constant feedback part).
+  if (!plannedTracked_[j]) return plannedAcceleration_[j];
+  if (secondary_.size() == 0) return desired_.acceleration(j, t + dt);
   const double ka = plannedFeedforward_[j];
-  if (ka == 0) return plannedAcceleration_[j];
   return ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
 }
 

@@ -103,7 +103,8 @@
 // the planned pose, so where the true foot leaves that pose the tendon's stiffness pushes it back within the window;
 // met on the free motion instead, the forces no longer depend on where the foot goes and nothing but the window-rate
 // feedback (kp, kv) steers it: gait2354's right ankle tracked to 8.5 deg RMS (0.51 on the plan), with w = 1e4 N/rad to
-// 0.05 deg (examples/cmc_gait2354/README.md, "Session 25, H3"). w = 1e4 N/rad: the order of a calf muscle's force per
+// 0.05 deg (examples/cmc_gait2354/README.md, "Session 25, H3"; on the plan before OpenSim's, which alone now tracks it to
+// 0.027 deg, and with the foot free to 0.21: "Session 26, H2"). w = 1e4 N/rad: the order of a calf muscle's force per
 // radian of ankle through its tendon (250 kN/m at ~5 cm: 12 kN/rad; gait2354's are softer), so a position miss weighs
 // as the force it would make; the speed row times T weighs a speed miss as the position it makes over the next window.
 // The optimisation (steps 2-3, the force lines at the bounds included) stays on the plan. Cost: the coupled muscles'
@@ -250,8 +251,16 @@ class KneeCMCController : public ControlSource {
 
   const std::vector<Task>& tasks() const { return tasks_; }
   // The actuator forces at t+T from s with `controls` held over the window: the muscle states integrated with the
-  // kinematics prescribed by the window's plan (q''_des of the tracked coordinates, from computeControls).
+  // kinematics prescribed by the window's plan (plannedState).
   std::vector<double> forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
+  // The window's plan at t + dt from s (after computeControls(s)): s with the coordinates and speeds moved as the force
+  // prediction prescribes them, a tracked coordinate along its desired trajectory with the errors of t held (OpenSim's
+  // CMC predictor), an untracked one from q, u of t at its planned acceleration.
+  SimTK::State plannedState(const SimTK::State& s, double dt) const {
+    SimTK::State w = s;
+    setPlannedKinematics(w, s, dt);
+    return w;
+  }
   // The same with Settings::predictionFree integrated under the model's forces, the other coordinates on the plan
   // (the header, "Free prediction"); `end` (if given) receives those coordinates' q, then u, at t+T, in their order.
   std::vector<double> forcesAfterFreeWindow(const SimTK::State& s, const std::vector<double>& controls, std::vector<double>* end = nullptr);
@@ -282,7 +291,8 @@ class KneeCMCController : public ControlSource {
   double windowStart_ = SimTK::NaN;       // t of the window computed last
   std::vector<SimTK::UIndex> uIndex_;  // of each task's coordinate
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
-  std::vector<double> plannedFeedforward_;   // per coordinate: its task's ka, 0 if untracked
+  std::vector<bool> plannedTracked_;         // per coordinate: a task tracks it (the plan follows its desired trajectory)
+  std::vector<double> plannedFeedforward_;   // ... and that task's ka (the 6-dof mode's plan), 0 if untracked
   SimTK::State windowState_;                 // forcesAfterWindow's work state
   std::unique_ptr<AuxiliaryStateDynamics> windowForces_;  // ... with only what z' needs on (AuxiliaryStateDynamics.h)
   double windowStep_ = 0;                    // ... and its last step [s] (the next window's first guess)
