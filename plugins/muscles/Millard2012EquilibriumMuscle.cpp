@@ -85,11 +85,15 @@ MillardEvaluation Millard2012Law::evaluation(const MuscleInputs& in) const {
   return equations_.evaluateAny(a, in.fiberLength, in.muscleTendonLength, in.muscleTendonSpeed);
 }
 
+double Millard2012Law::activationRate(double excitation, double activation) const {
+  return activationDynamics_ ? muscles::activationRate(activation_, excitation, activation) : 0.0;
+}
+
 void Millard2012Law::evaluate(const MuscleInputs& in, MuscleDynamics& d) const {
   const MillardEvaluation e = evaluation(in);
   d.excitation = in.excitation;
   d.activation = activationDynamics_ ? in.activation : e.activation;  // without dynamics: max(u, a_min), at most 1
-  d.activationRate = activationDynamics_ ? activationRate(activation_, in.excitation, in.activation) : 0.0;
+  d.activationRate = activationRate(in.excitation, in.activation);
   d.fiberLength = e.fiberLength;
   d.fiberVelocity = e.fiberVelocity;
   d.normalizedFiberLength = e.normFiberLength;

@@ -66,6 +66,7 @@ class Millard2012Law : public MuscleLaw {
   bool hasActivationState() const override { return activationDynamics_; }
   bool hasFiberLengthState() const override { return !equations_.parameters().ignore_tendon_compliance; }
   void evaluate(const MuscleInputs& in, MuscleDynamics& out) const override;
+  double activationRate(double excitation, double activation) const override;
   double equilibriumFiberLength(const MuscleInputs& in) const override;
 
   const Millard2012Equilibrium& equations() const { return equations_; }

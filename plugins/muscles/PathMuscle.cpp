@@ -263,14 +263,8 @@ Actuator::ForceLine PathMuscle::forceLine(const SimTK::State& s) const {
 
 bool PathMuscle::hasActivationDynamics() const { return elementOfMuscle(*this).law().hasActivationState(); }
 
-double PathMuscle::activationRate(const SimTK::State& s, double excitation, double activation) const {
-  const MuscleForceElement& e = elementOfMuscle(*this);
-  MuscleInputs in = e.inputs(s);
-  in.excitation = excitation;
-  in.activation = activation;
-  MuscleDynamics d;
-  e.law().evaluate(in, d);
-  return d.activationRate;
+double PathMuscle::activationRate(const SimTK::State&, double excitation, double activation) const {
+  return elementOfMuscle(*this).law().activationRate(excitation, activation);
 }
 
 double PathMuscle::momentArm(const SimTK::State& s, const Coordinate& coordinate) const {

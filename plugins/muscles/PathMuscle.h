@@ -80,6 +80,11 @@ class MuscleLaw {
   // Everything at one state. For a law with a fibre-length state, fiberVelocity is the state's
   // derivative; for one without, the velocity from the path speed.
   virtual void evaluate(const MuscleInputs& in, MuscleDynamics& out) const = 0;
+  // The activationRate that evaluate() gives for excitation u and activation a (0 without activation dynamics),
+  // which depends on nothing else (first-order activation, muscles/FirstOrderActivation.h): computed muscle control's
+  // activation bisection asks it ~10^4 times per window at one state (tools/KneeCMCController.cpp, step 4), where
+  // evaluate() would also redo the path's lengthening speed and the whole contraction each time.
+  virtual double activationRate(double excitation, double activation) const = 0;
   // The fibre length [m] at which tendon force = fibre force x cos(pennation) for these inputs
   // (in.fiberLength: the current value, a starting guess). Only called when hasFiberLengthState().
   // Throws std::runtime_error saying why when there is none.

@@ -60,6 +60,10 @@ Thelen2003Law::Thelen2003Law(const MuscleParameters& muscle, const Thelen2003Cur
   validateActivation(activation_);
 }
 
+double Thelen2003Law::activationRate(double excitation, double activation) const {
+  return activationDynamics_ ? muscles::activationRate(activation_, excitation, activation) : 0.0;
+}
+
 void Thelen2003Law::evaluate(const MuscleInputs& in, MuscleDynamics& d) const {
   const double Fmax = p_.maxIsometricForce, lM0 = p_.optimalFiberLength, lTs = p_.tendonSlackLength;
   const double vMax = p_.maxContractionVelocity * lM0;  // [m/s]
@@ -67,13 +71,8 @@ void Thelen2003Law::evaluate(const MuscleInputs& in, MuscleDynamics& d) const {
 
   // Activation: the state (its rate from Eq. 1), or the excitation itself.
   d.excitation = in.excitation;
-  if (activationDynamics_) {
-    d.activation = in.activation;
-    d.activationRate = activationRate(activation_, in.excitation, in.activation);
-  } else {
-    d.activation = std::clamp(in.excitation, aMin, 1.0);
-    d.activationRate = 0;
-  }
+  d.activation = activationDynamics_ ? in.activation : std::clamp(in.excitation, aMin, 1.0);
+  d.activationRate = activationRate(in.excitation, in.activation);
   const double a = std::clamp(d.activation, aMin, 1.0);
 
   // Fibre geometry.

@@ -67,6 +67,7 @@ class Thelen2003Law : public MuscleLaw {
   bool hasActivationState() const override { return activationDynamics_; }
   bool hasFiberLengthState() const override { return !rigidTendon_; }
   void evaluate(const MuscleInputs& in, MuscleDynamics& out) const override;
+  double activationRate(double excitation, double activation) const override;
   double equilibriumFiberLength(const MuscleInputs& in) const override;
 
   const Thelen2003Curves& curves() const { return curves_; }

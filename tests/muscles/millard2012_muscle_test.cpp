@@ -266,3 +266,20 @@ TEST_CASE("EveryMuscleOfTheDmModelStartsInEquilibrium") {
 TEST_CASE("EveryMuscleOfTheLenhart2015ModelStartsInEquilibrium") {
   checkRealModelStartsInEquilibrium("lenhart2015/lenhart2015.osim", 44);
 }
+
+TEST_CASE("TheMillardLawsActivationRateAloneIsTheRateItsWholeEvaluationGives") {
+  // As Thelen's (thelen2003_muscle_test.cpp): MuscleLaw::activationRate against evaluate()'s, to the bit.
+  for (const bool dynamics : {true, false}) {
+    auto model = readModel(sliderModel(kMuscle + (dynamics ? "" : "<ignore_activation_dynamics>true</ignore_activation_dynamics>")));
+    const auto law = theMuscle(*model).makeLaw();
+    for (const double u : {0.0, 0.3, 1.0})
+      for (const double a : {0.01, 0.2, 0.9}) {
+        muscles::MuscleInputs in;
+        in.excitation = u, in.activation = a, in.fiberLength = 0.1, in.muscleTendonLength = 0.31, in.muscleTendonSpeed = 0.2;
+        muscles::MuscleDynamics d;
+        law->evaluate(in, d);
+        INFO("activation dynamics " << dynamics << ", u " << u << ", a " << a);
+        CHECK(law->activationRate(u, a) == d.activationRate);
+      }
+  }
+}

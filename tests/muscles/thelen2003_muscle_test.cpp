@@ -273,3 +273,36 @@ TEST_CASE("EquilibriumOfAMovingPathSplitsItsSpeedBetweenTendonAndFibreAsSeriesSp
   // 1e-6: the solve leaves 1e-10 F_max = 1e-8 N, and at a = 0.025 the fibre velocity moves ~1.6 m/s per newton.
   CHECK(d.fiberVelocity == Approx(0.1 * kT / (kT + kM)).epsilon(1e-6));
 }
+
+TEST_CASE("TheLawsActivationRateAloneIsTheRateItsWholeEvaluationGives") {
+  // MuscleLaw::activationRate (CMC's activation bisection asks it without the path) against evaluate()'s, to the bit,
+  // rising and falling, at and below the activation floor, and with the activation dynamics off (0).
+  for (const bool dynamics : {true, false}) {
+    Block b = block(dynamics ? "" : "<ignore_activation_dynamics>true</ignore_activation_dynamics>");
+    const auto law = b.muscle->makeLaw();
+    for (const double u : {0.0, 0.005, 0.3, 1.0})
+      for (const double a : {0.01, 0.2, 0.9}) {
+        muscles::MuscleInputs in;
+        in.excitation = u, in.activation = a, in.fiberLength = 0.2, in.muscleTendonLength = 0.3, in.muscleTendonSpeed = -0.4;
+        muscles::MuscleDynamics d;
+        law->evaluate(in, d);
+        INFO("activation dynamics " << dynamics << ", u " << u << ", a " << a);
+        CHECK(law->activationRate(u, a) == d.activationRate);
+        if (dynamics && std::max(u, 0.01) != a) CHECK(d.activationRate != 0);  // u is floored at minimum_activation 0.01
+      }
+  }
+}
+
+TEST_CASE("ThePathsLengtheningSpeedFollowsANewSpeedOfTheSameState") {
+  // The speed is cached per state (Velocity): a new u must not read the old one, a new z (the muscle's states) keeps it.
+  Block b = block();
+  SimTK::State s = b.model->initialState();
+  b.model->setCoordinateSpeed(s, *b.q, -0.1);
+  b.model->system().realize(s, SimTK::Stage::Velocity);
+  CHECK(b.muscle->lengtheningSpeed(s) == Approx(0.1).epsilon(1e-12));
+  b.model->setCoordinateSpeed(s, *b.q, 0.3);
+  b.model->system().realize(s, SimTK::Stage::Velocity);
+  CHECK(b.muscle->lengtheningSpeed(s) == Approx(-0.3).epsilon(1e-12));
+  b.muscle->setActivation(s, 0.5);
+  CHECK(b.muscle->lengtheningSpeed(s) == Approx(-0.3).epsilon(1e-12));
+}
