@@ -33,6 +33,12 @@ class AuxiliaryStateElement {
   // fibre force x cos(pennation), OpenSim's computeInitialFiberEquilibrium); `state` is realized to
   // Velocity. Throws std::runtime_error saying why when there is no equilibrium.
   virtual void equilibrate(SimTK::State& state) const = 0;
+  // Where state i lives among the State's Z variables (State::getZ()'s order, the system's), and its time derivative
+  // at `state` realized to Velocity: the value realizeAcceleration writes as its Z derivative, to the bit, without
+  // realizing Dynamics and Acceleration (tools/AuxiliaryStateDynamics.h: computed muscle control's window integration
+  // needs z' alone, and the multibody accelerations and the force elements' body forces were half of its cost).
+  virtual SimTK::SystemZIndex auxiliaryStateZIndex(const SimTK::State& state, int i) const = 0;
+  virtual double auxiliaryStateRate(const SimTK::State& state, int i) const = 0;
 };
 
 // One auxiliary state of a built model.

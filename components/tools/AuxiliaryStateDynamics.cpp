@@ -39,6 +39,22 @@ AuxiliaryStateDynamics::AuxiliaryStateDynamics(const Model& model) : model_(mode
     // Simbody's own elements (gravity, the linear springs and dampers of SpringGeneralizedForce) are never a muscle's.
     if (!SimTK::Force::Custom::isInstanceOf(f) || !kept.count(&customForceImplementation(SimTK::Force::Custom::downcast(f)))) otherForces_.push_back(index);
   }
+  // The Z layout is the system's (allocated at topology), the same in every State of it.
+  const SimTK::State& layout = model.system().getDefaultState();
+  std::vector<bool> covered(layout.getNZ(), false);
+  for (const AuxiliaryState& z : model.auxiliaryStates()) {
+    const int at = z.element->auxiliaryStateZIndex(layout, z.index);
+    rates_.push_back({z.element, z.index, at});
+    if (at >= 0 && at < layout.getNZ()) covered[at] = true;
+  }
+  complete_ = std::all_of(covered.begin(), covered.end(), [](bool c) { return c; });
+}
+
+bool AuxiliaryStateDynamics::rates(const SimTK::State& s, SimTK::Vector& zdot) const {
+  if (!complete_) return false;
+  zdot.resize(s.getNZ());
+  for (const Rate& r : rates_) zdot[r.z] = r.element->auxiliaryStateRate(s, r.index);
+  return true;
 }
 
 void AuxiliaryStateDynamics::disableOthers(SimTK::State& s) const {

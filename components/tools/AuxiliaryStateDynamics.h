@@ -17,6 +17,10 @@
 // constraint (locked and prescribed coordinates, couplers, welds).
 // What changes in a State so switched: its multibody accelerations (they miss those forces and constraints: don't
 // use them) and nothing that z' reads.
+// z' itself can then be had without realizing Dynamics and Acceleration (rates()): each element's states' derivatives
+// from the element (AuxiliaryStateElement::auxiliaryStateRate, the values its realizeAcceleration writes). On gait2354's
+// CMC (session 26, bench/README.md) the two stages were ~40 % of the window integration: the tree's forward dynamics
+// and the muscles' body forces along their paths, none of which z' reads.
 #include "model/Model.h"
 
 #include <Simbody.h>
@@ -44,6 +48,10 @@ class AuxiliaryStateDynamics {
   std::vector<SimTK::ForceIndex> othersActingOn(const SimTK::State& s, const std::vector<SimTK::UIndex>& u) const;
   // Turns `forces` back on in `s` after disableOthers().
   void enable(SimTK::State& s, const std::vector<SimTK::ForceIndex>& forces) const;
+  // z' at `s`, realized to Velocity, into `zdot` (resized to the State's Z), as realizing Stage::Acceleration would give
+  // it, to the bit. False (zdot untouched) when some Z variable belongs to no AuxiliaryStateElement (a Simbody element
+  // of its own): then realize Acceleration and read State::getZDot().
+  bool rates(const SimTK::State& s, SimTK::Vector& zdot) const;
   // How many force elements and constraints disableOthers() turns off.
   std::size_t otherForcesCount() const { return otherForces_.size(); }
   int constraintsCount() const;
@@ -51,6 +59,14 @@ class AuxiliaryStateDynamics {
  private:
   const Model& model_;
   std::vector<SimTK::ForceIndex> otherForces_;
+  // Every auxiliary state (Model::auxiliaryStates) with its place in the State's Z; complete_: they are all of Z.
+  struct Rate {
+    const AuxiliaryStateElement* element;
+    int index;
+    int z;
+  };
+  std::vector<Rate> rates_;
+  bool complete_ = false;
 };
 
 }  // namespace kneesim

@@ -81,10 +81,8 @@ class MuscleForceElement : public ActuatorForceElement, public ModelElement, pub
   // The state derivatives: da/dt, dl_M/dt.
   void realizeAcceleration(const SimTK::State& s) const override {
     if (numAuxiliaryStates() == 0) return;
-    const MuscleDynamics& d = dynamics(s);
     SimTK::Vector& zdot = forces_.updZDot(s);
-    if (activationSlot_ >= 0) zdot[firstZ_ + activationSlot_] = d.activationRate;
-    if (fiberLengthSlot_ >= 0) zdot[firstZ_ + fiberLengthSlot_] = d.fiberVelocity;
+    for (int i = 0; i < numAuxiliaryStates(); ++i) zdot[firstZ_ + i] = auxiliaryStateRate(s, i);
   }
 
   // AuxiliaryStateElement
@@ -92,6 +90,13 @@ class MuscleForceElement : public ActuatorForceElement, public ModelElement, pub
   std::string auxiliaryStateName(int i) const override { return i == activationSlot_ ? kActivationName : kFiberLengthName; }
   double auxiliaryStateValue(const SimTK::State& s, int i) const override { return z(s, i); }
   void setAuxiliaryStateValue(SimTK::State& s, int i, double value) const override { forces_.updZ(s)[firstZ_ + i] = value; }
+  SimTK::SystemZIndex auxiliaryStateZIndex(const SimTK::State& s, int i) const override {
+    return SimTK::SystemZIndex(s.getZStart(forces_.getMySubsystemIndex()) + firstZ_ + i);
+  }
+  double auxiliaryStateRate(const SimTK::State& s, int i) const override {
+    const MuscleDynamics& d = dynamics(s);
+    return i == activationSlot_ ? d.activationRate : d.fiberVelocity;
+  }
   void equilibrate(SimTK::State& s) const override {
     if (fiberLengthSlot_ < 0) return;  // rigid tendon: the fibre length follows the path
     const double l = law_->equilibriumFiberLength(inputs(s));

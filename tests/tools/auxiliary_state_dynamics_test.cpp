@@ -68,3 +68,25 @@ TEST_CASE("WithTheConstraintsOffTheMuscleStatesChangeAsWithThem") {
   CHECK(std::abs(all.uDot[0]) < 1e-9);
   CHECK(std::abs(off.uDot[0]) > 1);
 }
+
+TEST_CASE("TheMuscleStatesRatesAtVelocityAreThoseOfTheAccelerationStageToTheBit") {
+  // AuxiliaryStateDynamics::rates (the elements' own z', no Dynamics or Acceleration realized) against State::getZDot,
+  // with every force on and with only the muscles' on, at a pose where the fibre lengthens and the activation rises.
+  const auto model = blockWithSpring(false);
+  const AuxiliaryStateDynamics muscles(*model);
+  SimTK::State s = model->initialState();
+  model->setCoordinateSpeed(s, *model->findCoordinate("block_ty"), 0.1);
+  model->equilibrateAuxiliaryStates(s);
+  for (const bool othersOff : {false, true}) {
+    SimTK::State w = s;
+    if (othersOff) muscles.disableOthers(w);
+    model->system().realize(w, SimTK::Stage::Velocity);
+    SimTK::Vector rates;
+    REQUIRE(muscles.rates(w, rates));
+    REQUIRE(w.getSystemStage() < SimTK::Stage::Dynamics);  // nothing beyond Velocity was realized
+    model->system().realize(w, SimTK::Stage::Acceleration);
+    REQUIRE(rates.size() == w.getNZ());
+    for (int i = 0; i < rates.size(); ++i) CHECK(rates[i] == w.getZDot()[i]);
+    CHECK(rates.normInf() > 0);
+  }
+}
