@@ -139,6 +139,7 @@ struct BuiltPath::Resolved {
   const SimTK::SimbodyMatterSubsystem* matter = nullptr;
   const SimTK::Subsystem* cacheOwner = nullptr;
   SimTK::CacheEntryIndex cache;
+  SimTK::CacheEntryIndex speedCache;  // the lengthening speed (Velocity): a muscle's z changes leave it as it is
   std::vector<Point> points;
   std::vector<Wrap> wraps;
   std::size_t capacity = 0;
@@ -264,6 +265,7 @@ void BuiltPath::allocateCache(SimTK::State& state) const {
   PathState empty;
   empty.points.reserve(r_->capacity);
   r_->cache = r_->cacheOwner->allocateLazyCacheEntry(state, SimTK::Stage::Position, new SimTK::Value<PathState>(empty));
+  r_->speedCache = r_->cacheOwner->allocateLazyCacheEntry(state, SimTK::Stage::Velocity, new SimTK::Value<double>(SimTK::NaN));
 }
 
 const PathState& BuiltPath::pathAt(const SimTK::State& s) const {
@@ -363,17 +365,32 @@ Vec3 BuiltPath::pointVelocity(const SimTK::State& s, const PathPointState& p) co
 }
 
 double BuiltPath::lengtheningSpeed(const SimTK::State& s) const {
+  // Cached per state (Velocity), as the path is (Position): computed muscle control integrates a muscle's states at one
+  // pose several times (Dormand-Prince's last stage and the next step's first share their time; tools/
+  // KneeCMCController.cpp), and each new z asked the speed again.
+  const Resolved& r = *r_;
+  if (r.cacheOwner->isCacheValueRealized(s, r.speedCache)) return SimTK::Value<double>::downcast(r.cacheOwner->getCacheEntry(s, r.speedCache)).get();
   const PathState& path = pathAt(s);
   double speed = 0;
+  Vec3 vPrevious;  // of points[j] when the segment before it was taken: an inner point's velocity is found once
+  bool havePrevious = false;
   for (std::size_t j = 0; j + 1 < path.points.size(); ++j) {
     const PathPointState& a = path.points[j];
     const PathPointState& b = path.points[j + 1];
-    if (a.arcToNext >= 0) continue;  // both ends on the wrap surface: the arc moves with it
     const Vec3 d = b.p_G - a.p_G;
     const double len = d.norm();
-    if (len <= 0) continue;
-    speed += SimTK::dot(d / len, pointVelocity(s, b) - pointVelocity(s, a));
+    // Both ends on the wrap surface (the arc moves with it), or coincident points: nothing to add.
+    if (a.arcToNext >= 0 || len <= 0) {
+      havePrevious = false;
+      continue;
+    }
+    const Vec3 vA = havePrevious ? vPrevious : pointVelocity(s, a);
+    vPrevious = pointVelocity(s, b);
+    havePrevious = true;
+    speed += SimTK::dot(d / len, vPrevious - vA);
   }
+  SimTK::Value<double>::updDowncast(r.cacheOwner->updCacheEntry(s, r.speedCache)).upd() = speed;
+  r.cacheOwner->markCacheValueRealized(s, r.speedCache);
   return speed;
 }
 
