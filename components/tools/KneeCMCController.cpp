@@ -282,6 +282,7 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   for (const Coordinate* c : coords) {
     const CoordinateAddress address = model.buildContext().address(*c);
     coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
+    coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
   }
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
@@ -921,25 +922,44 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
   // constant q''_des the trajectory's jerk was missed and gait2354's right knee tracked to 0.24 deg RMS, not 0.09
   // (examples/cmc_gait2354/README.md). An untracked one keeps its acceleration at s. (Ramping from the actual
   // acceleration at s instead was tried twice: it extrapolates every window's miss at t and the run diverges.)
-  const auto coords = model_.coordinates();
-  w.setTime(s.getTime() + dt);
-  for (std::size_t j = 0; j < coords.size(); ++j) {
-    const Coordinate& c = *coords[j];
-    const double q = model_.coordinateValue(s, c), u = model_.coordinateSpeed(s, c);
+  // (The force solve asks this ~10^3 times per window: the coordinates are written straight into the state by their
+  // indices, and the desired trajectory's values at t and t+T are taken once per window, windowDesiredAt.)
+  const double t = s.getTime();
+  const WindowDesired& desired = windowDesiredAt(t);
+  w.setTime(t + dt);
+  const SimTK::Vector &q0 = s.getQ(), &u0 = s.getU();
+  SimTK::Vector& qw = w.updQ();
+  SimTK::Vector& uw = w.updU();
+  for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {
+    const double q = q0[coordinateQ_[j]], u = u0[coordinateU_[j]];
     const double ka = plannedFeedforward_[j];
     if (ka == 0) {
       const double a = plannedAcceleration_[j];
-      model_.setCoordinateValue(w, c, q + dt * (u + 0.5 * dt * a));
-      model_.setCoordinateSpeed(w, c, u + dt * a);
+      qw[coordinateQ_[j]] = q + dt * (u + 0.5 * dt * a);
+      uw[coordinateU_[j]] = u + dt * a;
       continue;
     }
     // A tracked coordinate accelerates as ka q''_exp(t') plus the window's constant feedback part, so that it reaches
     // q''_des at t+T: a(t') = ka q''_exp(t') + (q''_des - ka q''_exp(t+T)).
-    const double t = s.getTime(), feedback = plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
-    const double qe = desired_.value(j, t), ue = desired_.speed(j, t);
-    model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
-    model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
+    const double feedback = plannedAcceleration_[j] - ka * desired.accelerationAtEnd[j];
+    const double qe = desired.value[j], ue = desired.speed[j];
+    qw[coordinateQ_[j]] = q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt;
+    uw[coordinateU_[j]] = u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt;
   }
+}
+
+const KneeCMCController::WindowDesired& KneeCMCController::windowDesiredAt(double t) const {
+  WindowDesired& d = windowDesired_;
+  if (d.time == t) return d;  // NaN at first: never equal
+  const std::size_t n = coordinateQ_.size();
+  d.value.resize(n), d.speed.resize(n), d.accelerationAtEnd.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    d.value[j] = desired_.value(j, t);
+    d.speed[j] = desired_.speed(j, t);
+    d.accelerationAtEnd[j] = desired_.acceleration(j, t + settings_.window);
+  }
+  d.time = t;
+  return d;
 }
 
 double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double dt) const {
@@ -1008,9 +1028,15 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   windowForces_->disableOthers(w);
   const SimTK::Vector z0 = s.getZ();
   SimTK::Vector z = z0;
+  double posedAt = SimTK::NaN;  // the dt at which w was last posed on the plan
   auto rate = [&](double dt, const SimTK::Vector& zAt, SimTK::Vector& out) {
-    setPlannedKinematics(w, s, dt);
+    // Dormand-Prince's last stage and the next step's first are at one time: the pose, its kinematics and the paths
+    // are kept (a new z invalidates Dynamics only).
+    if (dt != posedAt) setPlannedKinematics(w, s, dt), posedAt = dt;
     w.updZ() = zAt;
+    // z' from the muscles at Velocity, the same to the bit as from Acceleration (AuxiliaryStateDynamics::rates).
+    system.realize(w, SimTK::Stage::Velocity);
+    if (windowForces_->rates(w, out)) return;
     system.realize(w, SimTK::Stage::Acceleration);
     out = w.getZDot();
   };

@@ -298,6 +298,15 @@ class KneeCMCController : public ControlSource {
   std::vector<std::size_t> predictionFree_;     // Settings::predictionFree as indices in model.coordinates()
   std::vector<SimTK::UIndex> predictionFreeU_;  // ... and their mobilities
   std::vector<SimTK::UIndex> coordinateU_;      // every coordinate's mobility
+  std::vector<SimTK::QIndex> coordinateQ_;      // ... and its q in the State
+  // The desired trajectory of every coordinate at a window's start t (value, speed) and its acceleration at t+T, as
+  // setPlannedKinematics reads them at every call (windowDesiredAt computes them once per t).
+  struct WindowDesired {
+    double time = SimTK::NaN;
+    std::vector<double> value, speed, accelerationAtEnd;
+  };
+  mutable WindowDesired windowDesired_;
+  const WindowDesired& windowDesiredAt(double t) const;
   std::vector<std::size_t> coupled_;            // the muscles that act on predictionFree_ (their unit forces at the initial state)
   std::vector<SimTK::ForceIndex> freeChainForces_;  // the other forces acting on predictionFree_ (AuxiliaryStateDynamics::othersActingOn)
   double freeChainForcesTime_ = SimTK::NaN;         // ... found for the window starting then
