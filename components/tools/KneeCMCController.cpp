@@ -1015,7 +1015,7 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   // The muscle states alone are integrated over the window, the kinematics prescribed by the plan (as OpenSim's
   // CMC integrates its actuator subsystem with the coordinates prescribed): each muscle's force at t+T then
   // depends on its own excitation only, monotonically, whatever the others do. Dormand-Prince 5(4) with error control
-  // on the auxiliary (Z) states; the multibody accelerations are not needed but come with realizing the Z derivatives.
+  // on the auxiliary (Z) states; the multibody accelerations are not needed, so z' is taken at Velocity (below).
   const std::vector<double> kept = controls_;
   controls_ = controls;
   const SimTK::MultibodySystem& system = model_.system();

@@ -72,7 +72,8 @@
 // (examples/dm_gait_cmc/README.md). Cost: one settle per window, 85-1062 residual evaluations (0.4-7 s on og1, loaded).
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
-// 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
+// 40 RK4 steps, at least 3 times, when measured; they now realize the muscles alone, to Velocity): about 3 % for the
+// thesis' k = 4. Secondary coordinates that meet no stiffness
 // at a window (no contact, slack ligaments) make the block singular: the window fails, and WindowReport::diagnosis
 // names the time and coordinates (at initial_time CMCTool makes it an input error). Stiffness means the slope of the
 // forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
