@@ -14,6 +14,8 @@
 #include <cstdlib>
 #include <map>
 #include <regex>
+#include <stdexcept>
+#include <string>
 
 namespace kneesim {
 
@@ -283,6 +285,7 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     const CoordinateAddress address = model.buildContext().address(*c);
     coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
     coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
+    initialNQ_ = s.getNQ();
   }
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
@@ -928,6 +931,10 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
   const WindowDesired& desired = windowDesiredAt(t);
   w.setTime(t + dt);
   const SimTK::Vector &q0 = s.getQ(), &u0 = s.getU();
+  // The indices are those of Model::initialState()'s layout (Euler angles); a State with quaternions has more q.
+  if (s.getNQ() != w.getNQ() || s.getNQ() != initialNQ_)
+    throw std::logic_error("KneeCMCController: a state whose q layout is not Model::initialState()'s (" + std::to_string(s.getNQ()) + " q, expected " +
+                           std::to_string(initialNQ_) + "); start from model.initialState()");
   SimTK::Vector& qw = w.updQ();
   SimTK::Vector& uw = w.updU();
   for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {

@@ -300,6 +300,7 @@ class KneeCMCController : public ControlSource {
   std::vector<SimTK::UIndex> predictionFreeU_;  // ... and their mobilities
   std::vector<SimTK::UIndex> coordinateU_;      // every coordinate's mobility
   std::vector<SimTK::QIndex> coordinateQ_;      // ... and its q in the State
+  int initialNQ_ = 0;                           // ... whose layout (Model::initialState's) has this many q
   // The desired trajectory of every coordinate at a window's start t (value, speed) and its acceleration at t+T, as
   // setPlannedKinematics reads them at every call (windowDesiredAt computes them once per t).
   struct WindowDesired {
