@@ -14,6 +14,8 @@
 #include <cstdlib>
 #include <map>
 #include <regex>
+#include <stdexcept>
+#include <string>
 
 namespace kneesim {
 
@@ -282,6 +284,8 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
   for (const Coordinate* c : coords) {
     const CoordinateAddress address = model.buildContext().address(*c);
     coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
+    coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
+    initialNQ_ = s.getNQ();
   }
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
@@ -928,26 +932,52 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
   // generated knee's flexion (tests/tools/knee_flexion_tracking_test.cpp) tracked to 0.54 deg RMS, not 0.41.
   // An untracked coordinate moves from q, u of t with its planned acceleration (at s, or as Settings::free and the 6-dof
   // mode plan it).
-  const auto coords = model_.coordinates();
+  // (The force solve asks this ~10^3 times per window: the coordinates are written straight into the state by their
+  // indices, and the desired trajectory's values at t and t+T are taken once per window, windowDesiredAt.)
   const double t = s.getTime();
+  const WindowDesired& desired = windowDesiredAt(t);
   w.setTime(t + dt);
-  for (std::size_t j = 0; j < coords.size(); ++j) {
-    const Coordinate& c = *coords[j];
-    const double q = model_.coordinateValue(s, c), u = model_.coordinateSpeed(s, c);
-    const double qe = plannedTracked_[j] ? desired_.value(j, t) : 0, ue = plannedTracked_[j] ? desired_.speed(j, t) : 0;
+  const SimTK::Vector &q0 = s.getQ(), &u0 = s.getU();
+  // The indices are those of Model::initialState()'s layout (Euler angles); a State with quaternions has more q.
+  if (s.getNQ() != w.getNQ() || s.getNQ() != initialNQ_)
+    throw std::logic_error("KneeCMCController: a state whose q layout is not Model::initialState()'s (" + std::to_string(s.getNQ()) + " q, expected " +
+                           std::to_string(initialNQ_) + "); start from model.initialState()");
+  SimTK::Vector& qw = w.updQ();
+  SimTK::Vector& uw = w.updU();
+  for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {
+    const double q = q0[coordinateQ_[j]], u = u0[coordinateU_[j]];
     if (!plannedTracked_[j]) {
       const double a = plannedAcceleration_[j];
-      model_.setCoordinateValue(w, c, q + dt * (u + 0.5 * dt * a));
-      model_.setCoordinateSpeed(w, c, u + dt * a);
-    } else if (secondary_.size() == 0) {
-      model_.setCoordinateValue(w, c, q + desired_.value(j, t + dt) - qe);
-      model_.setCoordinateSpeed(w, c, u + desired_.speed(j, t + dt) - ue);
-    } else {
-      const double ka = plannedFeedforward_[j], feedback = plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
-      model_.setCoordinateValue(w, c, q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt);
-      model_.setCoordinateSpeed(w, c, u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt);
+      qw[coordinateQ_[j]] = q + dt * (u + 0.5 * dt * a);
+      uw[coordinateU_[j]] = u + dt * a;
+      continue;
     }
+    const double qe = desired.value[j], ue = desired.speed[j];
+    if (secondary_.size() == 0) {
+      qw[coordinateQ_[j]] = q + desired_.value(j, t + dt) - qe;
+      uw[coordinateU_[j]] = u + desired_.speed(j, t + dt) - ue;
+      continue;
+    }
+    // The 6-dof mode's plan: ka q''_exp(t') plus the window's constant feedback part, so that the coordinate reaches
+    // q''_des at t+T: a(t') = ka q''_exp(t') + (q''_des - ka q''_exp(t+T)).
+    const double ka = plannedFeedforward_[j], feedback = plannedAcceleration_[j] - ka * desired.accelerationAtEnd[j];
+    qw[coordinateQ_[j]] = q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt;
+    uw[coordinateU_[j]] = u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt;
   }
+}
+
+const KneeCMCController::WindowDesired& KneeCMCController::windowDesiredAt(double t) const {
+  WindowDesired& d = windowDesired_;
+  if (d.time == t) return d;  // NaN at first: never equal
+  const std::size_t n = coordinateQ_.size();
+  d.value.resize(n), d.speed.resize(n), d.accelerationAtEnd.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    d.value[j] = desired_.value(j, t);
+    d.speed[j] = desired_.speed(j, t);
+    d.accelerationAtEnd[j] = desired_.acceleration(j, t + settings_.window);
+  }
+  d.time = t;
+  return d;
 }
 
 double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double dt) const {
@@ -1004,7 +1034,7 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   // The muscle states alone are integrated over the window, the kinematics prescribed by the plan (as OpenSim's
   // CMC integrates its actuator subsystem with the coordinates prescribed): each muscle's force at t+T then
   // depends on its own excitation only, monotonically, whatever the others do. Dormand-Prince 5(4) with error control
-  // on the auxiliary (Z) states; the multibody accelerations are not needed but come with realizing the Z derivatives.
+  // on the auxiliary (Z) states; the multibody accelerations are not needed, so z' is taken at Velocity (below).
   const std::vector<double> kept = controls_;
   controls_ = controls;
   const SimTK::MultibodySystem& system = model_.system();
@@ -1017,9 +1047,15 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   windowForces_->disableOthers(w);
   const SimTK::Vector z0 = s.getZ();
   SimTK::Vector z = z0;
+  double posedAt = SimTK::NaN;  // the dt at which w was last posed on the plan
   auto rate = [&](double dt, const SimTK::Vector& zAt, SimTK::Vector& out) {
-    setPlannedKinematics(w, s, dt);
+    // Dormand-Prince's last stage and the next step's first are at one time: the pose, its kinematics and the paths
+    // are kept (a new z invalidates Dynamics only).
+    if (dt != posedAt) setPlannedKinematics(w, s, dt), posedAt = dt;
     w.updZ() = zAt;
+    // z' from the muscles at Velocity, the same to the bit as from Acceleration (AuxiliaryStateDynamics::rates).
+    system.realize(w, SimTK::Stage::Velocity);
+    if (windowForces_->rates(w, out)) return;
     system.realize(w, SimTK::Stage::Acceleration);
     out = w.getZDot();
   };

@@ -72,7 +72,8 @@
 // (examples/dm_gait_cmc/README.md). Cost: one settle per window, 85-1062 residual evaluations (0.4-7 s on og1, loaded).
 // Cost per window: 4 k realizations to Acceleration (k = number of q_x; S_x at s and at t+T; each realization one
 // evaluation of the contacts and ligaments), against ~500 for the window's force predictions (forcesAfterWindow:
-// 40 RK4 steps, at least 3 times): about 3 % for the thesis' k = 4. Secondary coordinates that meet no stiffness
+// 40 RK4 steps, at least 3 times, when measured; they now realize the muscles alone, to Velocity): about 3 % for the
+// thesis' k = 4. Secondary coordinates that meet no stiffness
 // at a window (no contact, slack ligaments) make the block singular: the window fails, and WindowReport::diagnosis
 // names the time and coordinates (at initial_time CMCTool makes it an input error). Stiffness means the slope of the
 // forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
@@ -308,6 +309,16 @@ class KneeCMCController : public ControlSource {
   std::vector<std::size_t> predictionFree_;     // Settings::predictionFree as indices in model.coordinates()
   std::vector<SimTK::UIndex> predictionFreeU_;  // ... and their mobilities
   std::vector<SimTK::UIndex> coordinateU_;      // every coordinate's mobility
+  std::vector<SimTK::QIndex> coordinateQ_;      // ... and its q in the State
+  int initialNQ_ = 0;                           // ... whose layout (Model::initialState's) has this many q
+  // The desired trajectory of every coordinate at a window's start t (value, speed) and its acceleration at t+T, as
+  // setPlannedKinematics reads them at every call (windowDesiredAt computes them once per t).
+  struct WindowDesired {
+    double time = SimTK::NaN;
+    std::vector<double> value, speed, accelerationAtEnd;
+  };
+  mutable WindowDesired windowDesired_;
+  const WindowDesired& windowDesiredAt(double t) const;
   std::vector<std::size_t> coupled_;            // the muscles that act on predictionFree_ (their unit forces at the initial state)
   std::vector<SimTK::ForceIndex> freeChainForces_;  // the other forces acting on predictionFree_ (AuxiliaryStateDynamics::othersActingOn)
   double freeChainForcesTime_ = SimTK::NaN;         // ... found for the window starting then
