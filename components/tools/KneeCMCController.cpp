@@ -285,8 +285,8 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     const CoordinateAddress address = model.buildContext().address(*c);
     coordinateU_.push_back(SimTK::UIndex(model.matter().getMobilizedBody(address.mobod).getFirstUIndex(s) + address.u));
     coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
-    initialNQ_ = s.getNQ();
   }
+  initialNQ_ = s.getNQ();
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
     // The prediction integrates these coordinates unconstrained (calcResidualForceIgnoringConstraints): one that a
@@ -834,8 +834,10 @@ std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::Stat
     SimTK::State e = s;
     setPlannedKinematics(e, s, settings_.window);
     const auto coords = model_.coordinates();
-    for (int i = 0; i < k; ++i)
-      planEnd[i] = model_.coordinateValue(e, *coords[predictionFree_[i]]), planEnd[k + i] = model_.coordinateSpeed(e, *coords[predictionFree_[i]]);
+    for (int i = 0; i < k; ++i) {
+      planEnd[i] = model_.coordinateValue(e, *coords[predictionFree_[i]]);
+      planEnd[k + i] = model_.coordinateSpeed(e, *coords[predictionFree_[i]]);
+    }
   }
   std::vector<double> end;
   auto evaluate = [&](const std::vector<double>& u, SimTK::Vector& out) {
@@ -843,8 +845,12 @@ std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::Stat
     ++report.coupledIterations;
     out.resize(rows);
     for (int a = 0; a < c; ++a) out[a] = forces[at(a)] - forceTarget[at(a)];
-    if (wq > 0)
-      for (int i = 0; i < k; ++i) out[c + i] = wq * (end[i] - planEnd[i]), out[c + k + i] = wq * settings_.window * (end[k + i] - planEnd[k + i]);
+    if (wq > 0) {
+      for (int i = 0; i < k; ++i) {
+        out[c + i] = wq * (end[i] - planEnd[i]);
+        out[c + k + i] = wq * settings_.window * (end[k + i] - planEnd[k + i]);
+      }
+    }
     return forces;
   };
   SimTK::Vector r;
@@ -970,7 +976,9 @@ const KneeCMCController::WindowDesired& KneeCMCController::windowDesiredAt(doubl
   WindowDesired& d = windowDesired_;
   if (d.time == t) return d;  // NaN at first: never equal
   const std::size_t n = coordinateQ_.size();
-  d.value.resize(n), d.speed.resize(n), d.accelerationAtEnd.resize(n);
+  d.value.resize(n);
+  d.speed.resize(n);
+  d.accelerationAtEnd.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     d.value[j] = desired_.value(j, t);
     d.speed[j] = desired_.speed(j, t);
@@ -986,7 +994,7 @@ double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double 
   if (!plannedTracked_[j]) return plannedAcceleration_[j];
   if (secondary_.size() == 0) return desired_.acceleration(j, t + dt);
   const double ka = plannedFeedforward_[j];
-  return ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * desired_.acceleration(j, t + settings_.window);
+  return ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * windowDesiredAt(t).accelerationAtEnd[j];
 }
 
 std::vector<double> KneeCMCController::forwardForcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {
@@ -1051,7 +1059,10 @@ std::vector<double> KneeCMCController::forcesAfterWindow(const SimTK::State& s, 
   auto rate = [&](double dt, const SimTK::Vector& zAt, SimTK::Vector& out) {
     // Dormand-Prince's last stage and the next step's first are at one time: the pose, its kinematics and the paths
     // are kept (a new z invalidates Dynamics only).
-    if (dt != posedAt) setPlannedKinematics(w, s, dt), posedAt = dt;
+    if (dt != posedAt) {
+      setPlannedKinematics(w, s, dt);
+      posedAt = dt;
+    }
     w.updZ() = zAt;
     // z' from the muscles at Velocity, the same to the bit as from Acceleration (AuxiliaryStateDynamics::rates).
     system.realize(w, SimTK::Stage::Velocity);
@@ -1107,13 +1118,17 @@ std::vector<double> KneeCMCController::forcesAfterFreeWindow(const SimTK::State&
   }
   SimTK::Vector known(s.getNU()), residual, unit(s.getNU()), column, r(k), udotFree(k);
   SimTK::Matrix Mff(k, k);
-  auto rate = [&](double dt, const SimTK::Vector& yAt, SimTK::Vector& out) {
+  // w at t + dt: the plan, the free coordinates and the muscle states of y.
+  auto pose = [&](double dt, const SimTK::Vector& yAt) {
     setPlannedKinematics(w, s, dt);
     for (int i = 0; i < k; ++i) {
-      model_.setCoordinateValue(w, *coords[predictionFree_[i]], yAt[nz + i]);
-      model_.setCoordinateSpeed(w, *coords[predictionFree_[i]], yAt[nz + k + i]);
+      w.updQ()[coordinateQ_[predictionFree_[i]]] = yAt[nz + i];
+      w.updU()[predictionFreeU_[i]] = yAt[nz + k + i];
     }
     w.updZ() = yAt(0, nz);
+  };
+  auto rate = [&](double dt, const SimTK::Vector& yAt, SimTK::Vector& out) {
+    pose(dt, yAt);
     system.realize(w, SimTK::Stage::Acceleration);
     known = 0;
     for (std::size_t j = 0; j < coords.size(); ++j) known[coordinateU_[j]] = plannedAccelerationAt(j, t, dt);
@@ -1131,12 +1146,15 @@ std::vector<double> KneeCMCController::forcesAfterFreeWindow(const SimTK::State&
     lu.solve(r, udotFree);
     out.resize(nz + 2 * k);
     out(0, nz) = w.getZDot();
-    for (int i = 0; i < k; ++i) out[nz + i] = yAt[nz + k + i], out[nz + k + i] = udotFree[i];
+    for (int i = 0; i < k; ++i) {
+      out[nz + i] = yAt[nz + k + i];
+      out[nz + k + i] = udotFree[i];
+    }
   };
   if (!(windowStep_ > 0)) windowStep_ = T / kWindowSteps;
   integrateDormandPrince(rate, y, T, windowStep_);
-  SimTK::Vector rateAtEnd;
-  rate(T, y, rateAtEnd);  // w at t+T, realized
+  pose(T, y);
+  system.realize(w, SimTK::Stage::Dynamics);
   std::vector<double> f(actuators_.size());
   for (std::size_t i = 0; i < actuators_.size(); ++i) f[i] = actuators_[i]->actuation(w);
   if (end) {

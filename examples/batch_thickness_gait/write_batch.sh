@@ -32,7 +32,8 @@ done
 [ ${#positional[@]} -eq 1 ] || usage
 kneesim="${KNEESIM:-$root/build/bin/kneesim}"
 mkdir -p "${positional[0]}" || fail "${positional[0]}: cannot create the batch folder"
-batch="$(cd "${positional[0]}" && pwd)" ref="$(cd "${positional[0]}" && pwd)/reference"
+batch="$(cd "${positional[0]}" && pwd)"
+ref="$batch/reference"
 
 # 1. The model, the cycle and the setups, exactly as the gait pipeline writes them; then its IK, once.
 "$here/../lenhart2015_gait_cmc/run_gait.sh" --setups-only "${pass[@]}" "$ref" || fail "run_gait.sh could not write the setups (above)"

@@ -93,7 +93,7 @@ fi
 [ -n "$kneesim" ] && [ -x "$kneesim" ] || fail "no kneesim executable (build it: cmake --build build --target kneesim, or set KNEESIM=PATH)"
 [ -d "$trial_folder" ] || fail "$trial_folder: no such trial folder (give the folder holding ${trial}_new.trc, ${trial}_grf.sto and ${trial}_external_loads.xml)"
 trial_folder="$(cd "$trial_folder" && pwd)"
-# A file given by an option is read as given (relative to the working directory), the others by the Grand Challenge names.
+# A file given by an option is read as given (relative to the working directory); absolute() makes its path absolute.
 absolute() { printf '%s/%s' "$(cd "$(dirname "$1")" && pwd)" "$(basename "$1")"; }
 for f in trc grf loads; do
   [ -z "${!f}" ] || [ -r "${!f}" ] || fail "${!f}: no such file (given as --$( [ $f = loads ] && echo external-loads || echo $f))"
@@ -108,12 +108,12 @@ done
 [ -n "$title" ] || title="DM $trial"
 [ -n "$model" ] || model="$root/../shared/data/tka-grand-challenge-DM/DM.osim"
 [ -r "$model" ] || fail "$model: no such model file (give --model DM.osim)"
-model="$(cd "$(dirname "$model")" && pwd)/$(basename "$model")"
+model="$(absolute "$model")"
 [ -n "$ik_template" ] || ik_template="$here/DM_Setup_IK.xml"
 [ -r "$ik_template" ] || fail "$ik_template: no such IK setup template (give --ik-setup a copy of $here/DM_Setup_IK.xml)"
 [ -n "$reserves" ] || reserves="$(dirname "$model")/DM_reserve_actuators.xml"
 [ -r "$reserves" ] || fail "$reserves: no such reserve actuator file (give --reserves DM_reserve_actuators.xml)"
-reserves="$(cd "$(dirname "$reserves")" && pwd)/$(basename "$reserves")"
+reserves="$(absolute "$reserves")"
 mkdir -p "$out" || fail "$out: cannot create the output folder"
 out="$(cd "$out" && pwd)"
 log="$out/pipeline_log.txt"
