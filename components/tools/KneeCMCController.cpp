@@ -287,6 +287,7 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
   }
   initialNQ_ = s.getNQ();
+  for (const Coordinate* c : coords) prescribed_.push_back(c->prescribed());
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
     // The prediction integrates these coordinates unconstrained (calcResidualForceIgnoringConstraints): one that a
@@ -568,8 +569,9 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       if (!c) throw InputError(model_.describe() + " has no free coordinate '" + name + "'; name one of its coordinates");
       plannedAcceleration_[static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin())] = 0;
     }
+    plannedFollow_.assign(coords.size(), {});
     if (settings_.planHeldAtEquilibrium && planProjection) {
-      // q_x planned to follow its quasi-static equilibrium as the tracked coordinates move (the header says why):
+      // q_x planned along its quasi-static equilibrium as the tracked coordinates move (the header says why):
       // dq_x,eq / dq_t = -(S_x,xx)^-1 (du'/dq_t)_x, by the same central differences as S_x.
       std::vector<std::string> trackedNames;
       for (const Task& task : tasks_) trackedNames.push_back(coords[task.coordinate]->name());
@@ -578,20 +580,17 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       for (std::size_t i = 0; i < secondary_.size(); ++i) {
         const Coordinate* c = model_.findCoordinate(secondary_.names[i]);
         planIndex.push_back(static_cast<std::size_t>(std::find(coords.begin(), coords.end(), c) - coords.begin()));
-        plannedAcceleration_[planIndex.back()] = 0;
       }
       for (std::size_t k = 0; k < tasks_.size(); ++k) {
         const SimTK::Vector dq = planProjection->shift(St.col(static_cast<int>(k)));
-        for (std::size_t i = 0; i < secondary_.size(); ++i) plannedAcceleration_[planIndex[i]] += dq[static_cast<int>(i)] * desired_qdd_[k];
+        for (std::size_t i = 0; i < secondary_.size(); ++i) plannedFollow_[planIndex[i]].emplace_back(tasks_[k].coordinate, dq[static_cast<int>(i)]);
       }
       report.sensitivityRealizations += 2 * static_cast<int>(tasks_.size());
     }
-    plannedTracked_.assign(coords.size(), false);
-    plannedFeedforward_.assign(coords.size(), 0.0);
+    plannedOnDesired_ = prescribed_;
     for (std::size_t k = 0; k < tasks_.size(); ++k) {
       plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
-      plannedTracked_[tasks_[k].coordinate] = true;
-      plannedFeedforward_[tasks_[k].coordinate] = tasks_[k].ka;
+      plannedOnDesired_[tasks_[k].coordinate] = true;
     }
     if (settings_.settleFreeInPlan && !settings_.free.empty()) {
       // The free coordinates planned to reach, at t+T, their quasi-static equilibrium on the plan's pose there (the
@@ -927,19 +926,24 @@ std::vector<double> KneeCMCController::solveCoupledExcitations(const SimTK::Stat
 }
 
 void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State& s, double dt) const {
-  // A tracked coordinate follows the desired trajectory with the errors of t held: q_exp(t') + (q - q_exp)(t) and
-  // u_exp(t') + (u - u_exp)(t), OpenSim's CMC predictor (CMCActuatorSubsystem, its coordinate and speed corrections set
-  // in CMC::computeControls), whose state at t+T is also where its fast target is prepared. Its q and u are not each
-  // other's integral (the speed error is not carried into q), nor does it plan the window's feedback acceleration.
-  // Planned from q, u of t with ka q''_exp(t') plus the constant feedback part that reaches q''_des at t+T instead
-  // (sessions 23-25), gait2354's right ankle tracked to 0.51 deg RMS, the right mtp to 1.87; on OpenSim's plan to 0.027
-  // and 0.17, every other coordinate closer too (examples/cmc_gait2354/README.md, "Session 26, H2"). The 6-dof mode
-  // (Settings::zeroAcceleration, KneeSim's) keeps that earlier plan, on which its q_x plan was built: on OpenSim's, the
-  // generated knee's flexion (tests/tools/knee_flexion_tracking_test.cpp) tracked to 0.54 deg RMS, not 0.41.
-  // An untracked coordinate moves from q, u of t with its planned acceleration (at s, or as Settings::free and the 6-dof
+  // A tracked or prescribed coordinate follows the desired trajectory with the errors of t held: q_exp(t') + (q -
+  // q_exp)(t) and u_exp(t') + (u - u_exp)(t), OpenSim's CMC predictor (CMCActuatorSubsystem, its coordinate and speed
+  // corrections set in CMC::computeControls), whose state at t+T is also where its fast target is prepared. Its q and u
+  // are not each other's integral (the speed error is not carried into q), nor does it plan the window's feedback
+  // acceleration. Planned from q, u of t with ka q''_exp(t') plus the constant feedback part that reaches q''_des at t+T
+  // instead (sessions 23-25), gait2354's right ankle tracked to 0.51 deg RMS, the right mtp to 1.87; on OpenSim's plan to
+  // 0.027 and 0.17, every other coordinate closer too (examples/cmc_gait2354/README.md, "Session 26, H2"). The 6-dof
+  // mode kept that earlier plan until session 27 (on OpenSim's, with its q_x still planned at q''_x = J q''_des, the
+  // generated knee's flexion tracked to 0.54 deg, not 0.41); with the q_x planned along the same increments (below), it
+  // tracks to 0.30 deg, and DM og1's tracked coordinates closer (examples/dm_gait_cmc/README.md, "Session 27").
+  // A prescribed coordinate's constraint moves it on its function of time, so its plan is that function (its errors of
+  // t are the constraint's, ~0); moved with its acceleration at t, it missed by the jerk's T^3/6.
+  // A q_x coordinate planned at equilibrium (Settings::planHeldAtEquilibrium) follows the tracked coordinates'
+  // increments, q_x(t) + J (q_exp(t') - q_exp(t)), u_x(t) + J (u_exp(t') - u_exp(t)), its own offsets held likewise.
+  // Any other coordinate moves from q, u of t with its planned acceleration (at s, or as Settings::free and the 6-dof
   // mode plan it).
   // (The force solve asks this ~10^3 times per window: the coordinates are written straight into the state by their
-  // indices, and the desired trajectory's values at t and t+T are taken once per window, windowDesiredAt.)
+  // indices, and the desired trajectory's values at t are taken once per window, windowDesiredAt.)
   const double t = s.getTime();
   const WindowDesired& desired = windowDesiredAt(t);
   w.setTime(t + dt);
@@ -952,23 +956,22 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
   SimTK::Vector& uw = w.updU();
   for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {
     const double q = q0[coordinateQ_[j]], u = u0[coordinateU_[j]];
-    if (!plannedTracked_[j]) {
+    if (plannedOnDesired_[j]) {
+      qw[coordinateQ_[j]] = q + desired_.value(j, t + dt) - desired.value[j];
+      uw[coordinateU_[j]] = u + desired_.speed(j, t + dt) - desired.speed[j];
+    } else if (!plannedFollow_[j].empty()) {
+      double dq = 0, du = 0;
+      for (const auto& [k, gain] : plannedFollow_[j]) {
+        dq += gain * (desired_.value(k, t + dt) - desired.value[k]);
+        du += gain * (desired_.speed(k, t + dt) - desired.speed[k]);
+      }
+      qw[coordinateQ_[j]] = q + dq;
+      uw[coordinateU_[j]] = u + du;
+    } else {
       const double a = plannedAcceleration_[j];
       qw[coordinateQ_[j]] = q + dt * (u + 0.5 * dt * a);
       uw[coordinateU_[j]] = u + dt * a;
-      continue;
     }
-    const double qe = desired.value[j], ue = desired.speed[j];
-    if (secondary_.size() == 0) {
-      qw[coordinateQ_[j]] = q + desired_.value(j, t + dt) - qe;
-      uw[coordinateU_[j]] = u + desired_.speed(j, t + dt) - ue;
-      continue;
-    }
-    // The 6-dof mode's plan: ka q''_exp(t') plus the window's constant feedback part, so that the coordinate reaches
-    // q''_des at t+T: a(t') = ka q''_exp(t') + (q''_des - ka q''_exp(t+T)).
-    const double ka = plannedFeedforward_[j], feedback = plannedAcceleration_[j] - ka * desired.accelerationAtEnd[j];
-    qw[coordinateQ_[j]] = q + u * dt + ka * (desired_.value(j, t + dt) - qe - ue * dt) + 0.5 * feedback * dt * dt;
-    uw[coordinateU_[j]] = u + ka * (desired_.speed(j, t + dt) - ue) + feedback * dt;
   }
 }
 
@@ -978,23 +981,21 @@ const KneeCMCController::WindowDesired& KneeCMCController::windowDesiredAt(doubl
   const std::size_t n = coordinateQ_.size();
   d.value.resize(n);
   d.speed.resize(n);
-  d.accelerationAtEnd.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     d.value[j] = desired_.value(j, t);
     d.speed[j] = desired_.speed(j, t);
-    d.accelerationAtEnd[j] = desired_.acceleration(j, t + settings_.window);
   }
   d.time = t;
   return d;
 }
 
 double KneeCMCController::plannedAccelerationAt(std::size_t j, double t, double dt) const {
-  // As setPlannedKinematics moves coordinate j: its planned acceleration if untracked, else the desired trajectory's
-  // (in the 6-dof mode ka times it plus the window's constant feedback part).
-  if (!plannedTracked_[j]) return plannedAcceleration_[j];
-  if (secondary_.size() == 0) return desired_.acceleration(j, t + dt);
-  const double ka = plannedFeedforward_[j];
-  return ka * desired_.acceleration(j, t + dt) + plannedAcceleration_[j] - ka * windowDesiredAt(t).accelerationAtEnd[j];
+  // As setPlannedKinematics moves coordinate j: the desired trajectory's if tracked or prescribed, the tracked
+  // coordinates' through the equilibrium's slopes if it follows them, else its planned acceleration.
+  if (plannedOnDesired_[j]) return desired_.acceleration(j, t + dt);
+  double a = plannedFollow_[j].empty() ? plannedAcceleration_[j] : 0.0;
+  for (const auto& [k, gain] : plannedFollow_[j]) a += gain * desired_.acceleration(k, t + dt);
+  return a;
 }
 
 std::vector<double> KneeCMCController::forwardForcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls) {

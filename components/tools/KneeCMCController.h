@@ -79,13 +79,21 @@
 // forces: a Blankevoort ligament at zero strain has none (its toe region starts flat), so on the generated knee,
 // whose patellar ligament is at zero strain at the reference pose, the quadriceps have no potential to extend the
 // knee until the ligament is stretched.
-// Settings::planHeldAtEquilibrium plans the q_x instead with the acceleration of their quasi-static equilibrium as the
-// tracked coordinates move: q''_x = J q''_des, J = dq_x,eq/dq_t = -(S_x,xx)^-1 (du'/dq_t)_x (the projection's shift of
-// the tracked coordinates' own acceleration sensitivities: 2 more realizations per tracked coordinate and window). Why:
-// a patella travels with the knee, at its acceleration, and the vasti insert on it; planned unaccelerated, the plan
-// gave them a fibre velocity at t+T off by ~0.03 v_max l_M0 on the generated knee flexing 0-30-0 deg in 0.4 s (~10 % of
-// force on the force-velocity slope), and the knee tracked to 1.03 deg RMS; planned at equilibrium, 0.41 deg
-// (tests/tools/knee_flexion_tracking_test.cpp). Velocity terms of the coupling (dJ/dt q'_t) are left out.
+// Settings::planHeldAtEquilibrium plans the q_x instead along their quasi-static equilibrium as the tracked coordinates
+// move on their plan, with their own offsets of t held as the tracked coordinates' are (below):
+//   q_x(t') = q_x(t) + J (q_exp(t') - q_exp(t)),  u_x(t') = u_x(t) + J (u_exp(t') - u_exp(t)),
+// J = dq_x,eq/dq_t = -(S_x,xx)^-1 (du'/dq_t)_x (the projection's shift of the tracked coordinates' own acceleration
+// sensitivities: 2 more realizations per tracked coordinate and window). Why: a patella travels with the knee, at its
+// acceleration, and the vasti insert on it; planned unaccelerated, the plan gave them a fibre velocity at t+T off by
+// ~0.03 v_max l_M0 on the generated knee flexing 0-30-0 deg in 0.4 s (~10 % of force on the force-velocity slope), and
+// the knee tracked to 1.03 deg RMS; at equilibrium with q''_x = J q''_des (session 24) 0.41 deg, and along the plan's
+// own increments as above 0.30 deg (tests/tools/knee_flexion_tracking_test.cpp). Velocity terms of the coupling
+// (dJ/dt q'_t) are left out.
+// The tracked and the prescribed coordinates are planned as OpenSim's CMC predictor plans them (CMCActuatorSubsystem,
+// its corrections set in CMC::computeControls): the desired trajectory with the errors of t held,
+//   q(t') = q_exp(t') + (q - q_exp)(t),  u(t') = u_exp(t') + (u - u_exp)(t)
+// (a prescribed coordinate's errors are its constraint's, ~0), in both modes (setPlannedKinematics says what it
+// changed).
 // Diagnostics: Settings::trace (CMCTool's trace_coordinates, a regex) prints, per window to stderr, the coordinates matching it at s and on the plan at
 // t+T, the previous plan against the state reached, the knee_contact force at both, the desired accelerations, the
 // non-muscle levels above 20 and the muscles the force solve misses by over 1 N (examples/dm_gait_cmc/README.md).
@@ -170,8 +178,8 @@ class KneeCMCController : public ControlSource {
     // Plan the free coordinates to reach their quasi-static equilibrium at t+T instead (the header says why and what
     // it costs).
     bool settleFreeInPlan = false;
-    // 6-dof mode: plan each q_x coordinate with the acceleration of its quasi-static equilibrium as the tracked
-    // coordinates move, q''_x = (dq_x,eq/dq_t) q''_des (the header says why), instead of unaccelerated.
+    // 6-dof mode: plan each q_x coordinate along its quasi-static equilibrium as the tracked coordinates move on their
+    // plan, q_x(t) + (dq_x,eq/dq_t) (q_exp(t') - q_exp(t)) (the header says why), instead of unaccelerated.
     bool planHeldAtEquilibrium = false;
     // Diagnostics (CMCTool's trace_coordinates; empty: off): an ECMAScript regex of coordinate names; per window, to
     // stderr, the matching coordinates at s and on the plan at t+T (raw and planned accelerations), the previous plan
@@ -292,8 +300,11 @@ class KneeCMCController : public ControlSource {
   double windowStart_ = SimTK::NaN;       // t of the window computed last
   std::vector<SimTK::UIndex> uIndex_;  // of each task's coordinate
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
-  std::vector<bool> plannedTracked_;         // per coordinate: a task tracks it (the plan follows its desired trajectory)
-  std::vector<double> plannedFeedforward_;   // ... and that task's ka (the 6-dof mode's plan), 0 if untracked
+  std::vector<bool> plannedOnDesired_;       // per coordinate: tracked or prescribed (the plan follows its desired trajectory)
+  std::vector<bool> prescribed_;             // per coordinate: prescribed by the desired kinematics (CMCPrescribedCoordinates.h)
+  // Per coordinate, the q_x planned at their equilibrium (Settings::planHeldAtEquilibrium): (tracked coordinate,
+  // dq_x,eq/dq_t) pairs, this window's; empty for every other coordinate.
+  std::vector<std::vector<std::pair<std::size_t, double>>> plannedFollow_;
   SimTK::State windowState_;                 // forcesAfterWindow's work state
   std::unique_ptr<AuxiliaryStateDynamics> windowForces_;  // ... with only what z' needs on (AuxiliaryStateDynamics.h)
   double windowStep_ = 0;                    // ... and its last step [s] (the next window's first guess)
@@ -311,11 +322,11 @@ class KneeCMCController : public ControlSource {
   std::vector<SimTK::UIndex> coordinateU_;      // every coordinate's mobility
   std::vector<SimTK::QIndex> coordinateQ_;      // ... and its q in the State
   int initialNQ_ = 0;                           // ... whose layout (Model::initialState's) has this many q
-  // The desired trajectory of every coordinate at a window's start t (value, speed) and its acceleration at t+T, as
-  // setPlannedKinematics reads them at every call (windowDesiredAt computes them once per t).
+  // The desired trajectory of every coordinate at a window's start t (value, speed), as setPlannedKinematics reads
+  // them at every call (windowDesiredAt computes them once per t).
   struct WindowDesired {
     double time = SimTK::NaN;
-    std::vector<double> value, speed, accelerationAtEnd;
+    std::vector<double> value, speed;
   };
   mutable WindowDesired windowDesired_;
   const WindowDesired& windowDesiredAt(double t) const;

@@ -13,7 +13,7 @@
 // Hamstrings: semimembranosus (medial) and biceps femoris short head (lateral), from the femur to the posterior tibia;
 // semimembranosus' pelvic origin is a femoral point here, the hip being fixed (the femur is welded to ground).
 // The run plans q_x with their quasi-static equilibrium (plan_zero_acceleration_coordinates_at_equilibrium): without it
-// the patella's plan costs the tracking 0.6 deg RMS (the tracking check says how).
+// the patella's plan costs the tracking 0.7 deg RMS (the tracking check says how).
 #include "KneeGenerator.h"
 #include "TestSupport.h"
 #include "io/StorageReader.h"
@@ -262,14 +262,17 @@ TEST_CASE("SixDofCMCTracksKneeFlexionWithQuadricepsAndHamstringsWhileTheTibiaAnd
   // the force-velocity slope): 1.03 deg RMS, 2.0 deg worst, the error drifting with the knee's acceleration (the same
   // knee with its tibiofemoral secondaries locked 0.83 / 1.59 deg; with the vasti straight onto the tibial tuberosity
   // instead, 0.23 / 0.48 deg; with max_contraction_velocity 100 l_M0/s, 0.13 / 0.24 deg). Planned with their
-  // quasi-static equilibrium (tools/KneeCMCController.h): 0.41 deg RMS, 1.0 deg worst, the error now swinging with the
-  // free tibia's rotation instead of drifting. Bounds: the issue's 0.5 deg RMS (its judge on DM gait), and the worst
-  // measured plus 20 %; the unaccelerated plan fails both.
+  // quasi-static equilibrium (tools/KneeCMCController.h) at q''_x = J q''_des with the tracked coordinate on its earlier
+  // feedback plan: 0.41 deg RMS, 1.0 deg worst, the error now swinging with the free tibia's rotation instead of
+  // drifting; since session 27 the tracked coordinate on OpenSim's predictor plan and q_x along its increments: 0.30 deg
+  // RMS, 0.65 deg worst (OpenSim's plan with q_x still at J q''_des: 0.54 deg RMS). Bounds: the issue's 0.5 deg RMS (its
+  // judge on DM gait), and the worst measured plus 20 %; the unaccelerated plan fails both, and the session-24 plan the
+  // second.
   INFO("flexion error RMS " << test::rootMeanSquare(error) << " deg, worst " << largest(error) << " deg");
   CHECK(test::rootMeanSquare(error) <= 0.5);
-  CHECK(largest(error) <= 1.2);
+  CHECK(largest(error) <= 0.8);
   // Tracked, not merely held: the knee reached the prescribed 30 deg (within the worst error).
-  CHECK(peakOver(t, flex, 0.2, 0.3) >= 30 - 1.2);
+  CHECK(peakOver(t, flex, 0.2, 0.3) >= 30 - 0.8);
 
   // Free and bounded. Translations within 6 mm: the generated knee's own anterior drawer under 90 N at 30 deg is
   // 5.2 mm (models/generated_knee/README.md), and here the ligaments and contact carry the muscles' few hundred N.
@@ -338,7 +341,8 @@ TEST_CASE("WithoutThePatellaHeldAtZeroAccelerationTheQuadricepsCannotExtendTheKn
 TEST_CASE("PlannedUnacceleratedThePatellaTheVastiPullLagsTheKneesExtension") {
   // The same run with q_x planned unaccelerated (the plan before plan_zero_acceleration_coordinates_at_equilibrium):
   // the patella's plan misses its travel with the knee, the vasti's planned fibre velocity misses theirs, and the knee
-  // lags: measured 1.03 deg RMS, 2.0 deg worst, the knee up to 2.0 deg more flexed than asked as it extends.
+  // lags: measured 1.03 deg RMS, 2.0 deg worst, the knee up to 2.0 deg more flexed than asked as it extends (session 27,
+  // the tracked coordinate on OpenSim's plan: 1.00 deg RMS, 1.94 deg worst).
   const KneeRun run = runKneeCMC("cmc_knee_flexion_unaccelerated_plan", kQx, false);
   INFO(run.error);
   REQUIRE(run.error.empty());
