@@ -6,7 +6,7 @@ kneesim_warnings(kneesim_test_plugin)
 
 kneesim_add_test(NAME framework_tests
   SOURCES reader_diagnostics_test.cpp model_defaults_test.cpp registry_test.cpp plugin_loading_test.cpp enum_property_test.cpp xml_component_writer_test.cpp
-    real_data_test.cpp
+    real_data_test.cpp worker_pool_test.cpp
   LIBS kneesim_test_support)
 # The writer's round trips read the real models with the ligament and contact plugins.
 add_dependencies(framework_tests kneesim_test_plugin kneesim_ligaments kneesim_contact)
