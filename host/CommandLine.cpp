@@ -75,6 +75,8 @@ options:
   --results-dir DIR    write every output there instead of the setup's results_directory
                        (and, for inverse kinematics, its output_motion_file)
   --broadphase KIND    contact ray queries on cpu, gpu or auto (overrides the models' <broadphase>)
+  --threads N          evaluate a state's independent parts (the ligaments' and muscles' paths, the
+                       muscles' state derivatives) on N threads (default 1); results are the same
   --no-default-plugins do not load the plugins shipped with kneesim
   --quiet              print errors only
 
@@ -110,6 +112,7 @@ CommandLine parseCommandLine(int argc, char** argv) {
     else if (a == "--integrator") cl.integrator = value(i, a);
     else if (a == "--results-dir") cl.resultsDirectory = value(i, a);
     else if (a == "--broadphase") cl.broadphase = value(i, a);
+    else if (a == "--threads") cl.threads = count(value(i, a), a, 1);
     else if (a == "--no-default-plugins") cl.noDefaultPlugins = true;
     else if (a == "--quiet") cl.quiet = true;
     else if (a == "--case") cl.caseIndex = count(value(i, a), a, 0);

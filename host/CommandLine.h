@@ -14,6 +14,7 @@ struct CommandLine {
   std::string integrator;              // --integrator NAME
   std::string resultsDirectory;        // --results-dir DIR
   std::string broadphase;              // --broadphase cpu|gpu|auto (contact ray queries)
+  int threads = 1;                     // --threads N (ModelBuildOptions::threads)
   bool noDefaultPlugins = false;       // --no-default-plugins
   bool quiet = false;                  // --quiet
   // kneesim batch SETUP: one case, or the summary alone, or the engine's choices.

@@ -13,6 +13,7 @@ ToolOptions toolOptions(const CommandLine& cl) {
   options.extraSkipTypes = cl.skipTypes;
   if (!cl.integrator.empty()) options.integrator = integratorChoices().parseOrThrow(cl.integrator, "--integrator");
   if (!cl.broadphase.empty()) options.build.broadphase = geometry::parseContactBackend(cl.broadphase);
+  options.build.threads = cl.threads;
   options.resultsDirectoryOverride = cl.resultsDirectory;
   options.quiet = cl.quiet;
   for (const auto& p : cl.plugins) options.plugins.push_back(std::filesystem::absolute(p).lexically_normal().string());

@@ -16,7 +16,37 @@ struct Model::Built {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::unique_ptr<ModelBuildContext> context;
+  std::unique_ptr<WorkerPool> workers;  // ModelBuildOptions::threads > 1
 };
+
+namespace {
+
+// ModelBuildOptions::threads > 1: a force element that applies no force and, as the force subsystem realizes Velocity
+// (every matter stage up to Velocity done, the forces' own Position stage too), computes the enabled forces' ahead work
+// on the model's workers. Each piece fills its own lazy cache entries, which the forces' calcForce then find realized:
+// the same values, computed by the same code, only earlier and side by side. Added after every other force, so no
+// force's index or summation order changes.
+class AheadWorkElement : public SimTK::Force::Custom::Implementation {
+ public:
+  AheadWorkElement(const SimTK::GeneralForceSubsystem& forces, std::vector<ModelBuildContext::AheadWork> work, WorkerPool& workers)
+      : forces_(forces), work_(std::move(work)), workers_(workers) {}
+  void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {}
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+  void realizeVelocity(const SimTK::State& s) const override {
+    std::vector<const ModelElement*> enabled;
+    enabled.reserve(work_.size());
+    for (const ModelBuildContext::AheadWork& w : work_)
+      if (!forces_.isForceDisabled(s, w.owner)) enabled.push_back(w.element);
+    workers_.run(static_cast<int>(enabled.size()), [&](int k) { enabled[static_cast<std::size_t>(k)]->computeAhead(s); });
+  }
+
+ private:
+  const SimTK::GeneralForceSubsystem& forces_;
+  const std::vector<ModelBuildContext::AheadWork> work_;
+  WorkerPool& workers_;
+};
+
+}  // namespace
 
 Model::Model() = default;
 Model::~Model() = default;
@@ -241,6 +271,11 @@ void Model::build(const ModelBuildOptions& options) {
     throw InputError("model '" + name() + "' cannot be built: " + e.what());
   }
 
+  if (options.threads > 1) {
+    built->workers = std::make_unique<WorkerPool>(options.threads);
+    if (!ctx.aheadWork.empty()) SimTK::Force::Custom(built->forces, new AheadWorkElement(built->forces, ctx.aheadWork, *built->workers));
+  }
+
   built->system.realizeTopology();
   built_ = std::move(built);
 
@@ -266,6 +301,8 @@ const SimTK::SimbodyMatterSubsystem& Model::matter() const {
   if (!built_) throw std::logic_error("Model::matter() before build()");
   return built_->matter;
 }
+WorkerPool* Model::workers() const { return built_ ? built_->workers.get() : nullptr; }
+
 const ModelBuildContext& Model::buildContext() const {
   if (!built_) throw std::logic_error("Model::buildContext() before build()");
   return *built_->context;

@@ -6,6 +6,7 @@
 #include "model/Force.h"
 #include "model/Joint.h"
 #include "model/Marker.h"
+#include "framework/WorkerPool.h"
 #include "model/ModelBuildContext.h"
 
 #include <Simbody.h>
@@ -68,7 +69,13 @@ class Model : public ModelComponent {
 
   // Builds the Simbody system. Throws InputError naming the element for models that cannot
   // be built (disconnected bodies, closed loops, bad functions).
+  // ModelBuildOptions::threads > 1: the parts of a state's evaluation that are independent of one another run on that
+  // many threads: at every realization to Velocity the enabled forces' ahead work (ModelBuildContext::addAheadWork: the
+  // ligaments' and muscles' paths, whose ellipsoid geodesics were a third of a DM gait cycle's CPU time, bench/README.md
+  // "Session 27, H1"), and what a tool hands to workers() (the muscles' state derivatives of computed muscle control).
   void build(const ModelBuildOptions& options = {});
+  // The build's threads (ModelBuildOptions::threads; nullptr for one): for work whose pieces are independent.
+  WorkerPool* workers() const;
   bool isBuilt() const { return built_ != nullptr; }
   const SimTK::MultibodySystem& system() const;
   SimTK::MultibodySystem& updSystem();

@@ -8,6 +8,7 @@
 #include <Simbody.h>
 
 #include <map>
+#include <vector>
 
 namespace kneesim {
 
@@ -38,6 +39,10 @@ class ModelBuildContext {
 
   // Registers the element `component` made (see ModelElement.h); one per component.
   void addElement(const Component& component, ModelElement& element);
+  // Registers `element`'s ModelElement::computeAhead as work the model may do ahead on several threads at each state
+  // realized to Velocity (ModelBuildOptions::threads > 1), while the force `owner` (whose element reads the values) is
+  // enabled.
+  void addAheadWork(const ModelElement& element, SimTK::ForceIndex owner) { aheadWork.push_back({&element, owner}); }
   // The position of an actuator in Model::actuators(): its index in the model's control source.
   int actuatorIndex(const Actuator& actuator) const;
 
@@ -46,6 +51,11 @@ class ModelBuildContext {
   std::map<const Coordinate*, CoordinateAddress> coordinateIndex;
   std::map<const Actuator*, int> actuatorIndices;
   std::map<const Component*, ModelElement*> elements;  // not owned
+  struct AheadWork {
+    const ModelElement* element;
+    SimTK::ForceIndex owner;
+  };
+  std::vector<AheadWork> aheadWork;
 };
 
 }  // namespace kneesim

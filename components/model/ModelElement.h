@@ -22,6 +22,11 @@ class ModelElement {
   // state (default coordinates, constraints satisfied) realized to Velocity: for values fixed at
   // the default pose, such as a ligament's slack length from its reference strain.
   virtual void atDefaultState(const SimTK::State& defaultState) {}
+  // Per-state values the element computes lazily (a path's geometry) that can be computed ahead, on another thread,
+  // once the state's kinematics are known (ModelBuildContext::addAheadWork, Model.h: ModelBuildOptions::threads). It
+  // may read the state, realized to Velocity in the matter subsystem, and fill only its own cache entries of Stage::
+  // Position, as its lazy evaluation would.
+  virtual void computeAhead(const SimTK::State&) const {}
 };
 
 }  // namespace kneesim

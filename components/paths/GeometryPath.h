@@ -160,6 +160,9 @@ class BuiltPath : public ModelElement {
   const PathState& pathAt(const SimTK::State& state) const;  // Position
   double length(const SimTK::State& state) const { return pathAt(state).length; }
   double lengtheningSpeed(const SimTK::State& state) const;  // Velocity
+  // The path at `state` into its cache (ModelElement::computeAhead; the lengthening speed, a Velocity-stage entry
+  // and a tenth of the path's cost, stays lazy).
+  void computeAhead(const SimTK::State& state) const override { pathAt(state); }
   // Pulls the path's points together with `tension` [N] (see the top of this file).
   void applyTension(const SimTK::State& state, double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                     SimTK::Vector& mobilityForces) const;

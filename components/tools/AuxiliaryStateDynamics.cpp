@@ -5,6 +5,7 @@
 #include "model/ModelBuildContext.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace kneesim {
@@ -48,12 +49,29 @@ AuxiliaryStateDynamics::AuxiliaryStateDynamics(const Model& model) : model_(mode
     if (at >= 0 && at < layout.getNZ()) covered[at] = true;
   }
   complete_ = std::all_of(covered.begin(), covered.end(), [](bool c) { return c; });
+  // One piece per element for the model's workers: an element's states share its cache entries (a muscle's dynamics
+  // give both its activation's and its fibre length's rates), which one thread must fill.
+  std::map<const AuxiliaryStateElement*, std::size_t> pieceOf;
+  for (std::size_t i = 0; i < rates_.size(); ++i) {
+    const auto [it, added] = pieceOf.emplace(rates_[i].element, pieces_.size());
+    if (added) pieces_.emplace_back();
+    pieces_[it->second].push_back(i);
+  }
 }
 
 bool AuxiliaryStateDynamics::rates(const SimTK::State& s, SimTK::Vector& zdot) const {
   if (!complete_) return false;
   zdot.resize(s.getNZ());
-  for (const Rate& r : rates_) zdot[r.z] = r.element->auxiliaryStateRate(s, r.index);
+  WorkerPool* workers = model_.workers();
+  if (!workers) {
+    for (const Rate& r : rates_) zdot[r.z] = r.element->auxiliaryStateRate(s, r.index);
+    return true;
+  }
+  // Each element's rates on one of the model's threads (its path and its law, independent of the other elements'):
+  // each writes its own entries of zdot, so the values are the serial loop's.
+  workers->run(static_cast<int>(pieces_.size()), [&](int p) {
+    for (std::size_t i : pieces_[static_cast<std::size_t>(p)]) zdot[rates_[i].z] = rates_[i].element->auxiliaryStateRate(s, rates_[i].index);
+  });
   return true;
 }
 

@@ -50,7 +50,8 @@ class AuxiliaryStateDynamics {
   void enable(SimTK::State& s, const std::vector<SimTK::ForceIndex>& forces) const;
   // z' at `s`, realized to Velocity, into `zdot` (resized to the State's Z), as realizing Stage::Acceleration would give
   // it, to the bit. False (zdot untouched) when some Z variable belongs to no AuxiliaryStateElement (a Simbody element
-  // of its own): then realize Acceleration and read State::getZDot().
+  // of its own): then realize Acceleration and read State::getZDot(). With the model's workers (Model::workers) the
+  // elements are evaluated side by side, the same values.
   bool rates(const SimTK::State& s, SimTK::Vector& zdot) const;
   // How many force elements and constraints disableOthers() turns off.
   std::size_t otherForcesCount() const { return otherForces_.size(); }
@@ -66,6 +67,7 @@ class AuxiliaryStateDynamics {
     int z;
   };
   std::vector<Rate> rates_;
+  std::vector<std::vector<std::size_t>> pieces_;  // rates_ by element, in order (one piece for the model's workers)
   bool complete_ = false;
 };
 

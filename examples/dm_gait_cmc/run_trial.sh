@@ -35,6 +35,8 @@
 #   --contact NAME      the tibiofemoral contact force of the model (default knee_contact, DM.osim's; lenhart2015's
 #                       is tf_contact) for tibiofemoral_forces.csv and the report
 #   --title TEXT        the report's title (default "DM TRIAL_NAME")
+#   --threads N         CMC evaluates a state's independent parts on N threads (kneesim --threads; default 1): the
+#                       same results, in less wall time where N cores are free (bench/README.md, "Session 27, H1")
 #   --skip-ik           reuse OUT_FOLDER/TRIAL_NAME_ik.mot from an earlier run
 #   --setups-only       write gait_cycle.txt and the IK and CMC setups, run neither (a batch runs them per case:
 #                       examples/batch_alignment_dm/write_batch.sh)
@@ -45,13 +47,13 @@ root="$(cd "$here/../.." && pwd)"
 
 usage() {
   echo "usage: $(sed -n '6p' "${BASH_SOURCE[0]}" | sed 's/^#   //')" >&2
-  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --trc FILE --grf FILE --external-loads FILE --heel-marker NAME --pelvis-markers A,B --contact NAME --title TEXT --skip-ik --setups-only (see the script's header)" >&2
+  echo "options: --initial-time T --final-time T --duration D --model FILE --reserves FILE --mode 6dof|tracked|auto --ik-setup FILE --trc FILE --grf FILE --external-loads FILE --heel-marker NAME --pelvis-markers A,B --contact NAME --title TEXT --threads N --skip-ik --setups-only (see the script's header)" >&2
   exit 2
 }
 fail() { echo "run_trial.sh: $*" >&2; exit 1; }
 
 t0="" tf="" toe_off="" duration="" model="" reserves="" mode=auto skip_ik=0 setups_only=0 ik_template=""
-trc="" grf="" loads="" heel_marker=R_Heel pelvis_markers=R_Psis,L_Psis contact=knee_contact title=""
+trc="" grf="" loads="" heel_marker=R_Heel pelvis_markers=R_Psis,L_Psis contact=knee_contact title="" threads=1
 positional=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -69,6 +71,7 @@ while [ $# -gt 0 ]; do
     --pelvis-markers) [ $# -ge 2 ] || usage; pelvis_markers="$2"; shift 2 ;;
     --contact) [ $# -ge 2 ] || usage; contact="$2"; shift 2 ;;
     --title) [ $# -ge 2 ] || usage; title="$2"; shift 2 ;;
+    --threads) [ $# -ge 2 ] || usage; threads="$2"; shift 2 ;;
     --skip-ik) skip_ik=1; shift ;;
     --setups-only) setups_only=1; shift ;;
     -h|--help) usage ;;
@@ -83,6 +86,7 @@ is_number() { [[ "$1" =~ ^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$ ]];
 for v in "$t0" "$tf" "$duration"; do [ -z "$v" ] || is_number "$v" || fail "'$v' is not a number of seconds"; done
 if { [ -n "$t0" ] && [ -z "$tf" ]; } || { [ -z "$t0" ] && [ -n "$tf" ]; }; then fail "give both --initial-time and --final-time, or neither (the gait cycle)"; fi
 if [ -n "$t0" ] && ! awk -v a="$t0" -v b="$tf" 'BEGIN { exit !(b > a) }'; then fail "--final-time $tf is not after --initial-time $t0"; fi
+[[ "$threads" =~ ^[1-9][0-9]*$ ]] || fail "--threads must be a whole number >= 1, got '$threads'"
 if [ -n "$duration" ] && ! awk -v d="$duration" 'BEGIN { exit !(d > 0) }'; then fail "--duration must be > 0 s, got $duration"; fi
 
 # The executable, the inputs.
@@ -216,7 +220,7 @@ sed -e "${drop6}" -e "s|@NAME@|$(esc "$trial")|g; s|@MODEL@|$(esc "$model")|g; s
 if [ "$setups_only" = 1 ]; then say "== computed muscle control ($mode): $cmc_setup written (--setups-only)"; exit 0; fi
 say "== computed muscle control ($mode): $cmc_setup"
 start=$(date +%s)
-step run "$cmc_setup"
+if [ "$threads" = 1 ]; then step run "$cmc_setup"; else step run --threads "$threads" "$cmc_setup"; fi
 cmc_status=$?
 say "CMC: exit status $cmc_status after $(( $(date +%s) - start )) s"
 

@@ -221,8 +221,12 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
   // The command line (kneesim --broadphase, in the build options) overrides the model's choice.
   std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator;
   const geometry::ContactBackend choice = ctx.options.broadphase.value_or(broadphase());
+  geometry::ContactOptions options = contactOptions();
+  // kneesim --threads (the build options) for a contact whose <threads> is not given: the ray queries' chunks do not
+  // depend on the thread count (ContactEvaluator.h), so neither do the forces.
+  if (!threads.isSet() && ctx.options.threads > 1) options.threadCount = ctx.options.threads;
   try {
-    evaluator = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), contactOptions(),
+    evaluator = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), options,
                                                [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
   } catch (const std::exception& e) {
     throw InputError(locationOf(broadphase).str() + ": " + describe() + ": broadphase " +

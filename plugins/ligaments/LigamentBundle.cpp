@@ -115,7 +115,8 @@ void LigamentBundle::addToSystem(ModelBuildContext& ctx) const {
   auto* element = new LigamentForceElement(*this, path.get()->build(ctx));
   ctx.addElement(*this, *element);
   ctx.addElement(*path.get(), element->updPath());
-  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+  const SimTK::Force::Custom force(ctx.forces, element);  // Simbody owns the element
+  ctx.addAheadWork(element->path(), force.getForceIndex());  // its path, computed ahead on the model's threads
 }
 
 double LigamentBundle::restingLength() const { return elementOfBundle(*this).restingLength(); }

@@ -205,7 +205,8 @@ void PathMuscle::addToSystem(ModelBuildContext& ctx) const {
   }
   ctx.addElement(*this, *element);
   ctx.addElement(*path.get(), element->updPath());
-  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+  const SimTK::Force::Custom force(ctx.forces, element);  // Simbody owns the element
+  ctx.addAheadWork(element->path(), force.getForceIndex());  // its path, computed ahead on the model's threads
 }
 
 std::vector<std::string> PathMuscle::outputNames() const {

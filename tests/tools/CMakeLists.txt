@@ -1,4 +1,4 @@
-kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp cmc_plan_test.cpp auxiliary_state_dynamics_test.cpp quasi_static_settler_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp tibiofemoral_force_csv_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
+kneesim_add_test(NAME tools_tests SOURCES forward_tool_test.cpp cmc_plan_test.cpp auxiliary_state_dynamics_test.cpp quasi_static_settler_test.cpp cmc_tool_test.cpp cmc_gait2354_test.cpp zero_translation_potentials_test.cpp gait_events_test.cpp tibiofemoral_force_csv_test.cpp inverse_dynamics_test.cpp inverse_kinematics_test.cpp model_threads_test.cpp LIBS kneesim_test_support kneesim_knee_generator)
 kneesim_add_test(NAME ik_real_data_tests SOURCES inverse_kinematics_real_data_test.cpp LIBS kneesim_test_support)
 # The real models load whole: their muscles need the ligaments (GeometryPath) and muscles plugins.
 add_dependencies(tools_tests kneesim_ligaments kneesim_muscles kneesim_contact)
