@@ -75,8 +75,8 @@ options:
   --results-dir DIR    write every output there instead of the setup's results_directory
                        (and, for inverse kinematics, its output_motion_file)
   --broadphase KIND    contact ray queries on cpu, gpu or auto (overrides the models' <broadphase>)
-  --threads N          evaluate a state's independent parts (the ligaments' and muscles' paths, the
-                       muscles' state derivatives) on N threads (default 1); results are the same
+  --threads N          evaluate a state's independent parts (the contacts, the ligaments' and muscles'
+                       paths, the muscles' state derivatives) on N threads (default 1); the same results
   --no-default-plugins do not load the plugins shipped with kneesim
   --quiet              print errors only
 

@@ -71,8 +71,9 @@ class Model : public ModelComponent {
   // be built (disconnected bodies, closed loops, bad functions).
   // ModelBuildOptions::threads > 1: the parts of a state's evaluation that are independent of one another run on that
   // many threads: at every realization to Velocity the enabled forces' ahead work (ModelBuildContext::addAheadWork: the
-  // ligaments' and muscles' paths, whose ellipsoid geodesics were a third of a DM gait cycle's CPU time, bench/README.md
-  // "Session 27, H1"), and what a tool hands to workers() (the muscles' state derivatives of computed muscle control).
+  // contacts' ray queries and the ligaments' and muscles' paths, whose ellipsoid geodesics were a third of a DM gait
+  // cycle's CPU time, bench/README.md "Session 27, H1"), and what a tool hands to workers() (the muscles' state
+  // derivatives of computed muscle control).
   void build(const ModelBuildOptions& options = {});
   // The build's threads (ModelBuildOptions::threads; nullptr for one): for work whose pieces are independent.
   WorkerPool* workers() const;

@@ -41,8 +41,11 @@ class ModelBuildContext {
   void addElement(const Component& component, ModelElement& element);
   // Registers `element`'s ModelElement::computeAhead as work the model may do ahead on several threads at each state
   // realized to Velocity (ModelBuildOptions::threads > 1), while the force `owner` (whose element reads the values) is
-  // enabled.
-  void addAheadWork(const ModelElement& element, SimTK::ForceIndex owner) { aheadWork.push_back({&element, owner}); }
+  // enabled. `large`: far costlier than a path (a contact's ray queries), listed first, so that the threads share the
+  // paths after it rather than one waiting for it at the end.
+  void addAheadWork(const ModelElement& element, SimTK::ForceIndex owner, bool large = false) {
+    aheadWork.insert(large ? aheadWork.begin() + static_cast<std::ptrdiff_t>(largeAheadWork++) : aheadWork.end(), {&element, owner});
+  }
   // The position of an actuator in Model::actuators(): its index in the model's control source.
   int actuatorIndex(const Actuator& actuator) const;
 
@@ -55,7 +58,8 @@ class ModelBuildContext {
     const ModelElement* element;
     SimTK::ForceIndex owner;
   };
-  std::vector<AheadWork> aheadWork;
+  std::vector<AheadWork> aheadWork;  // the large ones first
+  std::size_t largeAheadWork = 0;
 };
 
 }  // namespace kneesim

@@ -123,6 +123,7 @@ class ContactForceElement : public SimTK::Force::Custom::Implementation, public 
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return energy(s); }
   bool dependsOnlyOnPositions() const override { return true; }
+  void computeAhead(const SimTK::State& s) const override { (void)result(s); }
 
   SimTK::Transform X_GM_casting(const SimTK::State& s) const { return castingBody_.getBodyTransform(s) * X_BM_casting_; }
   SimTK::Transform X_GM_target(const SimTK::State& s) const { return targetBody_.getBodyTransform(s) * X_BM_target_; }
@@ -221,12 +222,8 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
   // The command line (kneesim --broadphase, in the build options) overrides the model's choice.
   std::unique_ptr<geometry::ContactEvaluatorInterface> evaluator;
   const geometry::ContactBackend choice = ctx.options.broadphase.value_or(broadphase());
-  geometry::ContactOptions options = contactOptions();
-  // kneesim --threads (the build options) for a contact whose <threads> is not given: the ray queries' chunks do not
-  // depend on the thread count (ContactEvaluator.h), so neither do the forces.
-  if (!threads.isSet() && ctx.options.threads > 1) options.threadCount = ctx.options.threads;
   try {
-    evaluator = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), options,
+    evaluator = geometry::makeContactEvaluator(choice, cast.surface(), target.surface(), contactOptions(),
                                                [this](const std::string& line) { std::clog << name() << ": " << line << std::endl; });
   } catch (const std::exception& e) {
     throw InputError(locationOf(broadphase).str() + ": " + describe() + ": broadphase " +
@@ -239,7 +236,10 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
     throw InputError(location().str() + ": " + describe() + ": both meshes are on the same body; contact needs two bodies");
   auto* element = new ContactForceElement(*this, std::move(evaluator), ctx.forces, castingBody, targetBody, cast.X_BM(), target.X_BM());
   ctx.addElement(*this, *element);
-  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+  const SimTK::Force::Custom force(ctx.forces, element);  // Simbody owns the element
+  // Its contact at each state, evaluated ahead beside the other contacts and the paths on the model's threads (kneesim
+  // --threads): the element's evaluator and its last pose are touched by one thread at a time.
+  ctx.addAheadWork(*element, force.getForceIndex(), true);
 }
 
 const geometry::ContactResult& ElasticFoundationContact::evaluate(const SimTK::State& s) const {
