@@ -8,6 +8,7 @@
 #include <Simbody.h>
 
 #include <map>
+#include <vector>
 
 namespace kneesim {
 
@@ -38,6 +39,13 @@ class ModelBuildContext {
 
   // Registers the element `component` made (see ModelElement.h); one per component.
   void addElement(const Component& component, ModelElement& element);
+  // Registers `element`'s ModelElement::computeAhead as work the model may do ahead on several threads at each state
+  // realized to Velocity (ModelBuildOptions::threads > 1), while the force `owner` (whose element reads the values) is
+  // enabled. `large`: far costlier than a path (a contact's ray queries), listed first, so that the threads share the
+  // paths after it rather than one waiting for it at the end.
+  void addAheadWork(const ModelElement& element, SimTK::ForceIndex owner, bool large = false) {
+    aheadWork.insert(large ? aheadWork.begin() + static_cast<std::ptrdiff_t>(largeAheadWork++) : aheadWork.end(), {&element, owner});
+  }
   // The position of an actuator in Model::actuators(): its index in the model's control source.
   int actuatorIndex(const Actuator& actuator) const;
 
@@ -46,6 +54,12 @@ class ModelBuildContext {
   std::map<const Coordinate*, CoordinateAddress> coordinateIndex;
   std::map<const Actuator*, int> actuatorIndices;
   std::map<const Component*, ModelElement*> elements;  // not owned
+  struct AheadWork {
+    const ModelElement* element;
+    SimTK::ForceIndex owner;
+  };
+  std::vector<AheadWork> aheadWork;  // the large ones first
+  std::size_t largeAheadWork = 0;
 };
 
 }  // namespace kneesim

@@ -123,6 +123,7 @@ class ContactForceElement : public SimTK::Force::Custom::Implementation, public 
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return energy(s); }
   bool dependsOnlyOnPositions() const override { return true; }
+  void computeAhead(const SimTK::State& s) const override { (void)result(s); }
 
   SimTK::Transform X_GM_casting(const SimTK::State& s) const { return castingBody_.getBodyTransform(s) * X_BM_casting_; }
   SimTK::Transform X_GM_target(const SimTK::State& s) const { return targetBody_.getBodyTransform(s) * X_BM_target_; }
@@ -235,7 +236,10 @@ void ElasticFoundationContact::addToSystem(ModelBuildContext& ctx) const {
     throw InputError(location().str() + ": " + describe() + ": both meshes are on the same body; contact needs two bodies");
   auto* element = new ContactForceElement(*this, std::move(evaluator), ctx.forces, castingBody, targetBody, cast.X_BM(), target.X_BM());
   ctx.addElement(*this, *element);
-  SimTK::Force::Custom(ctx.forces, element);  // Simbody owns the element
+  const SimTK::Force::Custom force(ctx.forces, element);  // Simbody owns the element
+  // Its contact at each state, evaluated ahead beside the other contacts and the paths on the model's threads (kneesim
+  // --threads): the element's evaluator and its last pose are touched by one thread at a time.
+  ctx.addAheadWork(*element, force.getForceIndex(), true);
 }
 
 const geometry::ContactResult& ElasticFoundationContact::evaluate(const SimTK::State& s) const {
