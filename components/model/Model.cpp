@@ -1,5 +1,7 @@
 #include "model/Model.h"
 
+#include "framework/WorkerPool.h"
+
 #include "model/SimTKFunctionAdapter.h"
 
 #include <filesystem>
@@ -33,11 +35,11 @@ class AheadWorkElement : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {}
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
   void realizeVelocity(const SimTK::State& s) const override {
-    std::vector<const ModelElement*> enabled;
-    enabled.reserve(work_.size());
-    for (const ModelBuildContext::AheadWork& w : work_)
-      if (!forces_.isForceDisabled(s, w.owner)) enabled.push_back(w.element);
-    workers_.run(static_cast<int>(enabled.size()), [&](int k) { enabled[static_cast<std::size_t>(k)]->computeAhead(s); });
+    // A disabled force's piece is skipped where it is claimed (no list of the enabled ones built at every realization).
+    workers_.run(static_cast<int>(work_.size()), [&](int k) {
+      const ModelBuildContext::AheadWork& w = work_[static_cast<std::size_t>(k)];
+      if (!forces_.isForceDisabled(s, w.owner)) w.element->computeAhead(s);
+    });
   }
 
  private:

@@ -6,7 +6,6 @@
 #include "model/Force.h"
 #include "model/Joint.h"
 #include "model/Marker.h"
-#include "framework/WorkerPool.h"
 #include "model/ModelBuildContext.h"
 
 #include <Simbody.h>
@@ -15,6 +14,8 @@
 #include <stdexcept>
 
 namespace kneesim {
+
+class WorkerPool;
 
 KNEESIM_DEFINE_SET(BodySet, Body)
 KNEESIM_DEFINE_SET(JointSet, Joint)

@@ -1,5 +1,7 @@
 #include "tools/AuxiliaryStateDynamics.h"
 
+#include "framework/WorkerPool.h"
+
 #include "model/AuxiliaryStates.h"
 #include "model/Force.h"
 #include "model/ModelBuildContext.h"

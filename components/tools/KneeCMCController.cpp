@@ -287,7 +287,11 @@ KneeCMCController::KneeCMCController(const Model& model, const CoordinateTraject
     coordinateQ_.push_back(SimTK::QIndex(model.matter().getMobilizedBody(address.mobod).getFirstQIndex(s) + address.q));
   }
   initialNQ_ = s.getNQ();
-  for (const Coordinate* c : coords) prescribed_.push_back(c->prescribed());
+  // The coordinates the plan moves on their desired trajectory: the prescribed ones and the tracked ones.
+  for (const Coordinate* c : coords) plannedOnDesired_.push_back(c->prescribed());
+  for (const Task& task : tasks_) plannedOnDesired_[task.coordinate] = true;
+  planValueAt_.assign(coords.size(), 0.0);
+  planSpeedAt_.assign(coords.size(), 0.0);
   for (const Task& task : tasks_) uIndex_.push_back(coordinateU_[task.coordinate]);
   if (!settings_.predictionFree.empty()) {
     // The prediction integrates these coordinates unconstrained (calcResidualForceIgnoringConstraints): one that a
@@ -587,11 +591,7 @@ KneeCMCController::WindowReport KneeCMCController::computeControls(const SimTK::
       }
       report.sensitivityRealizations += 2 * static_cast<int>(tasks_.size());
     }
-    plannedOnDesired_ = prescribed_;
-    for (std::size_t k = 0; k < tasks_.size(); ++k) {
-      plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
-      plannedOnDesired_[tasks_[k].coordinate] = true;
-    }
+    for (std::size_t k = 0; k < tasks_.size(); ++k) plannedAcceleration_[tasks_[k].coordinate] = desired_qdd_[k];
     if (settings_.settleFreeInPlan && !settings_.free.empty()) {
       // The free coordinates planned to reach, at t+T, their quasi-static equilibrium on the plan's pose there (the
       // header says why): a constant acceleration from q, u at t to q_eq at t+T.
@@ -954,16 +954,23 @@ void KneeCMCController::setPlannedKinematics(SimTK::State& w, const SimTK::State
                            std::to_string(initialNQ_) + "); start from model.initialState()");
   SimTK::Vector& qw = w.updQ();
   SimTK::Vector& uw = w.updU();
+  // The desired trajectory at t + dt, once per coordinate that follows it (the q_x planned at equilibrium read the
+  // tracked coordinates' from here).
+  for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {
+    if (!plannedOnDesired_[j]) continue;
+    planValueAt_[j] = desired_.value(j, t + dt);
+    planSpeedAt_[j] = desired_.speed(j, t + dt);
+  }
   for (std::size_t j = 0; j < coordinateQ_.size(); ++j) {
     const double q = q0[coordinateQ_[j]], u = u0[coordinateU_[j]];
     if (plannedOnDesired_[j]) {
-      qw[coordinateQ_[j]] = q + desired_.value(j, t + dt) - desired.value[j];
-      uw[coordinateU_[j]] = u + desired_.speed(j, t + dt) - desired.speed[j];
+      qw[coordinateQ_[j]] = q + planValueAt_[j] - desired.value[j];
+      uw[coordinateU_[j]] = u + planSpeedAt_[j] - desired.speed[j];
     } else if (!plannedFollow_[j].empty()) {
       double dq = 0, du = 0;
       for (const auto& [k, gain] : plannedFollow_[j]) {
-        dq += gain * (desired_.value(k, t + dt) - desired.value[k]);
-        du += gain * (desired_.speed(k, t + dt) - desired.speed[k]);
+        dq += gain * (planValueAt_[k] - desired.value[k]);
+        du += gain * (planSpeedAt_[k] - desired.speed[k]);
       }
       qw[coordinateQ_[j]] = q + dq;
       uw[coordinateU_[j]] = u + du;

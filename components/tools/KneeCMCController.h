@@ -263,8 +263,9 @@ class KneeCMCController : public ControlSource {
   // kinematics prescribed by the window's plan (plannedState).
   std::vector<double> forcesAfterWindow(const SimTK::State& s, const std::vector<double>& controls);
   // The window's plan at t + dt from s (after computeControls(s)): s with the coordinates and speeds moved as the force
-  // prediction prescribes them, a tracked coordinate along its desired trajectory with the errors of t held (OpenSim's
-  // CMC predictor), an untracked one from q, u of t at its planned acceleration.
+  // prediction prescribes them (setPlannedKinematics): a tracked or prescribed coordinate along its desired trajectory
+  // with the errors of t held (OpenSim's CMC predictor), a q_x planned at equilibrium along the tracked coordinates'
+  // increments, any other from q, u of t at its planned acceleration.
   SimTK::State plannedState(const SimTK::State& s, double dt) const {
     SimTK::State w = s;
     setPlannedKinematics(w, s, dt);
@@ -300,8 +301,9 @@ class KneeCMCController : public ControlSource {
   double windowStart_ = SimTK::NaN;       // t of the window computed last
   std::vector<SimTK::UIndex> uIndex_;  // of each task's coordinate
   std::vector<double> plannedAcceleration_;  // of every coordinate over the window (the plan)
-  std::vector<bool> plannedOnDesired_;       // per coordinate: tracked or prescribed (the plan follows its desired trajectory)
-  std::vector<bool> prescribed_;             // per coordinate: prescribed by the desired kinematics (CMCPrescribedCoordinates.h)
+  // Per coordinate: tracked or prescribed (CMCPrescribedCoordinates.h): the plan follows its desired trajectory.
+  std::vector<bool> plannedOnDesired_;
+  mutable std::vector<double> planValueAt_, planSpeedAt_;  // setPlannedKinematics' work: the desired trajectory at t + dt
   // Per coordinate, the q_x planned at their equilibrium (Settings::planHeldAtEquilibrium): (tracked coordinate,
   // dq_x,eq/dq_t) pairs, this window's; empty for every other coordinate.
   std::vector<std::vector<std::pair<std::size_t, double>>> plannedFollow_;
